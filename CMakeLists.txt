@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(regolith VERSION 0.1.0 DESCRIPTION "Cohesive regolith failure on fast-spinning asteroids" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(REGOLITH_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
+option(REGOLITH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REGOLITH_PYTHON "Build the pybind11 Python module and its tests" ON)
+option(REGOLITH_TESTS "Build the tests" ON)
+
+add_library(regolith_warnings INTERFACE)
+target_compile_options(regolith_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${REGOLITH_WERROR}>:-Werror>)
+if(REGOLITH_SANITIZE)
+  target_compile_options(regolith_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(regolith_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(app)
+
+if(REGOLITH_PYTHON)
+  # The interpreter must be Debian's (it has numpy and matplotlib); a pyenv python3 first on
+  # PATH has neither. Override with -DPython_EXECUTABLE=... if needed.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the module")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
+
+if(REGOLITH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

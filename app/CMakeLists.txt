@@ -1,0 +1,13 @@
+add_executable(regolith
+  main.cpp
+  command_output.cpp
+  figures_command.cpp
+  theory_commands.cpp
+)
+target_link_libraries(regolith PRIVATE regolith_theory regolith_io CLI11::CLI11 regolith_warnings)
+target_compile_definitions(regolith PRIVATE
+  REGOLITH_VERSION="${PROJECT_VERSION}"
+  REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  REGOLITH_PYTHON_EXECUTABLE="$<IF:$<BOOL:${REGOLITH_PYTHON}>,${Python_EXECUTABLE},>"
+  REGOLITH_PYTHON_PATH="${PROJECT_BINARY_DIR}/python"
+)

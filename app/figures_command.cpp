@@ -1,0 +1,52 @@
+#include "figures_command.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace regolith::app {
+
+namespace {
+
+[[noreturn]] void exec_python(const std::vector<std::string>& forwarded) {
+  const std::string python = REGOLITH_PYTHON_EXECUTABLE;
+  if (python.empty()) {
+    fmt::print(stderr, "regolith: error: this build has no Python module (REGOLITH_PYTHON=OFF)\n");
+    std::exit(2);
+  }
+  // The build's module comes first; a PYTHONPATH the user set stays behind it.
+  std::string path = REGOLITH_PYTHON_PATH;
+  if (const char* user = std::getenv("PYTHONPATH"); user && *user) path += fmt::format(":{}", user);
+  ::setenv("PYTHONPATH", path.c_str(), 1);
+  ::setenv("MPLBACKEND", "Agg", 0);
+
+  std::vector<std::string> args{python, "-m", "regolith.figures"};
+  args.insert(args.end(), forwarded.begin(), forwarded.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(python.c_str(), argv.data());
+  fmt::print(stderr, "regolith: error: cannot run {}: {}\n", python, std::strerror(errno));
+  std::exit(2);
+}
+
+}  // namespace
+
+void add_figures_command(CLI::App& app) {
+  CLI::App* figures = app.add_subcommand(
+      "figures",
+      "Write the theory's figures (phase diagram, failure spin, LCDB survey) as PNG and PDF; "
+      "options go to the figure maker (regolith figures -- --help lists them)");
+  figures->allow_extras();
+  figures->prefix_command();
+  figures->set_help_flag();
+  figures->callback([figures] { exec_python(figures->remaining()); });
+}
+
+}  // namespace regolith::app

@@ -1,0 +1,52 @@
+// The `regolith` command line: the analytic failure theory today; the DEM simulator plugs in
+// beside it as further subcommands.
+
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "core/input_error.hpp"
+#include "figures_command.hpp"
+#include "theory_commands.hpp"
+
+namespace {
+
+// Bad input of any kind exits with this code, as the CLI's contract says.
+constexpr int usage_error = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "regolith: failure of cohesive regolith on fast-spinning asteroids "
+      "(Sanchez & Scheeres, 'Cohesive Regolith on Fast Rotating Asteroids')",
+      "regolith"};
+  app.set_version_flag("--version", std::string("regolith ") + REGOLITH_VERSION);
+  app.require_subcommand(1);
+  regolith::app::add_theory_commands(app, std::string(REGOLITH_DATA_DIR) +
+                                              "/lcdb/lcdb_spin_diameter.csv");
+  regolith::app::add_figures_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "regolith: error: {}\n", e.what());
+    fmt::print(stderr, "run with --help for usage\n");
+    return usage_error;
+  } catch (const regolith::InputError& e) {
+    fmt::print(stderr, "regolith: error: {}\n", e.what());
+    return usage_error;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "regolith: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

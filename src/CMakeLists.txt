@@ -1,0 +1,26 @@
+add_library(regolith_core
+  core/input_error.cpp
+)
+target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(regolith_core PUBLIC fmt::fmt PRIVATE regolith_warnings)
+
+add_library(regolith_theory
+  theory/asteroid_regolith.cpp
+  theory/bond_number.cpp
+  theory/failed_region.cpp
+  theory/failure_criteria.cpp
+  theory/failure_mode.cpp
+  theory/first_failure.cpp
+  theory/fission_orbit.cpp
+  theory/phase_diagram.cpp
+  theory/spin_rate.cpp
+)
+target_link_libraries(regolith_theory PUBLIC regolith_core PRIVATE regolith_warnings)
+
+add_library(regolith_io
+  io/atomic_file.cpp
+  io/csv_reader.cpp
+  io/lcdb_catalog.cpp
+  io/record_format.cpp
+)
+target_link_libraries(regolith_io PUBLIC regolith_core nlohmann_json::nlohmann_json PRIVATE regolith_warnings)
