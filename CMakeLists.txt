@@ -27,9 +27,6 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_subdirectory(src)
-add_subdirectory(app)
-
 if(REGOLITH_PYTHON)
   # The interpreter must be Debian's (it has numpy and matplotlib); a pyenv python3 first on
   # PATH has neither. Override with -DPython_EXECUTABLE=... if needed.
@@ -39,8 +36,14 @@ if(REGOLITH_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(app)
+if(REGOLITH_PYTHON)
   add_subdirectory(python)
 endif()
+
 
 if(REGOLITH_TESTS)
   enable_testing()

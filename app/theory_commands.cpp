@@ -26,7 +26,6 @@ namespace regolith::app {
 namespace {
 
 using io::Record;
-using theory::FailureMode;
 
 constexpr double default_friction_angle_deg = 35.0;
 constexpr double default_filling_fraction = 0.55;
@@ -301,15 +300,6 @@ struct SurveyOptions {
   OutputOptions output;
 };
 
-std::string_view prediction(const theory::AsteroidRegolith& a) {
-  if (a.failed.empty()) return "intact";
-  if (a.equatorial_ejecta_escape) return "escape";
-  for (const auto& interval : a.failed) {
-    if (interval.mode == FailureMode::fission) return "fission";
-  }
-  return "landslide";
-}
-
 void run_survey(const SurveyOptions& o) {
   theory::RegolithMaterial material{o.cohesion, o.density, o.grain_size,
                                     friction_angle_rad(o.friction_angle_deg),
@@ -325,13 +315,13 @@ void run_survey(const SurveyOptions& o) {
   const auto selection = io::read_lcdb_catalog(o.catalog, filter);
 
   Record asteroids = Record::array();
-  std::map<std::string, std::size_t, std::less<>> counts{
+  std::map<std::string, std::size_t> counts{
       {"intact", 0}, {"landslide", 0}, {"fission", 0}, {"escape", 0}};
   for (const auto& entry : selection.entries) {
     const auto a = theory::assess_asteroid(entry.diameter_km * 1e3,
                                            entry.period_h * seconds_per_hour, material);
-    const auto kind = prediction(a);
-    ++counts.find(kind)->second;
+    const auto kind = theory::to_string(theory::outcome(a));
+    ++counts[std::string(kind)];
     Record failed = Record::array();
     for (const auto& interval : a.failed) failed.push_back(interval_record(interval));
     asteroids.push_back(

@@ -1,1 +1,23 @@
+# The `regolith` Python package: the compiled theory (_regolith) plus pure-Python helpers and the
+# figure maker, assembled in ${PROJECT_BINARY_DIR}/python/regolith so PYTHONPATH=build/python works.
+set(package_dir ${PROJECT_BINARY_DIR}/python/regolith)
 
+pybind11_add_module(_regolith MODULE bindings.cpp)
+target_link_libraries(_regolith PRIVATE regolith_theory regolith_io regolith_warnings)
+set_target_properties(_regolith PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regolith/*.py)
+set(copied_sources)
+foreach(source ${package_sources})
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${package_dir}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${package_dir}/${name}
+    DEPENDS ${source})
+  list(APPEND copied_sources ${package_dir}/${name})
+endforeach()
+add_custom_target(regolith_python_package ALL DEPENDS ${copied_sources})
+add_dependencies(_regolith regolith_python_package)
+
+# Where the package finds the shipped data (the LCDB catalog) when run from the build tree.
+file(WRITE ${package_dir}/_paths.py
+  "# Written by CMake.\nDATA_DIR = r'${PROJECT_SOURCE_DIR}/data'\n")

@@ -1,1 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(regolith_unit_tests
+  unit/brute_force_failure.cpp
+  unit/test_asteroid_regolith.cpp
+  unit/test_bond_number.cpp
+  unit/test_csv_reader.cpp
+  unit/test_failed_region.cpp
+  unit/test_failure_spin.cpp
+  unit/test_first_failure.cpp
+  unit/test_fission_orbit.cpp
+  unit/test_lcdb_catalog.cpp
+  unit/test_phase_diagram.cpp
+  unit/test_record_format.cpp
+  unit/test_spin_rate.cpp
+)
+target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io GTest::gtest_main regolith_warnings)
+target_compile_definitions(regolith_unit_tests PRIVATE REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,25 @@
 
 namespace regolith::theory {
 
+std::string_view to_string(SurfaceOutcome outcome) {
+  switch (outcome) {
+    case SurfaceOutcome::intact: return "intact";
+    case SurfaceOutcome::landslide: return "landslide";
+    case SurfaceOutcome::fission: return "fission";
+    case SurfaceOutcome::escape: return "escape";
+  }
+  return "unknown";
+}
+
+SurfaceOutcome outcome(const AsteroidRegolith& assessment) {
+  if (assessment.failed.empty()) return SurfaceOutcome::intact;
+  if (assessment.equatorial_ejecta_escape) return SurfaceOutcome::escape;
+  const bool fission =
+      std::any_of(assessment.failed.begin(), assessment.failed.end(),
+                  [](const LatitudeInterval& i) { return i.mode == FailureMode::fission; });
+  return fission ? SurfaceOutcome::fission : SurfaceOutcome::landslide;
+}
+
 void validate_material(const RegolithMaterial& material) {
   require_non_negative("cohesion", material.cohesion, "Pa");
   require_positive("density", material.density, "kg/m^3");

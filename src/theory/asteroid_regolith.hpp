@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include "theory/bond_number.hpp"
@@ -28,9 +29,21 @@ struct AsteroidRegolith {
   bool equatorial_ejecta_escape;           ///< equator failed and (Omega)^2 >= 2
 };
 
+/// What the surface of an asteroid shows at its spin, the survey's one-word verdict.
+enum class SurfaceOutcome {
+  intact,     ///< nothing has failed
+  landslide,  ///< only landslide bands have failed
+  fission,    ///< some latitudes failed in tension; equatorial ejecta stay bound
+  escape,     ///< the equator has failed and its ejecta leave on unbound orbits
+};
+
+std::string_view to_string(SurfaceOutcome outcome);
+
 void validate_material(const RegolithMaterial& material);
 
 /// diameter [m], period [s].
 AsteroidRegolith assess_asteroid(double diameter, double period, const RegolithMaterial& material);
+
+SurfaceOutcome outcome(const AsteroidRegolith& assessment);
 
 }  // namespace regolith::theory
