@@ -40,12 +40,10 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(app)
-if(REGOLITH_PYTHON)
-  add_subdirectory(python)
-endif()
-
-
 if(REGOLITH_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(REGOLITH_PYTHON)
+  add_subdirectory(python)
 endif()

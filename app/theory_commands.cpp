@@ -53,7 +53,7 @@ Record interval_record(const theory::LatitudeInterval& interval) {
 std::string intervals_text(const std::vector<theory::LatitudeInterval>& intervals) {
   std::vector<std::string> parts;
   for (const auto& interval : intervals) {
-    parts.push_back(fmt::format("{}[{:.4g},{:.4g}]", theory::to_string(interval.mode),
+    parts.push_back(fmt::format("{}[{:.4g}..{:.4g}]", theory::to_string(interval.mode),
                                 radians_to_degrees(interval.lo), radians_to_degrees(interval.hi)));
   }
   return parts.empty() ? "none" : fmt::format("{}", fmt::join(parts, ";"));

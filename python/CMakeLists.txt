@@ -21,3 +21,11 @@ add_dependencies(_regolith regolith_python_package)
 # Where the package finds the shipped data (the LCDB catalog) when run from the build tree.
 file(WRITE ${package_dir}/_paths.py
   "# Written by CMake.\nDATA_DIR = r'${PROJECT_SOURCE_DIR}/data'\n")
+
+if(REGOLITH_TESTS)
+  add_test(NAME python_module_and_cli
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_module_and_cli PROPERTIES
+    LABELS python
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;REGOLITH_CLI=$<TARGET_FILE:regolith>;MPLBACKEND=Agg")
+endif()
