@@ -42,7 +42,7 @@ void add_figures_command(CLI::App& app) {
   CLI::App* figures = app.add_subcommand(
       "figures",
       "Write the theory's figures (phase diagram, failure spin, LCDB survey) as PNG and PDF; "
-      "options go to the figure maker (regolith figures -- --help lists them)");
+      "options go to the figure maker (regolith figures --help lists them)");
   figures->allow_extras();
   figures->prefix_command();
   figures->set_help_flag();

@@ -76,7 +76,9 @@ def phase_diagram(out_dir, friction_angle):
 
     d_star = 45.0 - np.degrees(friction_angle) / 2.0
     ax.text(1.5e-3, 62, "landslide", color=LANDSLIDE_COLOR, fontsize=11)
-    ax.text(2.6, 50, "fission,\nejecta\nbound", color=FISSION_COLOR, fontsize=9, ha="center")
+    # The bound-ejecta band is too narrow for a label: point into it from the landslide side.
+    ax.annotate("fission, ejecta bound", xy=(2.2, 56), xytext=(0.06, 80), color=FISSION_COLOR,
+                fontsize=10, arrowprops=dict(arrowstyle="->", color=FISSION_COLOR, lw=1))
     ax.text(20.0, 30, "fission,\nejecta\nescape", color="#d7191c", fontsize=10, ha="center")
     ax.annotate(rf"$\delta^*={d_star:.1f}^\circ$", xy=(1e-2, d_star), xytext=(1e-2, d_star + 9),
                 arrowprops=dict(arrowstyle="->", lw=0.8), fontsize=9)
