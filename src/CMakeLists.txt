@@ -24,3 +24,15 @@ add_library(regolith_io
   io/record_format.cpp
 )
 target_link_libraries(regolith_io PUBLIC regolith_core nlohmann_json::nlohmann_json PRIVATE regolith_warnings)
+
+add_library(regolith_dem
+  contact/contact_parameters.cpp
+  contact/normal_damping.cpp
+  dynamics/external_field.cpp
+  dynamics/wall.cpp
+  neighbor/neighbor_list.cpp
+  sim/particle_state.cpp
+  sim/simulation.cpp
+  sim/time_step.cpp
+)
+target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE regolith_warnings)

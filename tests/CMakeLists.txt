@@ -18,3 +18,10 @@ add_executable(regolith_unit_tests
 target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io GTest::gtest_main regolith_warnings)
 target_compile_definitions(regolith_unit_tests PRIVATE REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(regolith_physics_tests
+  physics/test_normal_collision.cpp
+)
+target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
+target_link_libraries(regolith_physics_tests PRIVATE regolith_dem GTest::gtest_main regolith_warnings)
+gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,97 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact/cohesion.hpp"
+#include "contact/contact_history.hpp"
+#include "contact/contact_parameters.hpp"
+#include "contact/contact_tally.hpp"
+#include "contact/hertz.hpp"
+#include "contact/normal_damping.hpp"
+#include "contact/tangential_spring.hpp"
+#include "core/vec3.hpp"
+
+// The paper's contact law, composed at compile time from its sub-models:
+//   normal      f_n = [k_n xi^(3/2) + gamma d(xi)/dt]_(>= 0 if NoAttraction) - f_c
+//   tangential  spring k_t on the accumulated slip, viscous gamma_t, |f_t| <= mu F_lim
+//   rolling     spring k_r on the accumulated relative rotation, |M_r| <= mu_r R_r F_lim
+// with F_lim = |f_n| (LimitForce::total) or k_n xi^(3/2) (LimitForce::hertz). The options are
+// template arguments so the pair loop carries no option branches.
+
+namespace regolith::contact {
+
+/// One touching pair as seen from grain i; n points from i to j.
+struct PairKinematics {
+  Vec3 normal;          ///< unit vector from i to j
+  double overlap;       ///< xi = r_i + r_j - distance > 0 [m]
+  double radius_i, radius_j;
+  double inverse_mass_i, inverse_mass_j;  ///< 0 for a fixed grain
+  Vec3 velocity_i, velocity_j;
+  Vec3 angular_velocity_i, angular_velocity_j;
+  double normal_stiffness;  ///< k_n of this pair [N/m^1.5]
+};
+
+struct PairForces {
+  Vec3 force_on_i;  ///< the force on j is its opposite
+  Vec3 torque_on_i;
+  Vec3 torque_on_j;
+};
+
+template <class Damping, LimitForce Limit, bool NoAttraction>
+struct ContactLaw {
+  const ContactParameters* parameters;
+  double damping_parameter;  ///< gamma_n [kg/s] or the calibrated alpha
+
+  PairForces evaluate(const PairKinematics& k, ContactHistory& history, double dt,
+                      ContactTally& tally) const {
+    const ContactParameters& p = *parameters;
+    const Vec3& n = k.normal;
+    const double xi = k.overlap;
+    const double lever_i = k.radius_i - 0.5 * xi;  // centre to contact point
+    const double lever_j = k.radius_j - 0.5 * xi;
+    const double m_eff = 1.0 / (k.inverse_mass_i + k.inverse_mass_j);
+    const double r_eff = k.radius_i * k.radius_j / (k.radius_i + k.radius_j);
+
+    const Vec3 v_rel = k.velocity_i - k.velocity_j +
+                       cross(lever_i * k.angular_velocity_i + lever_j * k.angular_velocity_j, n);
+    const double overlap_rate = dot(v_rel, n);
+    const Vec3 v_t = v_rel - overlap_rate * n;
+
+    const double f_hertz = hertz_force(xi, k.normal_stiffness);
+    const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
+    double f_elastic_damped = f_hertz + gamma * overlap_rate;
+    if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
+    const double f_c = cohesive_force(k.radius_i, k.radius_j, p.tensile_strength);
+    const double f_n = f_elastic_damped - f_c;
+    const double f_limit = Limit == LimitForce::total ? std::abs(f_n) : f_hertz;
+
+    ContactHistory& h = history;
+    h.tangential = project_keep_length(h.tangential, n);
+    const auto tangential = limited_spring(h.tangential, v_t * dt, p.tangential_stiffness,
+                                           -p.tangential_damping * v_t, p.friction * f_limit);
+    const Vec3 w_rel = k.angular_velocity_i - k.angular_velocity_j;
+    const Vec3 w_roll = w_rel - dot(w_rel, n) * n;
+    h.rolling = project_keep_length(h.rolling, n);
+    const auto rolling = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness, Vec3{},
+                                        p.rolling_friction * r_eff * f_limit);
+
+    tally.hertz_energy += hertz_energy(xi, k.normal_stiffness);
+    tally.cohesion_energy -= f_c * xi;
+    tally.tangential_energy += 0.5 * p.tangential_stiffness * norm2(h.tangential);
+    tally.rolling_energy += 0.5 * p.rolling_stiffness * norm2(h.rolling);
+    tally.normal_damping += (f_elastic_damped - f_hertz) * overlap_rate * dt;
+    tally.tangential_damping += p.tangential_damping * norm2(v_t) * dt;
+    tally.sliding += tangential.dissipated;
+    tally.rolling_slip += rolling.dissipated;
+    tally.max_overlap_ratio =
+        std::max(tally.max_overlap_ratio, xi / std::min(k.radius_i, k.radius_j));
+    ++tally.contacts;
+
+    const Vec3 f_t = tangential.force;
+    return {-f_n * n + f_t, lever_i * cross(n, f_t) + rolling.force,
+            lever_j * cross(n, f_t) - rolling.force};
+  }
+};
+
+}  // namespace regolith::contact

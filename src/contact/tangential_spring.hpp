@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cmath>
+
+#include "core/vec3.hpp"
+
+// Tangential and rolling springs with a Coulomb-type limit (Cundall & Strack 1979; the paper's
+// "Granular Mechanics Model"). A spring vector accumulated since the contact began is first
+// rotated into the current tangent plane (keeping its length), then extended by the relative
+// motion of this step; if the restoring force or torque exceeds its limit the spring is
+// shortened so the force sits on the limit, and the elastic energy removed is the dissipation.
+
+namespace regolith::contact {
+
+/// Rotates `spring` into the plane normal to the unit vector n, keeping its length.
+inline Vec3 project_keep_length(const Vec3& spring, const Vec3& n) {
+  const double before = norm2(spring);
+  Vec3 p = spring - dot(spring, n) * n;
+  const double after = norm2(p);
+  if (after > 0.0) p *= std::sqrt(before / after);
+  return p;
+}
+
+struct SpringResult {
+  Vec3 force;          ///< restoring force (or torque) on the first body
+  double dissipated;   ///< [J] elastic energy removed by the limit this step
+};
+
+/// Updates `spring` by `increment` and returns -k spring - damping_rate (truncated to `limit`).
+/// `damping` is the viscous part (-gamma v_t), added before the limit applies.
+inline SpringResult limited_spring(Vec3& spring, const Vec3& increment, double stiffness,
+                                   const Vec3& damping, double limit) {
+  spring += increment;
+  Vec3 force = -stiffness * spring + damping;
+  const double magnitude = norm(force);
+  if (magnitude <= limit || magnitude == 0.0) return {force, 0.0};
+  const double energy_before = 0.5 * stiffness * norm2(spring);
+  force *= limit / magnitude;
+  // Spring length consistent with the limited force; stiffness 0 means no spring at all.
+  if (stiffness > 0.0) spring = -(force - damping) / stiffness;
+  return {force, energy_before - 0.5 * stiffness * norm2(spring)};
+}
+
+}  // namespace regolith::contact

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "sim/particle_state.hpp"
+
+// External force fields act on each owned grain: uniform gravity here; the asteroid scenario adds
+// shell gravity and the rotating-frame forces. Velocity-dependent fields (Coriolis, drag) see the
+// integrator's predicted end-of-step velocities, which keeps the scheme second order.
+
+namespace regolith::dynamics {
+
+class ExternalField {
+ public:
+  virtual ~ExternalField() = default;
+  /// Adds this field's force [N] on each owned grain to `force`.
+  virtual void add_forces(const sim::ParticleState& state, double time,
+                          std::vector<Vec3>& force) const = 0;
+  /// [J] potential energy of the owned grains in this field (0 if it has none).
+  virtual double potential_energy(const sim::ParticleState& state) const = 0;
+  /// [W] power the field removes from the grains (a drag); 0 for conservative fields.
+  virtual double dissipated_power(const sim::ParticleState& /*state*/) const { return 0.0; }
+  virtual std::string describe() const = 0;
+};
+
+/// Uniform gravity g [m/s^2]: force m g, potential -m g . x.
+class UniformGravity final : public ExternalField {
+ public:
+  explicit UniformGravity(const Vec3& acceleration) : g_(acceleration) {}
+  void add_forces(const sim::ParticleState& state, double time,
+                  std::vector<Vec3>& force) const override;
+  double potential_energy(const sim::ParticleState& state) const override;
+  std::string describe() const override;
+  const Vec3& acceleration() const { return g_; }
+
+ private:
+  Vec3 g_;
+};
+
+}  // namespace regolith::dynamics

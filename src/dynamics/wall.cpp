@@ -1,0 +1,30 @@
+#include "dynamics/wall.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace regolith::dynamics {
+
+PlaneWall::PlaneWall(const Vec3& point, const Vec3& normal) : point_(point) {
+  const double length = norm(normal);
+  if (!(length > 0.0)) throw std::invalid_argument("plane wall: the normal must be non-zero");
+  normal_ = normal / length;
+}
+
+double PlaneWall::signed_distance(const Vec3& x, Vec3& normal) const {
+  normal = normal_;
+  return dot(x - point_, normal_);
+}
+
+std::string PlaneWall::describe() const {
+  return fmt::format("plane through ({}, {}, {}) m, normal ({}, {}, {})", point_.x, point_.y,
+                     point_.z, normal_.x, normal_.y, normal_.z);
+}
+
+SurfaceWall::SurfaceWall(DistanceFunction distance, std::string description)
+    : distance_(std::move(distance)), description_(std::move(description)) {}
+
+double SurfaceWall::signed_distance(const Vec3& x, Vec3& normal) const { return distance_(x, normal); }
+
+}  // namespace regolith::dynamics

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/vec3.hpp"
+
+// Frictionless analytic walls. A wall is a surface given by its signed distance: positive on the
+// side where grains live, with the unit normal pointing there. A grain of radius r touches the
+// wall when its distance d < r, with overlap r - d. Walls are looked up once per grain and step
+// (not per pair), so a virtual call here costs nothing measurable.
+
+namespace regolith::dynamics {
+
+class Wall {
+ public:
+  virtual ~Wall() = default;
+  /// Signed distance [m] of point x from the wall; writes the unit normal at the nearest point.
+  virtual double signed_distance(const Vec3& x, Vec3& normal) const = 0;
+  virtual std::string describe() const = 0;
+};
+
+/// The plane through `point` with unit `normal` pointing into the domain.
+class PlaneWall final : public Wall {
+ public:
+  PlaneWall(const Vec3& point, const Vec3& normal);
+  double signed_distance(const Vec3& x, Vec3& normal) const override;
+  std::string describe() const override;
+
+ private:
+  Vec3 point_;
+  Vec3 normal_;
+};
+
+/// Any surface given by a function returning the signed distance and writing the normal (the
+/// lune's curved side walls are one).
+class SurfaceWall final : public Wall {
+ public:
+  using DistanceFunction = std::function<double(const Vec3&, Vec3&)>;
+  SurfaceWall(DistanceFunction distance, std::string description);
+  double signed_distance(const Vec3& x, Vec3& normal) const override;
+  std::string describe() const override { return description_; }
+
+ private:
+  DistanceFunction distance_;
+  std::string description_;
+};
+
+}  // namespace regolith::dynamics

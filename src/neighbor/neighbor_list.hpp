@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "contact/contact_history.hpp"
+#include "core/vec3.hpp"
+#include "sim/particle_state.hpp"
+
+// Verlet neighbour list built from linked cells. Each owned grain i lists the grains j within
+// r_i + r_j + skin: owned j > i (a half list, so each owned pair appears once) and every ghost.
+// The list is rebuilt when any grain has moved more than half the skin since the last build, so
+// no pair can come into contact unseen. Contact histories live beside the list entries and are
+// carried across rebuilds by grain-id pair.
+
+namespace regolith::neighbor {
+
+class NeighborList {
+ public:
+  explicit NeighborList(double skin);
+
+  /// Rebuilds when needed (or when forced); returns true if it rebuilt.
+  bool update(const sim::ParticleState& state, bool force_rebuild = false);
+
+  std::size_t grains() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  std::size_t begin(std::size_t i) const { return offsets_[i]; }
+  std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
+  std::uint32_t neighbor(std::size_t entry) const { return neighbors_[entry]; }
+  contact::ContactHistory& history(std::size_t entry) { return histories_[entry]; }
+  const contact::ContactHistory& history(std::size_t entry) const { return histories_[entry]; }
+  std::size_t entries() const { return neighbors_.size(); }
+  std::size_t builds() const { return builds_; }
+  double skin() const { return skin_; }
+
+  /// Non-zero contact histories keyed by (smaller id, larger id), for checkpoints and tests.
+  struct StoredHistory {
+    std::uint64_t id_a;
+    std::uint64_t id_b;
+    contact::ContactHistory history;  ///< as seen from the grain with id_a
+  };
+  std::vector<StoredHistory> stored_histories(const sim::ParticleState& state) const;
+
+ private:
+  void rebuild(const sim::ParticleState& state);
+  std::vector<StoredHistory> stored_histories_by_id(const std::vector<std::uint64_t>& ids) const;
+  bool needs_rebuild(const sim::ParticleState& state) const;
+
+  double skin_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::uint32_t> neighbors_;
+  std::vector<contact::ContactHistory> histories_;
+  std::vector<Vec3> positions_at_build_;
+  std::vector<std::uint64_t> ids_at_build_;
+  std::size_t owned_at_build_ = 0;
+  std::size_t size_at_build_ = 0;
+  std::size_t builds_ = 0;
+  // Scratch reused across rebuilds.
+  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<std::uint32_t> sorted_;
+};
+
+}  // namespace regolith::neighbor

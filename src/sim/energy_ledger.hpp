@@ -1,0 +1,38 @@
+#pragma once
+
+// The energy ledger every run writes: what is stored now and what each mechanism has dissipated
+// since the start [J]. With every mechanism counted, total() stays constant up to the
+// integrator's error; tests and users read the drift from it.
+
+namespace regolith::sim {
+
+struct EnergyLedger {
+  double time = 0.0;  ///< [s]
+  double kinetic_translational = 0.0;
+  double kinetic_rotational = 0.0;
+  double hertz = 0.0;              ///< grain-grain normal springs
+  double cohesion = 0.0;           ///< -f_c xi summed over contacts
+  double tangential_spring = 0.0;
+  double rolling_spring = 0.0;
+  double wall_elastic = 0.0;
+  double field_potential = 0.0;    ///< external fields (gravity)
+  double dissipated_normal_damping = 0.0;
+  double dissipated_tangential_damping = 0.0;
+  double dissipated_sliding = 0.0;
+  double dissipated_rolling = 0.0;
+  double dissipated_wall_damping = 0.0;
+  double dissipated_field = 0.0;   ///< drag
+
+  double kinetic() const { return kinetic_translational + kinetic_rotational; }
+  double stored() const {
+    return hertz + cohesion + tangential_spring + rolling_spring + wall_elastic + field_potential;
+  }
+  double dissipated() const {
+    return dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding +
+           dissipated_rolling + dissipated_wall_damping + dissipated_field;
+  }
+  /// Kinetic + stored + dissipated: conserved by the physics.
+  double total() const { return kinetic() + stored() + dissipated(); }
+};
+
+}  // namespace regolith::sim

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+// Grain state as a structure of arrays. Indices [0, owned) are the grains this process owns and
+// integrates; [owned, size) are ghost copies of grains owned elsewhere (a periodic image or, under
+// a future MPI domain decomposition, a neighbouring rank's grain). Ghosts take part in contacts
+// but are never integrated; the neighbour search pairs owned grains with owned and ghost grains.
+
+namespace regolith::sim {
+
+struct ParticleState {
+  std::vector<std::uint64_t> id;  ///< global id, stable across reordering and ranks
+  std::vector<Vec3> position;     ///< [m]
+  std::vector<Vec3> velocity;     ///< [m/s]
+  std::vector<Vec3> angular_velocity;  ///< [rad/s]
+  std::vector<Vec3> force;        ///< [N], accumulated each step
+  std::vector<Vec3> torque;       ///< [N m]
+  std::vector<double> radius;     ///< [m]
+  std::vector<double> mass;       ///< [kg]
+  std::vector<double> inverse_mass;     ///< [1/kg], 0 for fixed grains
+  std::vector<double> inverse_inertia;  ///< [1/(kg m^2)], 0 for fixed grains
+  std::vector<std::uint8_t> fixed;      ///< 1: held in place (velocity and spin stay as given)
+  std::vector<std::uint16_t> material;  ///< index into the contact material table
+  std::size_t owned = 0;
+
+  std::size_t size() const { return id.size(); }
+
+  /// Appends an owned grain (before any ghost). Solid sphere: I = 2/5 m r^2.
+  void add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,
+                 double density, bool is_fixed, std::uint16_t material_index = 0);
+
+  /// Drops all ghost copies, leaving the owned grains.
+  void clear_ghosts();
+};
+
+}  // namespace regolith::sim

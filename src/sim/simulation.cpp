@@ -1,0 +1,227 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "contact/hertz.hpp"
+#include "core/input_error.hpp"
+
+namespace regolith::sim {
+
+namespace {
+
+double default_skin(const ParticleState& state) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < state.owned; ++i) sum += 2.0 * state.radius[i];
+  return state.owned > 0 ? 0.1 * sum / static_cast<double>(state.owned) : 1e-3;
+}
+
+template <class Damping, contact::LimitForce Limit>
+auto law_with_attraction(const contact::ContactParameters& p, double damping, bool no_attraction)
+    -> std::variant<contact::ContactLaw<Damping, Limit, true>, contact::ContactLaw<Damping, Limit, false>> {
+  if (no_attraction) return contact::ContactLaw<Damping, Limit, true>{&p, damping};
+  return contact::ContactLaw<Damping, Limit, false>{&p, damping};
+}
+
+}  // namespace
+
+Simulation::LawVariant Simulation::make_law(const contact::ContactParameters& p) {
+  // The one place that maps configuration to a compiled contact law.
+  const bool restitution = p.damping == contact::NormalDamping::constant_restitution;
+  const double damping = restitution ? contact::restitution_damping_alpha(p.restitution, p.no_attraction)
+                                     : p.normal_damping;
+  LawVariant law;
+  auto assign = [&](auto alternatives) {
+    std::visit([&](auto chosen) { law = chosen; }, alternatives);
+  };
+  const bool hertz_limit = p.limit_force == contact::LimitForce::hertz;
+  if (restitution) {
+    if (hertz_limit) {
+      assign(law_with_attraction<contact::ConstantRestitution, contact::LimitForce::hertz>(p, damping, p.no_attraction));
+    } else {
+      assign(law_with_attraction<contact::ConstantRestitution, contact::LimitForce::total>(p, damping, p.no_attraction));
+    }
+  } else if (hertz_limit) {
+    assign(law_with_attraction<contact::LinearDashpot, contact::LimitForce::hertz>(p, damping, p.no_attraction));
+  } else {
+    assign(law_with_attraction<contact::LinearDashpot, contact::LimitForce::total>(p, damping, p.no_attraction));
+  }
+  return law;
+}
+
+namespace {
+
+template <class Parameters>
+const Parameters& validated(const Parameters& p) {
+  p.validate();
+  return p;
+}
+
+}  // namespace
+
+Simulation::Simulation(SimulationSetup setup)
+    : state_(std::move(setup.grains)),
+      contact_(validated(setup.contact)),
+      wall_(validated(setup.wall)),
+      walls_(std::move(setup.walls)),
+      fields_(std::move(setup.fields)),
+      options_(setup.options),
+      law_(make_law(contact_)),
+      neighbors_(options_.skin > 0.0 ? options_.skin : default_skin(state_)) {
+  require_positive("time_step", options_.time_step, "s");
+  options_.skin = neighbors_.skin();
+  e_star_ = contact::effective_modulus(contact_.youngs_modulus, contact_.poisson_ratio,
+                                       contact_.youngs_modulus, contact_.poisson_ratio);
+  e_star_wall_ = contact::effective_modulus(contact_.youngs_modulus, contact_.poisson_ratio,
+                                            wall_.youngs_modulus, wall_.poisson_ratio);
+  neighbors_.update(state_, true);
+  compute_forces();
+}
+
+template <class Law>
+void Simulation::pair_forces(const Law& law) {
+  ParticleState& s = state_;
+  const double dt = options_.time_step;
+  const bool given_kn = contact_.normal_stiffness > 0.0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
+      const std::size_t j = neighbors_.neighbor(e);
+      const Vec3 d = s.position[j] - s.position[i];
+      const double range = s.radius[i] + s.radius[j];
+      const double dist2 = norm2(d);
+      contact::ContactHistory& history = neighbors_.history(e);
+      if (dist2 >= range * range) {
+        history = {};  // the contact, if there was one, has ended
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const double r_eff = s.radius[i] * s.radius[j] / range;
+      contact::PairKinematics k;
+      k.normal = d / dist;
+      k.overlap = range - dist;
+      k.radius_i = s.radius[i];
+      k.radius_j = s.radius[j];
+      k.inverse_mass_i = s.inverse_mass[i];
+      k.inverse_mass_j = s.inverse_mass[j];
+      k.velocity_i = s.velocity[i];
+      k.velocity_j = s.velocity[j];
+      k.angular_velocity_i = s.angular_velocity[i];
+      k.angular_velocity_j = s.angular_velocity[j];
+      k.normal_stiffness = given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star_, r_eff);
+      if (k.inverse_mass_i + k.inverse_mass_j == 0.0) continue;  // two fixed grains
+      const auto f = law.evaluate(k, history, dt, tally_);
+      s.force[i] += f.force_on_i;
+      s.force[j] -= f.force_on_i;
+      s.torque[i] += f.torque_on_i;
+      s.torque[j] += f.torque_on_j;
+    }
+  }
+}
+
+void Simulation::wall_forces() {
+  ParticleState& s = state_;
+  const double dt = options_.time_step;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.fixed[i]) continue;
+    for (const auto& wall : walls_) {
+      Vec3 n;
+      const double distance = wall->signed_distance(s.position[i], n);
+      const double xi = s.radius[i] - distance;
+      if (xi <= 0.0) continue;
+      const double kn = wall_.normal_stiffness > 0.0
+                            ? wall_.normal_stiffness
+                            : contact::hertz_stiffness(e_star_wall_, s.radius[i]);
+      const double rate = -dot(s.velocity[i], n);
+      const double f_hertz = contact::hertz_force(xi, kn);
+      const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
+      s.force[i] += f * n;
+      tally_.wall_energy += contact::hertz_energy(xi, kn);
+      tally_.wall_damping += (f - f_hertz) * rate * dt;
+      tally_.max_overlap_ratio = std::max(tally_.max_overlap_ratio, xi / s.radius[i]);
+      ++tally_.wall_contacts;
+    }
+  }
+}
+
+void Simulation::compute_forces() {
+  for (std::size_t i = 0; i < state_.size(); ++i) {
+    state_.force[i] = {};
+    state_.torque[i] = {};
+  }
+  tally_ = {};
+  std::visit([&](const auto& law) { pair_forces(law); }, law_);
+  wall_forces();
+  for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
+  max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
+  if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
+    overlap_warned_ = true;
+    warnings_.push_back(fmt::format(
+        "at t = {:.6g} s an overlap reached {:.3g} % of a grain radius (threshold {:.3g} %): the "
+        "time step or the stiffness may be too small",
+        time_, 100.0 * tally_.max_overlap_ratio, 100.0 * options_.overlap_warning));
+  }
+}
+
+void Simulation::step() {
+  ParticleState& s = state_;
+  const double dt = options_.time_step;
+  const double half = 0.5 * dt;
+  std::vector<Vec3>& accel_old = accel_old_;
+  std::vector<Vec3>& alpha_old = alpha_old_;
+  accel_old.resize(s.owned);
+  alpha_old.resize(s.owned);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    accel_old[i] = s.force[i] * s.inverse_mass[i];
+    alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
+    // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
+    s.velocity[i] += half * accel_old[i];
+    s.angular_velocity[i] += half * alpha_old[i];
+    s.position[i] += dt * s.velocity[i];
+    s.velocity[i] += half * accel_old[i];
+    s.angular_velocity[i] += half * alpha_old[i];
+  }
+  time_ += dt;
+  neighbors_.update(s);
+  double field_power = 0.0;
+  for (const auto& field : fields_) field_power += field->dissipated_power(s);
+  compute_forces();
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
+    s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
+    s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
+  }
+  dissipated_.dissipated_normal_damping += tally_.normal_damping;
+  dissipated_.dissipated_tangential_damping += tally_.tangential_damping;
+  dissipated_.dissipated_sliding += tally_.sliding;
+  dissipated_.dissipated_rolling += tally_.rolling_slip;
+  dissipated_.dissipated_wall_damping += tally_.wall_damping;
+  dissipated_.dissipated_field += field_power * dt;
+  ++steps_;
+}
+
+void Simulation::run(std::size_t steps) {
+  for (std::size_t k = 0; k < steps; ++k) step();
+}
+
+EnergyLedger Simulation::energy() const {
+  EnergyLedger ledger = dissipated_;
+  ledger.time = time_;
+  const ParticleState& s = state_;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.fixed[i]) continue;
+    ledger.kinetic_translational += 0.5 * s.mass[i] * norm2(s.velocity[i]);
+    ledger.kinetic_rotational += 0.5 * 0.4 * s.mass[i] * s.radius[i] * s.radius[i] *
+                                 norm2(s.angular_velocity[i]);
+  }
+  ledger.hertz = tally_.hertz_energy;
+  ledger.cohesion = tally_.cohesion_energy;
+  ledger.tangential_spring = tally_.tangential_energy;
+  ledger.rolling_spring = tally_.rolling_energy;
+  ledger.wall_elastic = tally_.wall_energy;
+  for (const auto& field : fields_) ledger.field_potential += field->potential_energy(s);
+  return ledger;
+}
+
+}  // namespace regolith::sim

@@ -1,0 +1,107 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "contact/contact_parameters.hpp"
+#include "contact/contact_tally.hpp"
+#include "dynamics/external_field.hpp"
+#include "dynamics/wall.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "sim/energy_ledger.hpp"
+#include "sim/particle_state.hpp"
+
+// One DEM simulation: it owns the grains, the contact law, the neighbour list, the walls and the
+// external fields, and advances them with velocity Verlet:
+//   v(t + dt/2) = v(t) + a(t) dt/2;  x(t + dt) = x(t) + v(t + dt/2) dt
+//   forces at x(t + dt) with the predicted velocity v* = v(t + dt/2) + a(t) dt/2
+//   v(t + dt) = v(t + dt/2) + a(t + dt) dt/2
+// (the same for spins with torques). The prediction makes the dashpots, Coriolis and drag
+// second-order accurate; velocity-independent forces are plain (symplectic) Verlet.
+
+namespace regolith::sim {
+
+struct SimulationOptions {
+  double time_step = 0.0;  ///< [s], > 0
+  double skin = 0.0;       ///< [m] Verlet skin; 0: 10 % of the mean grain diameter
+  double overlap_warning = 0.01;  ///< warn once when an overlap exceeds this fraction of a radius
+};
+
+/// Fixed grains are kinematically prescribed: contacts and fields do not move them; they keep
+/// the velocity they were given (zero for a rough floor) and carry no kinetic energy in the ledger.
+struct SimulationSetup {
+  ParticleState grains;
+  contact::ContactParameters contact;
+  contact::WallParameters wall;
+  std::vector<std::unique_ptr<dynamics::Wall>> walls;
+  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
+  SimulationOptions options;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationSetup setup);
+  // The compiled contact law points at this object's parameters: no copies or moves.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances by one time step.
+  void step();
+  /// Advances by `steps` time steps.
+  void run(std::size_t steps);
+
+  double time() const { return time_; }
+  double time_step() const { return options_.time_step; }
+  std::size_t steps_taken() const { return steps_; }
+  const ParticleState& state() const { return state_; }
+  ParticleState& mutable_state() { return state_; }
+  const contact::ContactTally& last_tally() const { return tally_; }
+  EnergyLedger energy() const;
+  const neighbor::NeighborList& neighbors() const { return neighbors_; }
+  /// Largest overlap / radius seen so far in the run.
+  double max_overlap_ratio() const { return max_overlap_ratio_; }
+  /// Warnings raised during the run (e.g. overlaps beyond the threshold), each once.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  using LawVariant = std::variant<
+      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::total, true>,
+      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::total, false>,
+      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::hertz, true>,
+      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::hertz, false>,
+      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::total, true>,
+      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::total, false>,
+      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::hertz, true>,
+      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::hertz, false>>;
+  static LawVariant make_law(const contact::ContactParameters& p);
+
+  void compute_forces();
+  template <class Law>
+  void pair_forces(const Law& law);
+  void wall_forces();
+
+  ParticleState state_;
+  contact::ContactParameters contact_;
+  contact::WallParameters wall_;
+  std::vector<std::unique_ptr<dynamics::Wall>> walls_;
+  std::vector<std::unique_ptr<dynamics::ExternalField>> fields_;
+  SimulationOptions options_;
+  LawVariant law_;
+  neighbor::NeighborList neighbors_;
+  double e_star_;       ///< grain-grain effective modulus [Pa]
+  double e_star_wall_;  ///< grain-wall effective modulus [Pa]
+  double time_ = 0.0;
+  std::size_t steps_ = 0;
+  contact::ContactTally tally_;
+  EnergyLedger dissipated_;  ///< only the dissipated_* fields are used
+  double max_overlap_ratio_ = 0.0;
+  bool overlap_warned_ = false;
+  std::vector<std::string> warnings_;
+  std::vector<Vec3> accel_old_;  // scratch of step(), kept to avoid an allocation per step
+  std::vector<Vec3> alpha_old_;
+};
+
+}  // namespace regolith::sim

@@ -1,0 +1,75 @@
+#include "sim/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "contact/cohesion.hpp"
+#include "contact/hertz.hpp"
+#include "core/constants.hpp"
+#include "core/input_error.hpp"
+
+namespace regolith::sim {
+
+TimeStepChoice choose_time_step(const ParticleState& state, const contact::ContactParameters& p,
+                                const contact::WallParameters& wall, double max_impact_speed,
+                                double steps_per_period) {
+  require_positive("max_impact_speed", max_impact_speed, "m/s");
+  double r = std::numeric_limits<double>::max();
+  double m = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < state.owned; ++i) {
+    r = std::min(r, state.radius[i]);
+    m = std::min(m, state.mass[i]);
+  }
+  if (state.owned == 0) return {1e-4, "no grains: 1e-4 s"};
+
+  // The smallest grains against each other give the shortest contacts.
+  const double r_eff = 0.5 * r;
+  const double m_eff = 0.5 * m;
+  const double e_star =
+      contact::effective_modulus(p.youngs_modulus, p.poisson_ratio, p.youngs_modulus, p.poisson_ratio);
+  const double kn = p.normal_stiffness > 0.0 ? p.normal_stiffness
+                                             : contact::hertz_stiffness(e_star, r_eff);
+  // Express the Hertz time through k_n so it also holds when k_n is given directly:
+  // E* = 3 k_n / (4 sqrt(R*)).
+  const double e_from_kn = 3.0 * kn / (4.0 * std::sqrt(r_eff));
+  struct Limit {
+    double period;
+    std::string what;
+  };
+  std::vector<Limit> limits;
+  limits.push_back({2.87 * std::pow(m_eff * m_eff / (r_eff * e_from_kn * e_from_kn * max_impact_speed), 0.2),
+                    fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
+  const double f_c = contact::cohesive_force(r, r, p.tensile_strength);
+  if (f_c > 0.0) {
+    const double xi0 = std::pow(f_c / kn, 2.0 / 3.0);
+    const double k_tangent = 1.5 * kn * std::sqrt(xi0);
+    limits.push_back({2.0 * pi * std::sqrt(m_eff / k_tangent),
+                      fmt::format("cohesive contact at rest (overlap {:.3g} m)", xi0)});
+  }
+  if (p.tangential_stiffness > 0.0) {
+    limits.push_back({2.0 * pi * std::sqrt(m_eff / p.tangential_stiffness), "tangential spring"});
+  }
+  if (p.rolling_stiffness > 0.0) {
+    const double inertia_eff = 0.5 * 0.4 * m * r * r;
+    limits.push_back({2.0 * pi * std::sqrt(inertia_eff / p.rolling_stiffness), "rolling spring"});
+  }
+  {
+    const double e_wall = contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
+                                                     wall.youngs_modulus, wall.poisson_ratio);
+    const double kw = wall.normal_stiffness > 0.0 ? wall.normal_stiffness
+                                                  : contact::hertz_stiffness(e_wall, r);
+    const double e_w = 3.0 * kw / (4.0 * std::sqrt(r));
+    limits.push_back({2.87 * std::pow(m * m / (r * e_w * e_w * max_impact_speed), 0.2),
+                      fmt::format("grain-wall Hertz contact time at {} m/s", max_impact_speed)});
+  }
+  const auto shortest = std::min_element(limits.begin(), limits.end(),
+                                         [](const Limit& a, const Limit& b) { return a.period < b.period; });
+  const double dt = shortest->period / steps_per_period;
+  return {dt, fmt::format("{:.4g} s = 1/{:g} of the {} ({:.4g} s)", dt, steps_per_period,
+                          shortest->what, shortest->period)};
+}
+
+}  // namespace regolith::sim
