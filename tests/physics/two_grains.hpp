@@ -1,9 +1,12 @@
 #pragma once
 
+#include <algorithm>
 #include <memory>
+#include <string>
 
 #include "contact/contact_parameters.hpp"
 #include "core/vec3.hpp"
+#include "dynamics/external_field.hpp"
 #include "sim/simulation.hpp"
 
 // Builders for the small scenes of the physics tests.
@@ -37,6 +40,25 @@ inline std::unique_ptr<sim::Simulation> make_simulation(
   setup.options.time_step = dt;
   return std::make_unique<sim::Simulation>(std::move(setup));
 }
+
+/// Uniform acceleration g [m/s^2] raised linearly from zero over `ramp` seconds, for loads that
+/// must be applied quasi-statically.
+class RampedGravity final : public dynamics::ExternalField {
+ public:
+  RampedGravity(const Vec3& g, double ramp) : g_(g), ramp_(ramp) {}
+  void add_forces(const sim::ParticleState& s, double time, std::vector<Vec3>& force) const override {
+    const double scale = std::min(1.0, time / ramp_);
+    for (std::size_t i = 0; i < s.owned; ++i) {
+      if (!s.fixed[i]) force[i] += s.mass[i] * scale * g_;
+    }
+  }
+  double potential_energy(const sim::ParticleState&) const override { return 0.0; }
+  std::string describe() const override { return "ramped uniform acceleration"; }
+
+ private:
+  Vec3 g_;
+  double ramp_;
+};
 
 /// Hertz parameters of the tests: E = 1e7 Pa, nu = 0.25 (the bench's soft grains).
 inline contact::ContactParameters elastic_hertz() {

@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact/cohesion.hpp"
+#include "contact/hertz.hpp"
+#include "core/constants.hpp"
+#include "two_grains.hpp"
+
+namespace regolith::testing {
+namespace {
+
+constexpr double radius = 0.01;
+constexpr double tensile_strength = 1000.0;  // [Pa]
+
+contact::ContactParameters cohesive() {
+  auto p = elastic_hertz();
+  p.tensile_strength = tensile_strength;
+  // About critical damping of the cohesive rest contact (2 sqrt(k m) ~ 18.5 kg/s, with the
+  // tangent stiffness (3/2) k_n sqrt(xi0) ~ 6.4e3 N/m): the pull is taken up without overshoot.
+  p.normal_damping = 18.0;
+  return p;
+}
+
+double pair_stiffness() {
+  const auto p = cohesive();
+  const double e_star = p.youngs_modulus / (2.0 * (1.0 - p.poisson_ratio * p.poisson_ratio));
+  return contact::hertz_stiffness(e_star, 0.5 * radius);
+}
+
+// A free grain touching a fixed one, pulled away by a force raised to `pull` [N] over 0.1 s
+// (eleven periods of the contact): the dashpot cannot pull (no attraction), so only a slow load
+// is held without overshoot.
+std::unique_ptr<sim::Simulation> pulled_pair(double pull, double start_overlap) {
+  const double m = 3200.0 * 4.0 / 3.0 * pi * std::pow(radius, 3);
+  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
+  fields.push_back(std::make_unique<RampedGravity>(Vec3{0.0, 0.0, pull / m}, 0.1));
+  std::vector<Grain> grains{{{0, 0, 2.0 * radius - start_overlap}, {}, {}, radius},
+                            {{0, 0, 0}, {}, {}, radius, 3200.0, true}};
+  return make_simulation(grains, cohesive(), 1e-6, std::move(fields));
+}
+
+TEST(CohesivePair, SettlesAtTheRestOverlap) {
+  const double f_c = contact::cohesive_force(radius, radius, tensile_strength);
+  EXPECT_NEAR(f_c, pi * radius * radius * tensile_strength, 1e-15);
+  const double rest = std::pow(f_c / pair_stiffness(), 2.0 / 3.0);
+  auto sim = pulled_pair(0.0, 1e-9);
+  sim->run(300000);
+  const double xi = 2.0 * radius - sim->state().position[0].z;
+  EXPECT_NEAR(xi / rest, 1.0, 1e-4);
+  EXPECT_LT(norm(sim->state().velocity[0]), 1e-9);
+}
+
+TEST(CohesivePair, HoldsJustBelowTheCohesiveForceAndSeparatesJustAbove) {
+  const double f_c = contact::cohesive_force(radius, radius, tensile_strength);
+  const double rest = std::pow(f_c / pair_stiffness(), 2.0 / 3.0);
+  auto holding = pulled_pair(0.98 * f_c, rest);
+  holding->run(300000);
+  const double xi = 2.0 * radius - holding->state().position[0].z;
+  // Equilibrium under the pull: k_n xi^(3/2) = f_c - pull.
+  EXPECT_NEAR(xi / std::pow(0.02 * f_c / pair_stiffness(), 2.0 / 3.0), 1.0, 1e-3);
+  auto breaking = pulled_pair(1.02 * f_c, rest);
+  breaking->run(200000);
+  EXPECT_GT(breaking->state().position[0].z - 2.0 * radius, 1e-4);  // gone, and accelerating
+  EXPECT_EQ(breaking->last_tally().contacts, 0u);
+}
+
+}  // namespace
+}  // namespace regolith::testing
