@@ -20,7 +20,9 @@ target_compile_definitions(regolith_unit_tests PRIVATE REGOLITH_DATA_DIR="${PROJ
 gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(regolith_physics_tests
+  physics/test_box_energy.cpp
   physics/test_cohesive_pair.cpp
+  physics/test_damped_pile.cpp
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp

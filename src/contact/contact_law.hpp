@@ -68,22 +68,37 @@ struct ContactLaw {
 
     ContactHistory& h = history;
     h.tangential = project_keep_length(h.tangential, n);
+    const double tangential_before = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     const auto tangential = limited_spring(h.tangential, v_t * dt, p.tangential_stiffness,
                                            -p.tangential_damping * v_t, p.friction * f_limit);
+    const double tangential_after = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     const Vec3 w_rel = k.angular_velocity_i - k.angular_velocity_j;
     const Vec3 w_roll = w_rel - dot(w_rel, n) * n;
     h.rolling = project_keep_length(h.rolling, n);
+    const double rolling_before = 0.5 * p.rolling_stiffness * norm2(h.rolling);
     const auto rolling = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness, Vec3{},
                                         p.rolling_friction * r_eff * f_limit);
+    const double rolling_after = 0.5 * p.rolling_stiffness * norm2(h.rolling);
+    // Below its limit a spring is conservative (its energy change is exact) and only the dashpot
+    // dissipates, gamma_t |v_t|^2 per second. At the limit, the work the relative motion did
+    // against the limited force, less what the spring now stores more, was lost to slip.
+    auto slip_loss = [dt](const Vec3& force, const Vec3& rate, double before, double after) {
+      return -dot(force, rate) * dt - (after - before);
+    };
 
     tally.hertz_energy += hertz_energy(xi, k.normal_stiffness);
     tally.cohesion_energy -= f_c * xi;
-    tally.tangential_energy += 0.5 * p.tangential_stiffness * norm2(h.tangential);
-    tally.rolling_energy += 0.5 * p.rolling_stiffness * norm2(h.rolling);
+    tally.tangential_energy += tangential_after;
+    tally.rolling_energy += rolling_after;
     tally.normal_damping += (f_elastic_damped - f_hertz) * overlap_rate * dt;
-    tally.tangential_damping += p.tangential_damping * norm2(v_t) * dt;
-    tally.sliding += tangential.dissipated;
-    tally.rolling_slip += rolling.dissipated;
+    if (tangential.limited) {
+      tally.sliding += slip_loss(tangential.force, v_t, tangential_before, tangential_after);
+    } else {
+      tally.tangential_damping += p.tangential_damping * norm2(v_t) * dt;
+    }
+    if (rolling.limited) {
+      tally.rolling_slip += slip_loss(rolling.force, w_roll, rolling_before, rolling_after);
+    }
     tally.max_overlap_ratio =
         std::max(tally.max_overlap_ratio, xi / std::min(k.radius_i, k.radius_j));
     ++tally.contacts;

@@ -8,7 +8,7 @@
 // "Granular Mechanics Model"). A spring vector accumulated since the contact began is first
 // rotated into the current tangent plane (keeping its length), then extended by the relative
 // motion of this step; if the restoring force or torque exceeds its limit the spring is
-// shortened so the force sits on the limit, and the elastic energy removed is the dissipation.
+// shortened so the force sits on the limit.
 
 namespace regolith::contact {
 
@@ -22,23 +22,22 @@ inline Vec3 project_keep_length(const Vec3& spring, const Vec3& n) {
 }
 
 struct SpringResult {
-  Vec3 force;          ///< restoring force (or torque) on the first body
-  double dissipated;   ///< [J] elastic energy removed by the limit this step
+  Vec3 force;    ///< restoring force (or torque) on the first body
+  bool limited;  ///< the Coulomb-type limit was reached (gross sliding or rolling slip)
 };
 
-/// Updates `spring` by `increment` and returns -k spring - damping_rate (truncated to `limit`).
-/// `damping` is the viscous part (-gamma v_t), added before the limit applies.
+/// Updates `spring` by `increment` and returns -k spring + `damping` (the viscous part, e.g.
+/// -gamma v_t), truncated to magnitude `limit`; a truncated spring is shortened to match.
 inline SpringResult limited_spring(Vec3& spring, const Vec3& increment, double stiffness,
                                    const Vec3& damping, double limit) {
   spring += increment;
   Vec3 force = -stiffness * spring + damping;
   const double magnitude = norm(force);
-  if (magnitude <= limit || magnitude == 0.0) return {force, 0.0};
-  const double energy_before = 0.5 * stiffness * norm2(spring);
+  if (magnitude <= limit || magnitude == 0.0) return {force, false};
   force *= limit / magnitude;
   // Spring length consistent with the limited force; stiffness 0 means no spring at all.
   if (stiffness > 0.0) spring = -(force - damping) / stiffness;
-  return {force, energy_before - 0.5 * stiffness * norm2(spring)};
+  return {force, true};
 }
 
 }  // namespace regolith::contact
