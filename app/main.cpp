@@ -1,5 +1,4 @@
-// The `regolith` command line: the analytic failure theory today; the DEM simulator plugs in
-// beside it as further subcommands.
+// The `regolith` command line: the analytic failure theory, its figures, and the DEM scene runner.
 
 #include <exception>
 #include <iostream>
@@ -9,6 +8,7 @@
 
 #include "core/input_error.hpp"
 #include "figures_command.hpp"
+#include "run_command.hpp"
 #include "theory_commands.hpp"
 
 namespace {
@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   regolith::app::add_theory_commands(app, std::string(REGOLITH_DATA_DIR) +
                                               "/lcdb/lcdb_spin_diameter.csv");
   regolith::app::add_figures_command(app);
+  regolith::app::add_run_command(app);
 
   try {
     app.parse(argc, argv);

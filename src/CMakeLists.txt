@@ -36,3 +36,11 @@ add_library(regolith_dem
   sim/time_step.cpp
 )
 target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE regolith_warnings)
+
+# Scene files and run outputs of the DEM engine.
+add_library(regolith_dem_io
+  io/run_output.cpp
+  io/scene.cpp
+  io/toml_reader.cpp
+)
+target_link_libraries(regolith_dem_io PUBLIC regolith_dem regolith_io tomlplusplus::tomlplusplus PRIVATE regolith_warnings)

@@ -6,10 +6,13 @@ namespace regolith::contact {
 
 /// What a contact remembers between steps, from the step it began: the tangential spring
 /// displacement [m] and the accumulated relative rolling rotation [rad], both kept in the
-/// current tangent plane.
+/// current tangent plane; and the dashpots' power at the last step [W], so the energy ledger
+/// integrates dissipation by the trapezoidal rule (second order, like the integrator).
 struct ContactHistory {
   Vec3 tangential;
   Vec3 rolling;
+  double normal_damping_power = 0.0;
+  double tangential_damping_power = 0.0;
 };
 
 }  // namespace regolith::contact

@@ -27,8 +27,12 @@ struct PairKinematics {
   double overlap;       ///< xi = r_i + r_j - distance > 0 [m]
   double radius_i, radius_j;
   double inverse_mass_i, inverse_mass_j;  ///< 0 for a fixed grain
-  Vec3 velocity_i, velocity_j;
+  Vec3 velocity_i, velocity_j;  ///< predicted end-of-step velocities (for the dashpots)
   Vec3 angular_velocity_i, angular_velocity_j;
+  /// Mid-step velocities, by which the grains actually moved during this step: the springs
+  /// are extended by them, so they track the true slip and store exactly the work done on them.
+  Vec3 drift_velocity_i, drift_velocity_j;
+  Vec3 drift_angular_velocity_i, drift_angular_velocity_j;
   double normal_stiffness;  ///< k_n of this pair [N/m^1.5]
 };
 
@@ -57,6 +61,10 @@ struct ContactLaw {
                        cross(lever_i * k.angular_velocity_i + lever_j * k.angular_velocity_j, n);
     const double overlap_rate = dot(v_rel, n);
     const Vec3 v_t = v_rel - overlap_rate * n;
+    const Vec3 drift_rel =
+        k.drift_velocity_i - k.drift_velocity_j +
+        cross(lever_i * k.drift_angular_velocity_i + lever_j * k.drift_angular_velocity_j, n);
+    const Vec3 slip = drift_rel - dot(drift_rel, n) * n;
 
     const double f_hertz = hertz_force(xi, k.normal_stiffness);
     const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
@@ -69,10 +77,10 @@ struct ContactLaw {
     ContactHistory& h = history;
     h.tangential = project_keep_length(h.tangential, n);
     const double tangential_before = 0.5 * p.tangential_stiffness * norm2(h.tangential);
-    const auto tangential = limited_spring(h.tangential, v_t * dt, p.tangential_stiffness,
+    const auto tangential = limited_spring(h.tangential, slip * dt, p.tangential_stiffness,
                                            -p.tangential_damping * v_t, p.friction * f_limit);
     const double tangential_after = 0.5 * p.tangential_stiffness * norm2(h.tangential);
-    const Vec3 w_rel = k.angular_velocity_i - k.angular_velocity_j;
+    const Vec3 w_rel = k.drift_angular_velocity_i - k.drift_angular_velocity_j;
     const Vec3 w_roll = w_rel - dot(w_rel, n) * n;
     h.rolling = project_keep_length(h.rolling, n);
     const double rolling_before = 0.5 * p.rolling_stiffness * norm2(h.rolling);
@@ -90,12 +98,17 @@ struct ContactLaw {
     tally.cohesion_energy -= f_c * xi;
     tally.tangential_energy += tangential_after;
     tally.rolling_energy += rolling_after;
-    tally.normal_damping += (f_elastic_damped - f_hertz) * overlap_rate * dt;
+    const double normal_power = (f_elastic_damped - f_hertz) * overlap_rate;
+    tally.normal_damping += 0.5 * (h.normal_damping_power + normal_power) * dt;
+    h.normal_damping_power = normal_power;
+    double tangential_power = 0.0;
     if (tangential.limited) {
-      tally.sliding += slip_loss(tangential.force, v_t, tangential_before, tangential_after);
+      tally.sliding += slip_loss(tangential.force, slip, tangential_before, tangential_after);
     } else {
-      tally.tangential_damping += p.tangential_damping * norm2(v_t) * dt;
+      tangential_power = p.tangential_damping * norm2(v_t);
+      tally.tangential_damping += 0.5 * (h.tangential_damping_power + tangential_power) * dt;
     }
+    h.tangential_damping_power = tangential_power;
     if (rolling.limited) {
       tally.rolling_slip += slip_loss(rolling.force, w_roll, rolling_before, rolling_after);
     }

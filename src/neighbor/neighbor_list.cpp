@@ -24,13 +24,16 @@ struct PairKeyHash {
 };
 
 bool is_zero(const contact::ContactHistory& h) {
-  return h.tangential == Vec3{} && h.rolling == Vec3{};
+  return h.tangential == Vec3{} && h.rolling == Vec3{} && h.normal_damping_power == 0.0 &&
+         h.tangential_damping_power == 0.0;
 }
 
 // Histories are stored as seen from the grain listed first (i). Keyed by ordered ids they must
-// be flipped when the order of the pair changes: both springs are odd under exchange.
+// be flipped when the order of the pair changes: both springs are odd under exchange, the
+// powers even.
 contact::ContactHistory oriented(const contact::ContactHistory& h, bool flip) {
-  return flip ? contact::ContactHistory{-h.tangential, -h.rolling} : h;
+  if (!flip) return h;
+  return {-h.tangential, -h.rolling, h.normal_damping_power, h.tangential_damping_power};
 }
 
 }  // namespace

@@ -76,6 +76,10 @@ Simulation::Simulation(SimulationSetup setup)
                                        contact_.youngs_modulus, contact_.poisson_ratio);
   e_star_wall_ = contact::effective_modulus(contact_.youngs_modulus, contact_.poisson_ratio,
                                             wall_.youngs_modulus, wall_.poisson_ratio);
+  // Ghosts (none yet) would carry their owner's mid-step velocities; until then they drift with
+  // their current ones.
+  drift_velocity_ = state_.velocity;
+  drift_angular_velocity_ = state_.angular_velocity;
   neighbors_.update(state_, true);
   compute_forces();
 }
@@ -93,7 +97,10 @@ void Simulation::pair_forces(const Law& law) {
       const double dist2 = norm2(d);
       contact::ContactHistory& history = neighbors_.history(e);
       if (dist2 >= range * range) {
-        history = {};  // the contact, if there was one, has ended
+        // The contact, if there was one, has ended: what its springs still held is lost.
+        tally_.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
+        tally_.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
+        history = {};
         continue;
       }
       const double dist = std::sqrt(dist2);
@@ -109,6 +116,10 @@ void Simulation::pair_forces(const Law& law) {
       k.velocity_j = s.velocity[j];
       k.angular_velocity_i = s.angular_velocity[i];
       k.angular_velocity_j = s.angular_velocity[j];
+      k.drift_velocity_i = drift_velocity_[i];
+      k.drift_velocity_j = drift_velocity_[j];
+      k.drift_angular_velocity_i = drift_angular_velocity_[i];
+      k.drift_angular_velocity_j = drift_angular_velocity_[j];
       k.normal_stiffness = given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star_, r_eff);
       if (k.inverse_mass_i + k.inverse_mass_j == 0.0) continue;  // two fixed grains
       const auto f = law.evaluate(k, history, dt, tally_);
@@ -159,7 +170,7 @@ void Simulation::compute_forces() {
     overlap_warned_ = true;
     warnings_.push_back(fmt::format(
         "at t = {:.6g} s an overlap reached {:.3g} % of a grain radius (threshold {:.3g} %): the "
-        "time step or the stiffness may be too small",
+        "grains are soft for these impacts (raise the stiffness) or the time step is too large",
         time_, 100.0 * tally_.max_overlap_ratio, 100.0 * options_.overlap_warning));
   }
 }
@@ -179,6 +190,8 @@ void Simulation::step() {
     s.velocity[i] += half * accel_old[i];
     s.angular_velocity[i] += half * alpha_old[i];
     s.position[i] += dt * s.velocity[i];
+    drift_velocity_[i] = s.velocity[i];
+    drift_angular_velocity_[i] = s.angular_velocity[i];
     s.velocity[i] += half * accel_old[i];
     s.angular_velocity[i] += half * alpha_old[i];
   }

@@ -102,6 +102,8 @@ class Simulation {
   std::vector<std::string> warnings_;
   std::vector<Vec3> accel_old_;  // scratch of step(), kept to avoid an allocation per step
   std::vector<Vec3> alpha_old_;
+  std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
+  std::vector<Vec3> drift_angular_velocity_;
 };
 
 }  // namespace regolith::sim

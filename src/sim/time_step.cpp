@@ -50,7 +50,10 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
                       fmt::format("cohesive contact at rest (overlap {:.3g} m)", xi0)});
   }
   if (p.tangential_stiffness > 0.0) {
-    limits.push_back({2.0 * pi * std::sqrt(m_eff / p.tangential_stiffness), "tangential spring"});
+    // The contact point moves with translation and spin: for solid spheres its effective mass
+    // is 2/7 of m* (1/m + r^2/I = 7/(2m) per grain).
+    limits.push_back({2.0 * pi * std::sqrt(2.0 / 7.0 * m_eff / p.tangential_stiffness),
+                      "tangential spring"});
   }
   if (p.rolling_stiffness > 0.0) {
     const double inertia_eff = 0.5 * 0.4 * m * r * r;

@@ -1,0 +1,95 @@
+"""`regolith run`: the example scenes run, outputs are complete, bad scenes are refused clearly
+and leave nothing behind."""
+
+import csv
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
+
+
+def run(cli, *args):
+    return subprocess.run([cli, *args], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("scene", ["binary_collision", "oblique_impact"])
+def test_example_scene_runs_and_writes_every_output(cli, tmp_path, scene):
+    out = tmp_path / scene
+    proc = run(cli, "run", str(EXAMPLES / f"{scene}.toml"), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "time step: automatic" in proc.stderr
+    names = set(os.listdir(out))
+    assert {"energy.csv", "contacts.csv", "grains.pvd", "grains_000000.csv",
+            "grains_000000.vtp"} <= names
+    rows = list(csv.DictReader(open(out / "energy.csv")))
+    assert len(rows) >= 10
+    total = [float(r["total_j"]) for r in rows]
+    # The ledger balances: to ~1e-4 for the dashpots (trapezoidal, second order); the Coulomb
+    # limits are booked at first order (0.4 % in the oblique impact at the automatic step,
+    # 0.1 % at a tenth of it).
+    assert max(total) - min(total) < 1e-2 * max(total)
+    assert float(rows[-1]["dissipated_normal_damping_j"]) > 0.0
+    grains = list(csv.DictReader(open(out / "grains_000000.csv")))
+    assert len(grains) == 2 and "radius_m" in grains[0]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]  # no staging left
+
+
+def write_scene(tmp_path, body):
+    path = tmp_path / "scene.toml"
+    path.write_text(body)
+    return path
+
+
+GOOD = """
+[run]
+duration = 0.001
+[contact]
+friction = 0.5
+[[grains.grain]]
+position = [0.0, 0.0, 0.0]
+radius = 0.01
+[[grains.grain]]
+position = [0.03, 0.0, 0.0]
+radius = 0.01
+"""
+
+
+@pytest.mark.parametrize("change, needle", [
+    (("friction = 0.5", "frction = 0.5"), "unknown key contact.frction (did you mean contact.friction?)"),
+    (("friction = 0.5", "friction = -0.5"), "contact.friction = -0.5: must be non-negative"),
+    (("radius = 0.01\n[[grains.grain]]", "radius = -0.01\n[[grains.grain]]"),
+     "grains.grain[0] radius = -0.01: must be positive"),
+    (("[0.03, 0.0, 0.0]", "[0.015, 0.0, 0.0]"), "overlap by 0.005 m at the start"),
+    (("duration = 0.001", "duraton = 0.001"), "missing key run.duration"),
+    (("friction = 0.5", "damping = \"tsuji\""), "contact.damping = \"tsuji\": must be one of"),
+])
+def test_bad_scene_is_refused_naming_key_value_and_range(cli, tmp_path, change, needle):
+    scene = write_scene(tmp_path, GOOD.replace(*change))
+    out = tmp_path / "out"
+    proc = run(cli, "run", str(scene), "--out", str(out))
+    assert proc.returncode == 2
+    assert needle in proc.stderr
+    assert "scene.toml:" in proc.stderr or "grains" in proc.stderr
+    assert not out.exists()
+    assert sorted(os.listdir(tmp_path)) == ["scene.toml"]
+
+
+def test_failed_run_keeps_the_earlier_good_output(cli, tmp_path):
+    scene = write_scene(tmp_path, GOOD)
+    out = tmp_path / "out"
+    assert run(cli, "run", str(scene), "--out", str(out)).returncode == 0
+    before = sorted(os.listdir(out))
+    bad = write_scene(tmp_path, GOOD.replace("friction = 0.5", "friction = -1"))
+    assert run(cli, "run", str(bad), "--out", str(out)).returncode == 2
+    assert sorted(os.listdir(out)) == before
+
+
+def test_grain_csv_output_reads_back_as_a_scene(cli, tmp_path):
+    first = tmp_path / "first"
+    assert run(cli, "run", str(EXAMPLES / "binary_collision.toml"), "--out", str(first)).returncode == 0
+    scene = write_scene(tmp_path, "[run]\nduration = 0.001\n[grains]\nfile = \"first/grains_000000.csv\"\n")
+    proc = run(cli, "run", str(scene), "--out", str(tmp_path / "second"))
+    assert proc.returncode == 0, proc.stderr

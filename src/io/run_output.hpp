@@ -1,0 +1,58 @@
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "contact/contact_tally.hpp"
+#include "sim/energy_ledger.hpp"
+#include "sim/particle_state.hpp"
+
+// Writers for a run's outputs: grain states as CSV and VTK PolyData (.vtp, with a .pvd series
+// for ParaView), the energy ledger and contact statistics as CSV. Every column names its unit.
+
+namespace regolith::io {
+
+/// Grain states in the grain_csv_header layout (readable back as a scene's grains.file).
+void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& state);
+
+/// Grain states as VTK XML PolyData: points with radius, velocity, angular velocity, fixed, id.
+void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& state);
+
+/// A ParaView time series (.pvd) of the .vtp files written so far.
+class PvdSeries {
+ public:
+  void add(double time, const std::string& file) { entries_.push_back({time, file}); }
+  void write(const std::filesystem::path& path) const;
+
+ private:
+  struct Entry {
+    double time;
+    std::string file;
+  };
+  std::vector<Entry> entries_;
+};
+
+/// energy.csv: one row per output, every ledger entry in joules.
+class EnergyCsv {
+ public:
+  explicit EnergyCsv(const std::filesystem::path& path);
+  void append(const sim::EnergyLedger& ledger);
+
+ private:
+  std::ofstream out_;
+};
+
+/// contacts.csv: contact counts, coordination number, largest overlap, neighbour-list builds.
+class ContactCsv {
+ public:
+  explicit ContactCsv(const std::filesystem::path& path);
+  void append(double time, const contact::ContactTally& tally, std::size_t grains,
+              std::size_t list_builds);
+
+ private:
+  std::ofstream out_;
+};
+
+}  // namespace regolith::io

@@ -1,0 +1,219 @@
+#include "io/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "core/input_error.hpp"
+#include "dynamics/external_field.hpp"
+#include "dynamics/wall.hpp"
+#include "io/csv_reader.hpp"
+#include "io/toml_reader.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "sim/time_step.hpp"
+
+namespace regolith::io {
+
+const char* const grain_csv_header =
+    "id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,density_kg_m3,fixed";
+
+namespace {
+
+struct GrainInput {
+  Vec3 x, v, w;
+  double radius;
+  double density;
+  bool fixed;
+  std::string where;  // for error messages
+};
+
+void check_grain(const GrainInput& g) {
+  require_positive(g.where + " radius", g.radius, "m");
+  require_positive(g.where + " density", g.density, "kg/m^3");
+  if (g.fixed && (g.v != Vec3{} || g.w != Vec3{})) {
+    // A fixed grain keeps its velocity; a non-zero one would make it drift through the scene.
+    throw InputError(fmt::format("{}: a fixed grain must have zero velocity and spin", g.where));
+  }
+}
+
+std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("grains.file = {}: cannot open the file", path.string()));
+  CsvReader reader(in, path.string());
+  reader.read_header();
+  const char* names[] = {"x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "wx_rad_s",
+                         "wy_rad_s", "wz_rad_s", "radius_m", "density_kg_m3", "fixed"};
+  std::size_t col[12];
+  for (std::size_t k = 0; k < 12; ++k) {
+    const auto c = reader.column(names[k]);
+    if (!c) throw InputError(fmt::format("{}: the header has no '{}' column (needed: {})", path.string(), names[k], grain_csv_header));
+    col[k] = *c;
+  }
+  std::vector<GrainInput> grains;
+  while (auto row = reader.next()) {
+    const std::string where = fmt::format("{}:{}", path.string(), reader.line_number());
+    double value[12];
+    for (std::size_t k = 0; k < 12; ++k) {
+      const std::string& text = (*row)[col[k]];
+      std::size_t used = 0;
+      try {
+        value[k] = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != text.size() || !std::isfinite(value[k])) {
+        throw InputError(fmt::format("{}: {} = '{}' is not a number", where, names[k], text));
+      }
+    }
+    grains.push_back({{value[0], value[1], value[2]}, {value[3], value[4], value[5]},
+                      {value[6], value[7], value[8]}, value[9], value[10], value[11] != 0.0, where});
+  }
+  return grains;
+}
+
+void check_initial_overlaps(const sim::ParticleState& state, double tolerance,
+                            const std::vector<GrainInput>& inputs) {
+  neighbor::NeighborList list(1e-12 + 1e-9 * (state.owned ? state.radius[0] : 1.0));
+  list.update(state, true);
+  for (std::size_t i = 0; i < state.owned; ++i) {
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const std::size_t j = list.neighbor(e);
+      const double overlap = state.radius[i] + state.radius[j] - norm(state.position[j] - state.position[i]);
+      const double allowed = tolerance * std::min(state.radius[i], state.radius[j]);
+      if (overlap > allowed) {
+        throw InputError(fmt::format(
+            "{} and {} overlap by {:.4g} m at the start, more than run.overlap_tolerance = {} of "
+            "the smaller radius ({:.4g} m)",
+            inputs[i].where, inputs[j].where, overlap, tolerance, allowed));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
+  }
+  TomlReader top(root, "", path.string());
+  Scene scene;
+  auto& setup = scene.setup;
+
+  TomlReader run = top.table("run");
+  scene.run.duration = run.required_number("duration");
+  require_positive(run.where("duration") + run.key_path("duration"), scene.run.duration, "s");
+  scene.run.output_interval = run.number("output_interval", scene.run.duration / 10.0);
+  require_positive(run.where("output_interval") + run.key_path("output_interval"), scene.run.output_interval, "s");
+  const double max_impact_speed = run.number("max_impact_speed", 1.0);
+  require_positive(run.where("max_impact_speed") + run.key_path("max_impact_speed"), max_impact_speed, "m/s");
+  const double overlap_tolerance = run.number("overlap_tolerance", 1e-3);
+  require_non_negative(run.where("overlap_tolerance") + run.key_path("overlap_tolerance"), overlap_tolerance);
+  std::optional<double> time_step;  // none: automatic
+  if (const toml::node* dt = run.raw("time_step")) {
+    if (!dt->is_string()) {
+      time_step = run.required_number("time_step");
+      require_positive(run.where("time_step") + "run.time_step", *time_step, "s");
+    } else if (run.string("time_step", "auto") != "auto") {
+      throw InputError(fmt::format("{}run.time_step: must be a number [s] or \"auto\"", run.where("time_step")));
+    }
+  }
+  setup.options.skin = run.number("skin", 0.0);
+  require_non_negative(run.where("skin") + "run.skin", setup.options.skin, "m");
+  run.finish();
+
+  TomlReader contact = top.table("contact");
+  auto& p = setup.contact;
+  p.youngs_modulus = contact.number("youngs_modulus", p.youngs_modulus);
+  p.poisson_ratio = contact.number("poisson_ratio", p.poisson_ratio);
+  p.normal_stiffness = contact.number("normal_stiffness", 0.0);
+  p.damping = contact.choice("damping", "linear_dashpot", {"linear_dashpot", "constant_restitution"}) ==
+                      "constant_restitution"
+                  ? contact::NormalDamping::constant_restitution
+                  : contact::NormalDamping::linear_dashpot;
+  p.normal_damping = contact.number("normal_damping", 0.0);
+  p.restitution = contact.number("restitution", 1.0);
+  p.tensile_strength = contact.number("tensile_strength", 0.0);
+  p.tangential_stiffness = contact.number("tangential_stiffness", 0.0);
+  p.tangential_damping = contact.number("tangential_damping", 0.0);
+  p.friction = contact.number("friction", 0.0);
+  p.rolling_stiffness = contact.number("rolling_stiffness", 0.0);
+  p.rolling_friction = contact.number("rolling_friction", 0.0);
+  p.limit_force = contact.choice("limit_force", "total", {"total", "hertz"}) == "hertz"
+                      ? contact::LimitForce::hertz
+                      : contact::LimitForce::total;
+  p.no_attraction = contact.boolean("no_attraction", true);
+  contact.finish();
+  p.validate(fmt::format("{}contact.", contact.where()));
+
+  TomlReader walls = top.table("walls");
+  auto& w = setup.wall;
+  w.youngs_modulus = walls.number("youngs_modulus", p.youngs_modulus);
+  w.poisson_ratio = walls.number("poisson_ratio", p.poisson_ratio);
+  w.normal_stiffness = walls.number("normal_stiffness", 0.0);
+  w.normal_damping = walls.number("normal_damping", 0.0);
+  for (auto& plane : walls.array_of_tables("plane")) {
+    const Vec3 point = plane.required_vector("point");
+    const Vec3 normal = plane.required_vector("normal");
+    if (!(norm(normal) > 0.0)) {
+      throw InputError(fmt::format("{}{}: must be a non-zero vector", plane.where("normal"), plane.key_path("normal")));
+    }
+    plane.finish();
+    setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(point, normal));
+  }
+  walls.finish();
+  w.validate(fmt::format("{}walls.", walls.where()));
+
+  TomlReader gravity = top.table("gravity");
+  const Vec3 g = gravity.vector("acceleration", {});
+  gravity.finish();
+  if (g != Vec3{}) setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(g));
+
+  TomlReader grains = top.table("grains");
+  std::vector<GrainInput> inputs;
+  const std::string file = grains.string("file", "");
+  if (!file.empty()) {
+    const auto csv = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
+                                                               : path.parent_path() / file;
+    inputs = read_grain_csv(csv);
+  }
+  for (auto& grain : grains.array_of_tables("grain")) {
+    GrainInput g;
+    g.where = grain.where() + grain.path();
+    g.x = grain.required_vector("position");
+    g.v = grain.vector("velocity", {});
+    g.w = grain.vector("angular_velocity", {});
+    g.radius = grain.required_number("radius");
+    g.density = grain.number("density", 3200.0);
+    g.fixed = grain.boolean("fixed", false);
+    grain.finish();
+    inputs.push_back(g);
+  }
+  grains.finish();
+  top.finish();
+  if (inputs.empty()) {
+    throw InputError(fmt::format("{}: no grains: give grains.file or [[grains.grain]] entries", path.string()));
+  }
+  std::uint64_t id = 0;
+  for (const auto& g : inputs) {
+    check_grain(g);
+    setup.grains.add_grain(id++, g.x, g.v, g.w, g.radius, g.density, g.fixed);
+  }
+  check_initial_overlaps(setup.grains, overlap_tolerance, inputs);
+
+  if (time_step) {
+    setup.options.time_step = *time_step;
+    scene.run.time_step_reason = fmt::format("{:.4g} s, given in run.time_step", *time_step);
+  } else {
+    const auto choice = sim::choose_time_step(setup.grains, p, w, max_impact_speed);
+    setup.options.time_step = choice.time_step;
+    scene.run.time_step_reason = "automatic: " + choice.reason;
+  }
+  return scene;
+}
+
+}  // namespace regolith::io

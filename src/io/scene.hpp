@@ -1,0 +1,32 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sim/simulation.hpp"
+
+// A scene file (TOML) for `regolith run`: grains, contact law, walls, gravity, time step,
+// duration and outputs. See examples/*.toml and docs/dem.md for every key with its unit.
+
+namespace regolith::io {
+
+struct RunSettings {
+  double duration = 0.0;         ///< [s] simulated time
+  double output_interval = 0.0;  ///< [s] between outputs
+  std::string time_step_reason;  ///< how the time step was chosen
+};
+
+struct Scene {
+  sim::SimulationSetup setup;
+  RunSettings run;
+};
+
+/// Reads and validates a scene. Throws InputError naming file, line, key, value and range for
+/// unknown or missing keys, impossible values and overlapping initial grains.
+Scene load_scene(const std::filesystem::path& path);
+
+/// Grain CSV columns (input and output): id, x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s,
+/// wx_rad_s, wy_rad_s, wz_rad_s, radius_m, density_kg_m3, fixed.
+extern const char* const grain_csv_header;
+
+}  // namespace regolith::io
