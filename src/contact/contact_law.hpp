@@ -57,13 +57,18 @@ struct ContactLaw {
     const double m_eff = 1.0 / (k.inverse_mass_i + k.inverse_mass_j);
     const double r_eff = k.radius_i * k.radius_j / (k.radius_i + k.radius_j);
 
-    const Vec3 v_rel = k.velocity_i - k.velocity_j +
-                       cross(lever_i * k.angular_velocity_i + lever_j * k.angular_velocity_j, n);
+    // Lever of the spins in the slip velocity: the torque's lever, or the radius (LAMMPS).
+    const double slip_shift = p.slip_lever == SlipLever::contact_point ? 0.5 * xi : 0.0;
+    const double slip_lever_i = k.radius_i - slip_shift;
+    const double slip_lever_j = k.radius_j - slip_shift;
+    const Vec3 v_rel =
+        k.velocity_i - k.velocity_j +
+        cross(slip_lever_i * k.angular_velocity_i + slip_lever_j * k.angular_velocity_j, n);
     const double overlap_rate = dot(v_rel, n);
     const Vec3 v_t = v_rel - overlap_rate * n;
     const Vec3 drift_rel =
         k.drift_velocity_i - k.drift_velocity_j +
-        cross(lever_i * k.drift_angular_velocity_i + lever_j * k.drift_angular_velocity_j, n);
+        cross(slip_lever_i * k.drift_angular_velocity_i + slip_lever_j * k.drift_angular_velocity_j, n);
     const Vec3 slip = drift_rel - dot(drift_rel, n) * n;
 
     const double f_hertz = hertz_force(xi, k.normal_stiffness);

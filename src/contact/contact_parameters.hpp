@@ -19,6 +19,13 @@ enum class LimitForce {
   hertz,  ///< the repulsive Hertz part k_n xi^(3/2) only: cohesive contacts keep their friction
 };
 
+/// The lever arm by which spins enter the relative velocity at the contact.
+enum class SlipLever {
+  contact_point,  ///< r - xi/2, the same lever as the torque: the friction pair's work equals its
+                  ///< slip power (default)
+  radius,         ///< r, as LAMMPS' pair granular does (it still applies torques at r - xi/2)
+};
+
 struct ContactParameters {
   double youngs_modulus = 1e7;     ///< E [Pa] of the grains (k_n from E* and R*)
   double poisson_ratio = 0.25;     ///< nu, in [0, 0.5)
@@ -34,6 +41,7 @@ struct ContactParameters {
   double rolling_friction = 0.0;      ///< mu_r >= 0 (dimensionless, times R_r |f_n|)
   LimitForce limit_force = LimitForce::total;
   bool no_attraction = true;  ///< clamp elastic+dashpot >= 0 (no spurious dashpot pull)
+  SlipLever slip_lever = SlipLever::contact_point;
 
   /// Throws InputError naming `prefix` + the field for a value outside its range.
   void validate(std::string_view prefix = "contact.") const;

@@ -147,6 +147,9 @@ Scene load_scene(const std::filesystem::path& path) {
                       ? contact::LimitForce::hertz
                       : contact::LimitForce::total;
   p.no_attraction = contact.boolean("no_attraction", true);
+  p.slip_lever = contact.choice("slip_lever", "contact_point", {"contact_point", "radius"}) == "radius"
+                     ? contact::SlipLever::radius
+                     : contact::SlipLever::contact_point;
   contact.finish();
   p.validate(fmt::format("{}contact.", contact.where()));
 
