@@ -1,0 +1,2 @@
+add_executable(regolith_bed_benchmark bed_benchmark.cpp)
+target_link_libraries(regolith_bed_benchmark PRIVATE regolith_dem_io CLI11::CLI11 regolith_warnings)

@@ -1,0 +1,156 @@
+// Benchmark of the DEM engine on a settled granular bed (the workload of bench/README.md):
+// grains with diameters uniform in [2, 3] cm, density 3200 kg/m^3, poured onto the floor of a
+// 5.3 m x 0.3 m box (plane walls) and settled, then timed for a number of steps with the full
+// contact model. Prints grain-steps per second (median of the repeats, with the spread) and the
+// memory the engine added per grain. Writes the settled bed as CSV for bench/compare_lammps.py.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "dynamics/external_field.hpp"
+#include "dynamics/wall.hpp"
+#include "io/run_output.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+using namespace regolith;
+
+constexpr double box_x = 5.3;  // [m]
+constexpr double box_y = 0.3;  // [m]
+constexpr double time_step = 5e-5;  // [s]
+constexpr double skin = 0.002;      // [m], as LAMMPS' 'neighbor 0.002 bin'
+
+contact::ContactParameters bed_contact() {
+  contact::ContactParameters p;
+  p.youngs_modulus = 1e7;
+  p.poisson_ratio = 0.25;
+  p.normal_damping = 0.5;          // [kg/s]
+  p.tangential_stiffness = 5e3;    // [N/m]
+  p.friction = 0.5;
+  p.rolling_stiffness = 0.195;     // [N m/rad] = LAMMPS k_roll 5e3 N/m times R*^2 of 2.5 cm grains
+  p.rolling_friction = 0.1;
+  p.no_attraction = false;         // as LAMMPS
+  p.slip_lever = contact::SlipLever::radius;
+  return p;
+}
+
+std::vector<std::unique_ptr<dynamics::Wall>> walls() {
+  std::vector<std::unique_ptr<dynamics::Wall>> w;
+  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{1, 0, 0}));
+  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{box_x, 0, 0}, Vec3{-1, 0, 0}));
+  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 1, 0}));
+  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, box_y, 0}, Vec3{0, -1, 0}));
+  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
+  return w;
+}
+
+std::unique_ptr<sim::Simulation> make(sim::ParticleState grains) {
+  sim::SimulationSetup setup;
+  setup.grains = std::move(grains);
+  setup.contact = bed_contact();
+  setup.wall.youngs_modulus = 1e7;
+  setup.wall.poisson_ratio = 0.25;
+  setup.wall.normal_damping = 0.5;
+  setup.walls = walls();
+  setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  setup.options.time_step = time_step;
+  setup.options.skin = skin;
+  return std::make_unique<sim::Simulation>(std::move(setup));
+}
+
+sim::ParticleState poured(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> diameter(0.02, 0.03), jitter(-0.1, 0.1);
+  const double spacing = 0.0315;
+  const auto nx = static_cast<std::size_t>(box_x / spacing);
+  const auto ny = static_cast<std::size_t>(box_y / spacing);
+  sim::ParticleState s;
+  for (std::size_t k = 0; s.owned < n; ++k) {
+    for (std::size_t j = 0; j < ny && s.owned < n; ++j) {
+      for (std::size_t i = 0; i < nx && s.owned < n; ++i) {
+        const Vec3 x{(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing};
+        s.add_grain(s.owned, x, {jitter(rng), jitter(rng), jitter(rng)}, {}, 0.5 * diameter(rng), 3200.0, false);
+      }
+    }
+  }
+  return s;
+}
+
+sim::ParticleState settled_bed(std::size_t n, const std::filesystem::path& cache) {
+  auto sim = make(poured(n, 12345));
+  std::fprintf(stderr, "settling %zu grains for 1 s of simulated time...\n", n);
+  while (sim->time() < 1.0) sim->run(1000);
+  sim::ParticleState s = sim->state();
+  for (auto& v : s.velocity) v = {};
+  for (auto& w : s.angular_velocity) w = {};
+  io::write_grain_csv(cache, s);
+  return s;
+}
+
+long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      long kb = 0;
+      status >> kb;
+      return kb;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return -1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"DEM engine benchmark on a settled bed"};
+  std::size_t grains = 5000;
+  std::size_t steps = 2000;
+  int repeats = 3;
+  std::string out = "bench-out";
+  app.add_option("--grains", grains, "Number of grains")->capture_default_str();
+  app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
+  app.add_option("--repeats", repeats, "Repeats (the median is reported)")->capture_default_str();
+  app.add_option("--out", out, "Folder for the settled bed (bed.csv)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::filesystem::create_directories(out);
+  const auto bed_file = std::filesystem::path(out) / fmt::format("bed_{}.csv", grains);
+  const long rss_before = peak_rss_kb();
+  const sim::ParticleState bed = settled_bed(grains, bed_file);
+
+  std::vector<double> rates;
+  double contacts_per_grain = 0.0;
+  long rss_after = 0;
+  for (int r = 0; r < repeats; ++r) {
+    auto sim = make(bed);
+    sim->run(10);  // warm up the list and caches
+    const auto t0 = std::chrono::steady_clock::now();
+    sim->run(steps);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rates.push_back(static_cast<double>(grains) * static_cast<double>(steps) / seconds);
+    contacts_per_grain = 2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains);
+    rss_after = std::max(rss_after, peak_rss_kb());
+  }
+  std::sort(rates.begin(), rates.end());
+  const double median = rates[rates.size() / 2];
+  fmt::print("workload: {} grains, d = 2-3 cm, settled bed in a {} x {} m box, dt = {} s, {} steps x {} repeats\n",
+             grains, box_x, box_y, time_step, steps, repeats);
+  fmt::print("contacts per grain: {:.2f}\n", contacts_per_grain);
+  fmt::print("regolith grain-steps/s: median {:.4g} (min {:.4g}, max {:.4g})\n", median, rates.front(), rates.back());
+  fmt::print("regolith peak memory added per grain: {:.0f} bytes (peak RSS {} kB)\n",
+             1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(grains), rss_after);
+  fmt::print("bed: {}\n", bed_file.string());
+  return 0;
+}
