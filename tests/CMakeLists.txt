@@ -26,6 +26,8 @@ add_executable(regolith_physics_tests
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp
+  physics/test_velocity_dependent_forces.cpp
+  physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
 target_link_libraries(regolith_physics_tests PRIVATE regolith_dem GTest::gtest_main regolith_warnings)

@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dynamics/external_field.hpp"
+#include "dynamics/wall.hpp"
+#include "two_grains.hpp"
+
+namespace regolith::testing {
+namespace {
+
+std::unique_ptr<sim::Simulation> falling_grain(std::unique_ptr<dynamics::Wall> wall, Vec3 start) {
+  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
+  fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  std::vector<std::unique_ptr<dynamics::Wall>> walls;
+  walls.push_back(std::move(wall));
+  contact::WallParameters w;
+  w.youngs_modulus = 1e8;
+  return make_simulation({{start, {0.3, 0.1, 0.0}, {}, 0.01}}, elastic_hertz(), 2e-6,
+                         std::move(fields), std::move(walls), w);
+}
+
+// A general surface given by its signed distance must act exactly like the analytic plane
+// it describes.
+TEST(Walls, SurfaceWallOfAPlaneMatchesThePlaneWallBitForBit) {
+  auto plane = falling_grain(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}),
+                             {0, 0, 0.05});
+  auto surface = falling_grain(std::make_unique<dynamics::SurfaceWall>(
+                                   [](const Vec3& x, Vec3& n) {
+                                     n = {0, 0, 1};
+                                     return x.z;
+                                   },
+                                   "z = 0"),
+                               {0, 0, 0.05});
+  bool bounced = false;
+  for (int k = 0; k < 1000; ++k) {
+    plane->run(100);
+    surface->run(100);
+    bounced |= plane->last_tally().wall_contacts > 0;
+  }
+  EXPECT_TRUE(bounced);
+  EXPECT_EQ(plane->state().position[0], surface->state().position[0]);
+  EXPECT_EQ(plane->state().velocity[0], surface->state().velocity[0]);
+}
+
+// A grain inside a spherical bowl (a curved SurfaceWall) bounces about without damping: it never
+// leaves the bowl and the ledger's total is conserved.
+TEST(Walls, GrainInASphericalBowlStaysInsideAndConservesEnergy) {
+  const double bowl = 0.1;  // [m]
+  auto sim = falling_grain(std::make_unique<dynamics::SurfaceWall>(
+                               [bowl](const Vec3& x, Vec3& n) {
+                                 const double r = norm(x);
+                                 n = r > 0.0 ? -1.0 * x / r : Vec3{0, 0, 1};
+                                 return bowl - r;
+                               },
+                               "inside of a sphere"),
+                           {0.02, 0.0, 0.0});
+  const double e0 = sim->energy().total();
+  double worst = 0.0;
+  int bounces = 0;
+  bool touching = false;
+  for (int k = 0; k < 20000; ++k) {
+    sim->run(10);  // 0.4 s in all
+    worst = std::max(worst, std::abs(sim->energy().total() - e0));
+    ASSERT_LT(norm(sim->state().position[0]), bowl);
+    const bool now = sim->last_tally().wall_contacts > 0;
+    bounces += now && !touching;
+    touching = now;
+  }
+  EXPECT_GE(bounces, 2);
+  EXPECT_LT(worst / std::abs(e0), 1e-4);
+}
+
+}  // namespace
+}  // namespace regolith::testing
