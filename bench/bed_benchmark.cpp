@@ -44,24 +44,24 @@ contact::ContactParameters bed_contact() {
   return p;
 }
 
-std::vector<std::unique_ptr<dynamics::Wall>> walls() {
+std::vector<std::unique_ptr<dynamics::Wall>> walls(double length = box_x) {
   std::vector<std::unique_ptr<dynamics::Wall>> w;
   w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{1, 0, 0}));
-  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{box_x, 0, 0}, Vec3{-1, 0, 0}));
+  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{length, 0, 0}, Vec3{-1, 0, 0}));
   w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 1, 0}));
   w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, box_y, 0}, Vec3{0, -1, 0}));
   w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
   return w;
 }
 
-std::unique_ptr<sim::Simulation> make(sim::ParticleState grains) {
+std::unique_ptr<sim::Simulation> make(sim::ParticleState grains, double length = box_x) {
   sim::SimulationSetup setup;
   setup.grains = std::move(grains);
   setup.contact = bed_contact();
   setup.wall.youngs_modulus = 1e7;
   setup.wall.poisson_ratio = 0.25;
   setup.wall.normal_damping = 0.5;
-  setup.walls = walls();
+  setup.walls = walls(length);
   setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
   setup.options.time_step = time_step;
   setup.options.skin = skin;
@@ -97,6 +97,39 @@ sim::ParticleState settled_bed(std::size_t n, const std::filesystem::path& cache
   return s;
 }
 
+// A bed of about `n` grains from the settled 5000-grain one: a slice of it (fewer grains) or
+// copies of it side by side along x (more), in a box of the matching length.
+std::pair<sim::ParticleState, double> resized_bed(const sim::ParticleState& bed, std::size_t n) {
+  sim::ParticleState s;
+  const double per_metre = static_cast<double>(bed.owned) / box_x;
+  if (n <= bed.owned) {
+    const double length = static_cast<double>(n) / per_metre;
+    for (std::size_t i = 0; i < bed.owned; ++i) {
+      if (bed.position[i].x + bed.radius[i] < length) {
+        s.add_grain(s.owned, bed.position[i], {}, {}, bed.radius[i], 3200.0, false);
+      }
+    }
+    return {std::move(s), length};
+  }
+  const std::size_t copies = (n + bed.owned - 1) / bed.owned;
+  for (std::size_t c = 0; c < copies; ++c) {
+    for (std::size_t i = 0; i < bed.owned; ++i) {
+      const Vec3 x = bed.position[i] + Vec3{static_cast<double>(c) * box_x, 0.0, 0.0};
+      s.add_grain(s.owned, x, {}, {}, bed.radius[i], 3200.0, false);
+    }
+  }
+  return {std::move(s), static_cast<double>(copies) * box_x};
+}
+
+double time_rate(const sim::ParticleState& grains, double length, std::size_t steps) {
+  auto sim = make(grains, length);
+  sim->run(10);
+  const auto t0 = std::chrono::steady_clock::now();
+  sim->run(steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(grains.owned) * static_cast<double>(steps) / seconds;
+}
+
 long peak_rss_kb() {
   std::ifstream status("/proc/self/status");
   std::string key;
@@ -123,6 +156,9 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
   app.add_option("--repeats", repeats, "Repeats (the median is reported)")->capture_default_str();
   app.add_option("--out", out, "Folder for the settled bed (bed.csv)")->capture_default_str();
+  bool scaling = false;
+  app.add_flag("--scaling", scaling,
+               "Also time beds of 1e3, 1e4 and 1e5 grains (slices and copies of the settled bed)");
   CLI11_PARSE(app, argc, argv);
 
   std::filesystem::create_directories(out);
@@ -152,5 +188,16 @@ int main(int argc, char** argv) {
   fmt::print("regolith peak memory added per grain: {:.0f} bytes (peak RSS {} kB)\n",
              1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(grains), rss_after);
   fmt::print("bed: {}\n", bed_file.string());
+  if (scaling) {
+    fmt::print("scaling (grain-steps/s per core, median of {}; ratio to the {}-grain bed):\n", repeats, grains);
+    for (std::size_t n : {std::size_t{1000}, grains, std::size_t{10000}, std::size_t{100000}}) {
+      const auto [beds, length] = resized_bed(bed, n);
+      const std::size_t scaled_steps = std::max<std::size_t>(50, 10000000 / beds.owned);
+      std::vector<double> r;
+      for (int k = 0; k < repeats; ++k) r.push_back(time_rate(beds, length, scaled_steps));
+      std::sort(r.begin(), r.end());
+      fmt::print("  {:>7} grains: {:.4g} ({:.2f})\n", beds.owned, r[r.size() / 2], r[r.size() / 2] / median);
+    }
+  }
   return 0;
 }

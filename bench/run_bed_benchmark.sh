@@ -9,7 +9,7 @@ repeats="${2:-3}"
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
 out="$root/build/bench-out"
-ours=$("$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats")
+ours=$("$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" --scaling)
 echo "$ours"
 theirs=$(/usr/bin/python3 "$root/bench/compare_lammps.py" "$out/bed_5000.csv" --steps "$steps" --repeats "$repeats")
 echo "$theirs"

@@ -93,3 +93,34 @@ def test_grain_csv_output_reads_back_as_a_scene(cli, tmp_path):
     scene = write_scene(tmp_path, "[run]\nduration = 0.001\n[grains]\nfile = \"first/grains_000000.csv\"\n")
     proc = run(cli, "run", str(scene), "--out", str(tmp_path / "second"))
     assert proc.returncode == 0, proc.stderr
+
+
+def test_materials_are_named_and_checked(cli, tmp_path):
+    body = """
+[run]
+duration = 0.001
+[[materials]]
+name = "basalt"
+youngs_modulus = 1e8
+[[materials]]
+name = "soft"
+youngs_modulus = 1e7
+poisson_ratio = 0.3
+[[grains.grain]]
+position = [0.0, 0.0, 0.0]
+radius = 0.01
+material = "soft"
+[[grains.grain]]
+position = [0.03, 0.0, 0.0]
+radius = 0.01
+"""
+    scene = write_scene(tmp_path, body)
+    out = tmp_path / "out"
+    proc = run(cli, "run", str(scene), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    rows = list(csv.DictReader(open(out / "grains_000000.csv")))
+    assert [r["material"] for r in rows] == ["1", "0"]  # the default is the first material
+    bad = write_scene(tmp_path, body.replace('material = "soft"', 'material = "granite"'))
+    proc = run(cli, "run", str(bad), "--out", str(tmp_path / "bad"))
+    assert proc.returncode == 2
+    assert 'grains.grain[0].material = "granite": no such [[materials]] name' in proc.stderr

@@ -26,9 +26,15 @@ enum class SlipLever {
   radius,         ///< r, as LAMMPS' pair granular does (it still applies torques at r - xi/2)
 };
 
+/// Elastic constants of one grain material; a grain names its material by index.
+struct GrainMaterial {
+  double youngs_modulus = 1e7;  ///< E [Pa]
+  double poisson_ratio = 0.25;  ///< nu, in [0, 0.5)
+};
+
 struct ContactParameters {
-  double youngs_modulus = 1e7;     ///< E [Pa] of the grains (k_n from E* and R*)
-  double poisson_ratio = 0.25;     ///< nu, in [0, 0.5)
+  double youngs_modulus = 1e7;     ///< E [Pa] of the grains (k_n from E* and R*); material 0
+  double poisson_ratio = 0.25;     ///< nu, in [0, 0.5); material 0
   double normal_stiffness = 0.0;   ///< k_n [N/m^1.5]; > 0 overrides E and nu
   NormalDamping damping = NormalDamping::linear_dashpot;
   double normal_damping = 0.0;     ///< gamma_n [kg/s] for the linear dashpot

@@ -30,10 +30,10 @@ void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState
   out << grain_csv_header << '\n';
   for (std::size_t i = 0; i < s.owned; ++i) {
     const Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angular_velocity[i];
-    out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n",
+    out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{}\n",
                        s.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
                        s.mass[i] / (4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i]),
-                       static_cast<int>(s.fixed[i]));
+                       static_cast<int>(s.fixed[i]), s.material[i]);
   }
   close_or_throw(out, path);
 }
@@ -64,6 +64,7 @@ void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState
   vector("velocity_m_s", s.velocity);
   vector("angular_velocity_rad_s", s.angular_velocity);
   scalar("fixed", "UInt8", [&](std::size_t i) { return std::to_string(s.fixed[i]); });
+  scalar("material", "UInt16", [&](std::size_t i) { return std::to_string(s.material[i]); });
   scalar("id", "UInt64", [&](std::size_t i) { return std::to_string(s.id[i]); });
   out << "      </PointData>\n      <Verts>\n"
          "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";

@@ -1,5 +1,6 @@
 #include "io/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -16,7 +17,8 @@
 namespace regolith::io {
 
 const char* const grain_csv_header =
-    "id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,density_kg_m3,fixed";
+    "id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,density_kg_m3,fixed,"
+    "material";
 
 namespace {
 
@@ -25,6 +27,7 @@ struct GrainInput {
   double radius;
   double density;
   bool fixed;
+  std::size_t material = 0;
   std::string where;  // for error messages
 };
 
@@ -50,6 +53,7 @@ std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
     if (!c) throw InputError(fmt::format("{}: the header has no '{}' column (needed: {})", path.string(), names[k], grain_csv_header));
     col[k] = *c;
   }
+  const auto material_col = reader.column("material");  // optional: 0 when absent
   std::vector<GrainInput> grains;
   while (auto row = reader.next()) {
     const std::string where = fmt::format("{}:{}", path.string(), reader.line_number());
@@ -66,8 +70,24 @@ std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
         throw InputError(fmt::format("{}: {} = '{}' is not a number", where, names[k], text));
       }
     }
+    std::size_t material = 0;
+    if (material_col) {
+      const std::string& text = (*row)[*material_col];
+      std::size_t used = 0;
+      unsigned long index = 0;
+      try {
+        index = std::stoul(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != text.size()) {
+        throw InputError(fmt::format("{}: material = '{}' is not a material index", where, text));
+      }
+      material = index;
+    }
     grains.push_back({{value[0], value[1], value[2]}, {value[3], value[4], value[5]},
-                      {value[6], value[7], value[8]}, value[9], value[10], value[11] != 0.0, where});
+                      {value[6], value[7], value[8]}, value[9], value[10], value[11] != 0.0,
+                      material, where});
   }
   return grains;
 }
@@ -153,6 +173,23 @@ Scene load_scene(const std::filesystem::path& path) {
   contact.finish();
   p.validate(fmt::format("{}contact.", contact.where()));
 
+  std::vector<std::string> material_names;
+  for (auto& m : top.array_of_tables("materials")) {
+    material_names.push_back(m.string("name", fmt::format("material{}", material_names.size())));
+    contact::GrainMaterial material;
+    material.youngs_modulus = m.required_number("youngs_modulus");
+    material.poisson_ratio = m.number("poisson_ratio", 0.25);
+    require_positive(m.where("youngs_modulus") + m.key_path("youngs_modulus"), material.youngs_modulus, "Pa");
+    require_closed_interval(m.where("poisson_ratio") + m.key_path("poisson_ratio"), material.poisson_ratio, 0.0, 0.4999999);
+    m.finish();
+    setup.materials.push_back(material);
+  }
+
+  if (!setup.materials.empty() && (contact.has("youngs_modulus") || contact.has("poisson_ratio"))) {
+    throw InputError(fmt::format("{}contact.youngs_modulus/poisson_ratio: give the elastic constants "
+                                 "either there or in [[materials]], not both", contact.where()));
+  }
+
   TomlReader walls = top.table("walls");
   auto& w = setup.wall;
   w.youngs_modulus = walls.number("youngs_modulus", p.youngs_modulus);
@@ -193,6 +230,16 @@ Scene load_scene(const std::filesystem::path& path) {
     g.radius = grain.required_number("radius");
     g.density = grain.number("density", 3200.0);
     g.fixed = grain.boolean("fixed", false);
+    const std::string material = grain.string("material", material_names.empty() ? "" : material_names.front());
+    if (!material.empty() || !material_names.empty()) {
+      const auto it = std::find(material_names.begin(), material_names.end(), material);
+      if (it == material_names.end()) {
+        throw InputError(fmt::format("{}{} = \"{}\": no such [[materials]] name (known: {})",
+                                     grain.where("material"), grain.key_path("material"), material,
+                                     fmt::join(material_names, ", ")));
+      }
+      g.material = static_cast<std::size_t>(it - material_names.begin());
+    }
     grain.finish();
     inputs.push_back(g);
   }
@@ -201,10 +248,16 @@ Scene load_scene(const std::filesystem::path& path) {
   if (inputs.empty()) {
     throw InputError(fmt::format("{}: no grains: give grains.file or [[grains.grain]] entries", path.string()));
   }
+  const std::size_t material_count = std::max<std::size_t>(1, setup.materials.size());
   std::uint64_t id = 0;
   for (const auto& g : inputs) {
     check_grain(g);
-    setup.grains.add_grain(id++, g.x, g.v, g.w, g.radius, g.density, g.fixed);
+    if (g.material >= material_count) {
+      throw InputError(fmt::format("{}: material {} but the scene defines {} material(s)", g.where,
+                                   g.material, material_count));
+    }
+    setup.grains.add_grain(id++, g.x, g.v, g.w, g.radius, g.density, g.fixed,
+                           static_cast<std::uint16_t>(g.material));
   }
   check_initial_overlaps(setup.grains, overlap_tolerance, inputs);
 
@@ -212,7 +265,7 @@ Scene load_scene(const std::filesystem::path& path) {
     setup.options.time_step = *time_step;
     scene.run.time_step_reason = fmt::format("{:.4g} s, given in run.time_step", *time_step);
   } else {
-    const auto choice = sim::choose_time_step(setup.grains, p, w, max_impact_speed);
+    const auto choice = sim::choose_time_step(setup.grains, p, w, max_impact_speed, 50.0, setup.materials);
     setup.options.time_step = choice.time_step;
     scene.run.time_step_reason = "automatic: " + choice.reason;
   }

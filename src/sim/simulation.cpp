@@ -72,10 +72,27 @@ Simulation::Simulation(SimulationSetup setup)
       neighbors_(options_.skin > 0.0 ? options_.skin : default_skin(state_)) {
   require_positive("time_step", options_.time_step, "s");
   options_.skin = neighbors_.skin();
-  e_star_ = contact::effective_modulus(contact_.youngs_modulus, contact_.poisson_ratio,
-                                       contact_.youngs_modulus, contact_.poisson_ratio);
-  e_star_wall_ = contact::effective_modulus(contact_.youngs_modulus, contact_.poisson_ratio,
-                                            wall_.youngs_modulus, wall_.poisson_ratio);
+  std::vector<contact::GrainMaterial> materials = setup.materials;
+  if (materials.empty()) materials.push_back({contact_.youngs_modulus, contact_.poisson_ratio});
+  material_count_ = materials.size();
+  for (std::size_t m = 0; m < material_count_; ++m) {
+    require_positive(fmt::format("materials[{}].youngs_modulus", m), materials[m].youngs_modulus, "Pa");
+    require_closed_interval(fmt::format("materials[{}].poisson_ratio", m), materials[m].poisson_ratio, 0.0, 0.4999999);
+  }
+  for (std::size_t i = 0; i < state_.size(); ++i) {
+    if (state_.material[i] >= material_count_) {
+      throw InputError(fmt::format("grain {}: material index {} is not among the {} materials",
+                                   state_.id[i], state_.material[i], material_count_));
+    }
+  }
+  for (const auto& a : materials) {
+    for (const auto& b : materials) {
+      e_star_.push_back(contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
+                                                   b.youngs_modulus, b.poisson_ratio));
+    }
+    e_star_wall_.push_back(contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
+                                                      wall_.youngs_modulus, wall_.poisson_ratio));
+  }
   // Ghosts (none yet) would carry their owner's mid-step velocities; until then they drift with
   // their current ones.
   drift_velocity_ = state_.velocity;
@@ -120,7 +137,8 @@ void Simulation::pair_forces(const Law& law) {
       k.drift_velocity_j = drift_velocity_[j];
       k.drift_angular_velocity_i = drift_angular_velocity_[i];
       k.drift_angular_velocity_j = drift_angular_velocity_[j];
-      k.normal_stiffness = given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star_, r_eff);
+      const double e_star = e_star_[s.material[i] * material_count_ + s.material[j]];
+      k.normal_stiffness = given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
       if (k.inverse_mass_i + k.inverse_mass_j == 0.0) continue;  // two fixed grains
       const auto f = law.evaluate(k, history, dt, tally_);
       s.force[i] += f.force_on_i;
@@ -143,7 +161,7 @@ void Simulation::wall_forces() {
       if (xi <= 0.0) continue;
       const double kn = wall_.normal_stiffness > 0.0
                             ? wall_.normal_stiffness
-                            : contact::hertz_stiffness(e_star_wall_, s.radius[i]);
+                            : contact::hertz_stiffness(e_star_wall_[s.material[i]], s.radius[i]);
       const double rate = -dot(s.velocity[i], n);
       const double f_hertz = contact::hertz_force(xi, kn);
       const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);

@@ -36,6 +36,9 @@ struct SimulationSetup {
   ParticleState grains;
   contact::ContactParameters contact;
   contact::WallParameters wall;
+  /// Grain materials by index (ParticleState::material). Empty: one material, the contact's
+  /// youngs_modulus and poisson_ratio.
+  std::vector<contact::GrainMaterial> materials;
   std::vector<std::unique_ptr<dynamics::Wall>> walls;
   std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
   SimulationOptions options;
@@ -91,8 +94,9 @@ class Simulation {
   SimulationOptions options_;
   LawVariant law_;
   neighbor::NeighborList neighbors_;
-  double e_star_;       ///< grain-grain effective modulus [Pa]
-  double e_star_wall_;  ///< grain-wall effective modulus [Pa]
+  std::size_t material_count_;
+  std::vector<double> e_star_;       ///< grain-grain effective modulus [Pa] by material pair
+  std::vector<double> e_star_wall_;  ///< grain-wall effective modulus [Pa] by grain material
   double time_ = 0.0;
   std::size_t steps_ = 0;
   contact::ContactTally tally_;

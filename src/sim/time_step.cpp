@@ -15,7 +15,8 @@ namespace regolith::sim {
 
 TimeStepChoice choose_time_step(const ParticleState& state, const contact::ContactParameters& p,
                                 const contact::WallParameters& wall, double max_impact_speed,
-                                double steps_per_period) {
+                                double steps_per_period,
+                                const std::vector<contact::GrainMaterial>& given_materials) {
   require_positive("max_impact_speed", max_impact_speed, "m/s");
   double r = std::numeric_limits<double>::max();
   double m = std::numeric_limits<double>::max();
@@ -28,8 +29,18 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
   // The smallest grains against each other give the shortest contacts.
   const double r_eff = 0.5 * r;
   const double m_eff = 0.5 * m;
-  const double e_star =
-      contact::effective_modulus(p.youngs_modulus, p.poisson_ratio, p.youngs_modulus, p.poisson_ratio);
+  std::vector<contact::GrainMaterial> materials = given_materials;
+  if (materials.empty()) materials.push_back({p.youngs_modulus, p.poisson_ratio});
+  double e_star = 0.0;
+  double e_wall = 0.0;
+  for (const auto& a : materials) {
+    for (const auto& b : materials) {
+      e_star = std::max(e_star, contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
+                                                           b.youngs_modulus, b.poisson_ratio));
+    }
+    e_wall = std::max(e_wall, contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
+                                                         wall.youngs_modulus, wall.poisson_ratio));
+  }
   const double kn = p.normal_stiffness > 0.0 ? p.normal_stiffness
                                              : contact::hertz_stiffness(e_star, r_eff);
   // Express the Hertz time through k_n so it also holds when k_n is given directly:
@@ -60,8 +71,6 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
     limits.push_back({2.0 * pi * std::sqrt(inertia_eff / p.rolling_stiffness), "rolling spring"});
   }
   {
-    const double e_wall = contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
-                                                     wall.youngs_modulus, wall.poisson_ratio);
     const double kw = wall.normal_stiffness > 0.0 ? wall.normal_stiffness
                                                   : contact::hertz_stiffness(e_wall, r);
     const double e_w = 3.0 * kw / (4.0 * std::sqrt(r));

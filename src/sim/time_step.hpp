@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "contact/contact_parameters.hpp"
 #include "sim/particle_state.hpp"
@@ -21,8 +22,10 @@ struct TimeStepChoice {
 
 /// `steps_per_period` points per shortest period (50 keeps Verlet's energy error < 1e-4 of
 /// a collision's).
+/// With `materials`, the stiffest material pair sets the Hertz limits.
 TimeStepChoice choose_time_step(const ParticleState& state, const contact::ContactParameters& p,
                                 const contact::WallParameters& wall, double max_impact_speed,
-                                double steps_per_period = 50.0);
+                                double steps_per_period = 50.0,
+                                const std::vector<contact::GrainMaterial>& materials = {});
 
 }  // namespace regolith::sim

@@ -126,3 +126,34 @@ TEST(NormalCollision, RestitutionCalibrationInvertsTheNonDimensionalContact) {
 
 }  // namespace
 }  // namespace regolith::testing
+
+namespace regolith::testing {
+namespace {
+
+// Two grains of different materials: the contact uses the mixed modulus
+// 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2, so the contact time follows it.
+TEST(NormalCollision, MixedMaterialsCollideWithTheMixedModulus) {
+  const double r = 0.01, v = 0.1;
+  sim::SimulationSetup setup;
+  setup.grains.add_grain(0, {-r - 1e-7, 0, 0}, {0.5 * v, 0, 0}, {}, r, 3200.0, false, 0);
+  setup.grains.add_grain(1, {r + 1e-7, 0, 0}, {-0.5 * v, 0, 0}, {}, r, 3200.0, false, 1);
+  setup.materials = {{1e7, 0.25}, {1e8, 0.3}};
+  const double e_star = 1.0 / ((1 - 0.25 * 0.25) / 1e7 + (1 - 0.3 * 0.3) / 1e8);
+  const double m_eff = 0.5 * 3200.0 * 4.0 / 3.0 * pi * r * r * r;
+  const double t_c = 2.87 * std::pow(m_eff * m_eff / (0.5 * r * e_star * e_star * v), 0.2);
+  setup.options.time_step = t_c / 4000.0;
+  sim::Simulation sim(std::move(setup));
+  std::size_t contact_steps = 0;
+  bool touched = false;
+  for (int k = 0; k < 100000; ++k) {
+    sim.step();
+    const bool now = sim.last_tally().contacts > 0;
+    contact_steps += now;
+    touched |= now;
+    if (touched && !now) break;
+  }
+  EXPECT_NEAR(static_cast<double>(contact_steps) * sim.time_step() / t_c, 1.0, 0.005);
+}
+
+}  // namespace
+}  // namespace regolith::testing
