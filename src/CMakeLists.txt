@@ -39,6 +39,7 @@ target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE regolith_warning
 
 # Scene files and run outputs of the DEM engine.
 add_library(regolith_dem_io
+  io/checkpoint.cpp
   io/run_output.cpp
   io/scene.cpp
   io/toml_reader.cpp

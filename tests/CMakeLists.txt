@@ -21,6 +21,7 @@ gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 
 add_executable(regolith_physics_tests
   physics/test_box_energy.cpp
+  physics/test_checkpoint.cpp
   physics/test_cohesive_pair.cpp
   physics/test_damped_pile.cpp
   physics/test_normal_collision.cpp
@@ -30,5 +31,5 @@ add_executable(regolith_physics_tests
   physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
-target_link_libraries(regolith_physics_tests PRIVATE regolith_dem GTest::gtest_main regolith_warnings)
+target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io GTest::gtest_main regolith_warnings)
 gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVERY_TIMEOUT 60)

@@ -77,6 +77,27 @@ std::vector<NeighborList::StoredHistory> NeighborList::stored_histories_by_id(
   return out;
 }
 
+void NeighborList::restore_histories(const sim::ParticleState& state,
+                                     const std::vector<StoredHistory>& stored) {
+  std::unordered_map<PairKey, contact::ContactHistory, PairKeyHash> wanted;
+  for (const auto& s : stored) wanted[{s.id_a, s.id_b}] = s.history;
+  histories_.assign(histories_.size(), contact::ContactHistory{});  // only the stored ones count
+  std::size_t placed = 0;
+  for (std::size_t i = 0; i < grains(); ++i) {
+    for (std::size_t e = begin(i); e < end(i); ++e) {
+      const auto id_i = state.id[i];
+      const auto id_j = state.id[neighbors_[e]];
+      const auto it = wanted.find({std::min(id_i, id_j), std::max(id_i, id_j)});
+      if (it == wanted.end()) continue;
+      histories_[e] = oriented(it->second, id_i > id_j);
+      ++placed;
+    }
+  }
+  if (placed != wanted.size()) {
+    throw std::invalid_argument("contact histories refer to grain pairs that are not neighbours");
+  }
+}
+
 void NeighborList::rebuild(const sim::ParticleState& state) {
   const std::size_t n = state.size();
   const std::size_t owned = state.owned;

@@ -40,6 +40,9 @@ class NeighborList {
     contact::ContactHistory history;  ///< as seen from the grain with id_a
   };
   std::vector<StoredHistory> stored_histories(const sim::ParticleState& state) const;
+  /// Puts stored histories back on the current list entries (after a rebuild). Throws
+  /// std::invalid_argument if a stored pair is not on the list (it would have to be in contact).
+  void restore_histories(const sim::ParticleState& state, const std::vector<StoredHistory>& stored);
 
  private:
   void rebuild(const sim::ParticleState& state);

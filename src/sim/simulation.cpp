@@ -256,3 +256,31 @@ EnergyLedger Simulation::energy() const {
 }
 
 }  // namespace regolith::sim
+
+namespace regolith::sim {
+
+Snapshot Simulation::snapshot() const {
+  return {state_, time_, steps_, dissipated_, tally_, max_overlap_ratio_, overlap_warned_,
+          neighbors_.stored_histories(state_)};
+}
+
+void Simulation::restore(const Snapshot& snapshot) {
+  if (snapshot.grains.owned != state_.owned || snapshot.grains.id != state_.id) {
+    throw InputError(fmt::format(
+        "the checkpoint holds {} grains that do not match this scene's {} (ids differ)",
+        snapshot.grains.owned, state_.owned));
+  }
+  state_ = snapshot.grains;
+  time_ = snapshot.time;
+  steps_ = snapshot.steps;
+  dissipated_ = snapshot.dissipated;
+  tally_ = snapshot.tally;
+  max_overlap_ratio_ = snapshot.max_overlap_ratio;
+  overlap_warned_ = snapshot.overlap_warned;
+  // The forces stored with the grains are those of the interrupted step (evaluated with its
+  // predicted velocities); they must not be recomputed, or the continuation would differ.
+  neighbors_.update(state_, true);
+  neighbors_.restore_histories(state_, snapshot.histories);
+}
+
+}  // namespace regolith::sim

@@ -44,6 +44,18 @@ struct SimulationSetup {
   SimulationOptions options;
 };
 
+/// Everything that evolves in a run: enough to continue it bit for bit (with the same setup).
+struct Snapshot {
+  ParticleState grains;  ///< including the forces and torques of the last step
+  double time = 0.0;
+  std::uint64_t steps = 0;
+  EnergyLedger dissipated;
+  contact::ContactTally tally;
+  double max_overlap_ratio = 0.0;
+  bool overlap_warned = false;
+  std::vector<neighbor::NeighborList::StoredHistory> histories;
+};
+
 class Simulation {
  public:
   explicit Simulation(SimulationSetup setup);
@@ -68,6 +80,12 @@ class Simulation {
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   /// Warnings raised during the run (e.g. overlaps beyond the threshold), each once.
   const std::vector<std::string>& warnings() const { return warnings_; }
+
+  /// The evolving state, for checkpoints.
+  Snapshot snapshot() const;
+  /// Continues from a snapshot taken of a simulation with the same setup. Throws InputError
+  /// if the grains do not match this setup (count or ids).
+  void restore(const Snapshot& snapshot);
 
  private:
   using LawVariant = std::variant<

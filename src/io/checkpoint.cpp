@@ -1,0 +1,177 @@
+#include "io/checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "core/input_error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace regolith::io {
+
+namespace {
+
+constexpr char magic[8] = {'R', 'E', 'G', 'O', 'C', 'K', 'P', 'T'};
+constexpr std::uint32_t format_version = 1;
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+class Writer {
+ public:
+  template <class T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    value<std::uint64_t>(v.size());
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::string source) : bytes_(bytes), source_(std::move(source)) {}
+  template <class T>
+  T value() {
+    T v;
+    take(&v, sizeof(T));
+    return v;
+  }
+  template <class T>
+  std::vector<T> array() {
+    const auto n = value<std::uint64_t>();
+    if (n > (bytes_.size() - offset_) / sizeof(T)) fail("an array runs past the end of the file");
+    std::vector<T> v(n);
+    take(v.data(), n * sizeof(T));
+    return v;
+  }
+  bool done() const { return offset_ == bytes_.size(); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(fmt::format("checkpoint {}: {}", source_, what));
+  }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (n > bytes_.size() - offset_) fail("truncated");
+    std::memcpy(out, bytes_.data() + offset_, n);
+    offset_ += n;
+  }
+  const std::string& bytes_;
+  std::string source_;
+  std::size_t offset_ = 0;
+};
+
+// Layout fingerprint: a checkpoint from a build whose records differ is refused rather than
+// misread.
+std::uint64_t layout() {
+  return (sizeof(sim::EnergyLedger) << 32) ^ (sizeof(contact::ContactTally) << 16) ^
+         sizeof(contact::ContactHistory);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s) {
+  Writer w;
+  w.value(layout());
+  const auto& g = s.grains;
+  w.value<std::uint64_t>(g.owned);
+  w.array(g.id);
+  w.array(g.position);
+  w.array(g.velocity);
+  w.array(g.angular_velocity);
+  w.array(g.force);
+  w.array(g.torque);
+  w.array(g.radius);
+  w.array(g.mass);
+  w.array(g.inverse_mass);
+  w.array(g.inverse_inertia);
+  w.array(g.fixed);
+  w.array(g.material);
+  w.value(s.time);
+  w.value(s.steps);
+  w.value(s.dissipated);
+  w.value(s.tally);
+  w.value(s.max_overlap_ratio);
+  w.value<std::uint8_t>(s.overlap_warned ? 1 : 0);
+  w.array(s.histories);
+
+  Writer file;
+  for (char c : magic) file.value(c);
+  file.value(format_version);
+  file.value<std::uint64_t>(w.bytes().size());
+  file.value(fnv1a(w.bytes()));
+  write_file_atomically(path, file.bytes() + w.bytes());
+}
+
+sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("checkpoint {}: cannot open the file", path.string()));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Reader header(bytes, path.string());
+  char m[8];
+  for (char& c : m) c = header.value<char>();
+  if (std::memcmp(m, magic, sizeof(magic)) != 0) header.fail("not a regolith checkpoint");
+  const auto version = header.value<std::uint32_t>();
+  if (version != format_version) {
+    header.fail(fmt::format("format version {}, this build reads version {}", version, format_version));
+  }
+  const auto size = header.value<std::uint64_t>();
+  const auto checksum = header.value<std::uint64_t>();
+  const std::size_t header_size = sizeof(magic) + 4 + 8 + 8;
+  if (bytes.size() - header_size != size) {
+    header.fail(fmt::format("truncated or padded: {} payload bytes, the header says {}",
+                            bytes.size() - header_size, size));
+  }
+  const std::string payload = bytes.substr(header_size);
+  if (fnv1a(payload) != checksum) header.fail("checksum mismatch: the file is corrupted");
+
+  Reader r(payload, path.string());
+  if (r.value<std::uint64_t>() != layout()) r.fail("written by an incompatible build");
+  sim::Snapshot s;
+  auto& g = s.grains;
+  g.owned = r.value<std::uint64_t>();
+  g.id = r.array<std::uint64_t>();
+  g.position = r.array<Vec3>();
+  g.velocity = r.array<Vec3>();
+  g.angular_velocity = r.array<Vec3>();
+  g.force = r.array<Vec3>();
+  g.torque = r.array<Vec3>();
+  g.radius = r.array<double>();
+  g.mass = r.array<double>();
+  g.inverse_mass = r.array<double>();
+  g.inverse_inertia = r.array<double>();
+  g.fixed = r.array<std::uint8_t>();
+  g.material = r.array<std::uint16_t>();
+  s.time = r.value<double>();
+  s.steps = r.value<std::uint64_t>();
+  s.dissipated = r.value<sim::EnergyLedger>();
+  s.tally = r.value<contact::ContactTally>();
+  s.max_overlap_ratio = r.value<double>();
+  s.overlap_warned = r.value<std::uint8_t>() != 0;
+  s.histories = r.array<neighbor::NeighborList::StoredHistory>();
+  if (!r.done()) r.fail("unexpected bytes after the last record");
+  const std::size_t n = g.id.size();
+  if (g.position.size() != n || g.velocity.size() != n || g.radius.size() != n || g.owned > n) {
+    r.fail("inconsistent grain arrays");
+  }
+  return s;
+}
+
+}  // namespace regolith::io
