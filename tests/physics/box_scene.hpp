@@ -4,6 +4,7 @@
 #include <random>
 
 #include "dynamics/wall.hpp"
+#include "sim/time_step.hpp"
 #include "two_grains.hpp"
 
 namespace regolith::testing {
@@ -28,6 +29,27 @@ inline std::vector<Grain> lattice_grains(int nx, int ny, int nz, double spacing,
     }
   }
   return grains;
+}
+
+/// The full dissipative model of the pile tests: friction, tangential dashpot, rolling
+/// resistance (normal damping is set by each test).
+inline contact::ContactParameters frictional_rolling(double youngs_modulus) {
+  auto p = elastic_hertz();
+  p.youngs_modulus = youngs_modulus;
+  p.friction = 0.5;
+  p.tangential_stiffness = 2e4;
+  p.tangential_damping = 0.05;
+  p.rolling_stiffness = 1e-2;
+  p.rolling_friction = 0.1;
+  return p;
+}
+
+/// The automatic time step for these grains (see sim/time_step.hpp).
+inline double auto_time_step(const std::vector<Grain>& grains, const contact::ContactParameters& p,
+                             const contact::WallParameters& wall, double max_impact_speed) {
+  sim::ParticleState probe;
+  for (const auto& g : grains) probe.add_grain(0, g.position, g.velocity, {}, g.radius, g.density, g.fixed);
+  return sim::choose_time_step(probe, p, wall, max_impact_speed).time_step;
 }
 
 inline std::vector<std::unique_ptr<dynamics::Wall>> box_walls(double lx, double ly, double lz) {

@@ -4,7 +4,6 @@
 
 #include "box_scene.hpp"
 #include "dynamics/external_field.hpp"
-#include "sim/time_step.hpp"
 
 namespace regolith::testing {
 namespace {
@@ -20,11 +19,8 @@ TEST(BoxEnergy, UndampedFrictionlessGrainsConserveEnergy) {
   wall.youngs_modulus = 1e7;
   std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
   fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
-
-  sim::ParticleState probe;
-  for (const auto& g : grains) probe.add_grain(0, g.position, g.velocity, {}, g.radius, g.density, false);
-  const auto choice = sim::choose_time_step(probe, p, wall, 1.0);
-  auto sim = make_simulation(grains, p, choice.time_step, std::move(fields),
+  const double dt = auto_time_step(grains, p, wall, 1.0);
+  auto sim = make_simulation(grains, p, dt, std::move(fields),
                              box_walls(5 * spacing, 5 * spacing, 8 * spacing + 0.1), wall);
   const double e0 = sim->energy().total();
   double worst = 0.0;
@@ -34,7 +30,7 @@ TEST(BoxEnergy, UndampedFrictionlessGrainsConserveEnergy) {
   }
   EXPECT_EQ(sim->steps_taken(), 100000u);
   EXPECT_GT(sim->neighbors().builds(), 10u);  // the grains did move around
-  EXPECT_LT(worst / e0, 1e-4) << "time step " << choice.reason;
+  EXPECT_LT(worst / e0, 1e-4) << "time step " << dt << " s";
   EXPECT_DOUBLE_EQ(sim->energy().dissipated(), 0.0);
 }
 

@@ -14,15 +14,9 @@ namespace {
 // A frictional, cohesive pile with rolling resistance: every kind of contact history is live.
 std::unique_ptr<sim::Simulation> pile() {
   auto grains = lattice_grains(5, 5, 4, 0.026, 0.01, 0.0125, 0.2, 3);
-  auto p = elastic_hertz();
-  p.youngs_modulus = 1e8;
+  auto p = frictional_rolling(1e8);
   p.normal_damping = 0.5;
   p.tensile_strength = 20.0;
-  p.friction = 0.5;
-  p.tangential_stiffness = 2e4;
-  p.tangential_damping = 0.05;
-  p.rolling_stiffness = 1e-2;
-  p.rolling_friction = 0.1;
   contact::WallParameters wall;
   wall.youngs_modulus = 1e8;
   wall.normal_damping = 1.0;

@@ -4,7 +4,6 @@
 
 #include "box_scene.hpp"
 #include "dynamics/external_field.hpp"
-#include "sim/time_step.hpp"
 
 namespace regolith::testing {
 namespace {
@@ -25,24 +24,15 @@ TEST(DampedPile, SettlesInsideTheBoxWithSmallOverlaps) {
       grains.push_back({{(i + 0.5) * spacing, (j + 0.5) * spacing, 0.011}, {}, {}, 0.011, 3200.0, true});
     }
   }
-  auto p = elastic_hertz();
-  p.youngs_modulus = 1e9;
+  auto p = frictional_rolling(1e9);
   p.damping = contact::NormalDamping::constant_restitution;
   p.restitution = 0.3;
-  p.friction = 0.5;
-  p.tangential_stiffness = 2e4;
-  p.tangential_damping = 0.05;
-  p.rolling_stiffness = 1e-2;
-  p.rolling_friction = 0.1;
   contact::WallParameters wall;
   wall.youngs_modulus = 1e9;
   wall.normal_damping = 2.0;
   std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
   fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
-  sim::ParticleState probe;
-  for (const auto& g : grains) probe.add_grain(0, g.position, g.velocity, {}, g.radius, g.density, false);
-  const auto choice = sim::choose_time_step(probe, p, wall, 2.0);
-  auto sim = make_simulation(grains, p, choice.time_step, std::move(fields),
+  auto sim = make_simulation(grains, p, auto_time_step(grains, p, wall, 2.0), std::move(fields),
                              box_walls(lx, ly, lz), wall);
   const double e0 = sim->energy().total();
   double peak_kinetic = 0.0;
