@@ -3,8 +3,8 @@
 #include <exception>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "core/input_error.hpp"
 #include "figures_command.hpp"
@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
       "regolith"};
   app.set_version_flag("--version", std::string("regolith ") + REGOLITH_VERSION);
   app.require_subcommand(1);
-  regolith::app::add_theory_commands(app, std::string(REGOLITH_DATA_DIR) +
-                                              "/lcdb/lcdb_spin_diameter.csv");
+  regolith::app::add_theory_commands(
+      app, std::string(REGOLITH_DATA_DIR) + "/lcdb/lcdb_spin_diameter.csv");
   regolith::app::add_figures_command(app);
   regolith::app::add_run_command(app);
 

@@ -31,7 +31,8 @@ class StagedDirectory {
  public:
   explicit StagedDirectory(const fs::path& target)
       : target_(fs::absolute(target)),
-        staging_(target_.parent_path() / fmt::format(".{}.partial-{}", target_.filename().string(), ::getpid())) {
+        staging_(target_.parent_path() /
+                 fmt::format(".{}.partial-{}", target_.filename().string(), ::getpid())) {
     fs::create_directories(target_.parent_path());
     fs::remove_all(staging_);
     fs::create_directory(staging_);
@@ -44,7 +45,8 @@ class StagedDirectory {
   }
   const fs::path& path() const { return staging_; }
   void commit() {
-    const fs::path old = target_.parent_path() / fmt::format(".{}.old-{}", target_.filename().string(), ::getpid());
+    const fs::path old =
+        target_.parent_path() / fmt::format(".{}.old-{}", target_.filename().string(), ::getpid());
     if (fs::exists(target_)) fs::rename(target_, old);
     fs::rename(staging_, target_);
     committed_ = true;
@@ -64,7 +66,8 @@ void run_scene(const RunOptions& o) {
   auto sim = std::make_unique<sim::Simulation>(std::move(scene.setup));
   const double dt = sim->time_step();
   const auto total_steps = static_cast<std::size_t>(std::ceil(settings.duration / dt - 1e-9));
-  const auto output_every = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(settings.output_interval / dt)));
+  const auto output_every = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::llround(settings.output_interval / dt)));
   const std::size_t grains = sim->state().owned;
   if (!o.quiet) {
     fmt::print(stderr, "regolith run: {} grains, {:.6g} s simulated in {} steps\n", grains,
@@ -103,8 +106,10 @@ void run_scene(const RunOptions& o) {
       const double elapsed = std::chrono::duration<double>(now - start).count();
       const double rate = static_cast<double>(step) / std::max(elapsed, 1e-9);
       fmt::print(stderr, "t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s\n",
-                 sim->time(), settings.duration, 100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
-                 rate * static_cast<double>(grains), static_cast<double>(total_steps - step) / rate);
+                 sim->time(), settings.duration,
+                 100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
+                 rate * static_cast<double>(grains),
+                 static_cast<double>(total_steps - step) / rate);
     }
   }
   series.write(dir.path() / "grains.pvd");
@@ -117,10 +122,14 @@ void run_scene(const RunOptions& o) {
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand(
-      "run", "Run a DEM scene (TOML) and write grain states (CSV, VTK .vtp/.pvd), energy.csv and "
-             "contacts.csv");
-  run->add_option("scene", o->scene, "Scene file (TOML); see examples/")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", o->out, "Output folder (replaced only when the run completes)")->required();
+      "run",
+      "Run a DEM scene (TOML) and write grain states (CSV, VTK .vtp/.pvd), energy.csv and "
+      "contacts.csv");
+  run->add_option("scene", o->scene, "Scene file (TOML); see examples/")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--out", o->out, "Output folder (replaced only when the run completes)")
+      ->required();
   run->add_flag("--quiet", o->quiet, "No progress lines");
   run->callback([o] { run_scene(*o); });
 }

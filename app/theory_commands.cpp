@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include <fmt/format.h>
@@ -215,17 +215,18 @@ void run_bond(const BondOptions& o) {
     contact = aggregate / (o.filling_fraction * angle_factor);
   }
   const auto model = gravity_model(o.paper_approximation);
-  emit(Record{{"bond", theory::bond_number(cohesion, o.density, o.grain_size, o.body_radius, model)},
-              {"contact_tensile_strength_pa", contact},
-              {"aggregate_tensile_strength_pa", aggregate},
-              {"cohesion_pa", cohesion},
-              {"surface_gravity_m_s2", theory::surface_gravity(o.density, o.body_radius, model)},
-              {"grain_size_at_unit_bond_m",
-               cohesion > 0.0
-                   ? Record(theory::grain_size_at_unit_bond(cohesion, o.density, o.body_radius, model))
-                   : Record(nullptr)},
-              {"gravity", gravity_name(model)}},
-       o.output);
+  emit(
+      Record{{"bond", theory::bond_number(cohesion, o.density, o.grain_size, o.body_radius, model)},
+             {"contact_tensile_strength_pa", contact},
+             {"aggregate_tensile_strength_pa", aggregate},
+             {"cohesion_pa", cohesion},
+             {"surface_gravity_m_s2", theory::surface_gravity(o.density, o.body_radius, model)},
+             {"grain_size_at_unit_bond_m", cohesion > 0.0
+                                               ? Record(theory::grain_size_at_unit_bond(
+                                                     cohesion, o.density, o.body_radius, model))
+                                               : Record(nullptr)},
+             {"gravity", gravity_name(model)}},
+      o.output);
 }
 
 struct SpinOptions {
@@ -276,13 +277,14 @@ void run_phase_diagram(const PhaseDiagramOptions& o) {
     const double bond =
         o.bond_min * std::pow(o.bond_max / o.bond_min, static_cast<double>(i) / (o.points - 1));
     const auto first = theory::first_failure(bond, friction);
-    rows.push_back({{"bond", bond},
-                    {"complex_latitude_deg", radians_to_degrees(theory::complex_line_latitude(bond))},
-                    {"escape_latitude_deg", degrees_or_null(theory::escape_latitude(bond))},
-                    {"first_failure_latitude_deg", radians_to_degrees(first.latitude_lo)},
-                    {"first_failure_latitude_hi_deg", radians_to_degrees(first.latitude_hi)},
-                    {"first_failure_spin", first.spin},
-                    {"first_failure_mode", theory::to_string(first.mode)}});
+    rows.push_back(
+        {{"bond", bond},
+         {"complex_latitude_deg", radians_to_degrees(theory::complex_line_latitude(bond))},
+         {"escape_latitude_deg", degrees_or_null(theory::escape_latitude(bond))},
+         {"first_failure_latitude_deg", radians_to_degrees(first.latitude_lo)},
+         {"first_failure_latitude_hi_deg", radians_to_degrees(first.latitude_hi)},
+         {"first_failure_spin", first.spin},
+         {"first_failure_mode", theory::to_string(first.mode)}});
   }
   emit(rows, o.output);
 }
@@ -398,7 +400,8 @@ std::vector<double> parse_latitude_list(const std::string& text, const std::stri
   if (text.find(':') != std::string::npos) {
     std::vector<std::string> parts;
     std::size_t start = 0;
-    for (std::size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1) {
+    for (std::size_t colon; (colon = text.find(':', start)) != std::string::npos;
+         start = colon + 1) {
       parts.push_back(text.substr(start, colon - start));
     }
     parts.push_back(text.substr(start));
@@ -409,8 +412,7 @@ std::vector<double> parse_latitude_list(const std::string& text, const std::stri
     const double last = number(parts[1]);
     const double step = number(parts[2]);
     if (!(step > 0.0) || last < first) {
-      throw InputError(fmt::format(
-          "{} = '{}': needs step > 0 and stop >= start", option, text));
+      throw InputError(fmt::format("{} = '{}': needs step > 0 and stop >= start", option, text));
     }
     const auto count = static_cast<long>(std::floor((last - first) / step + 1e-9)) + 1;
     if (count > 1000000) {
@@ -419,7 +421,8 @@ std::vector<double> parse_latitude_list(const std::string& text, const std::stri
     for (long i = 0; i < count; ++i) values.push_back(first + static_cast<double>(i) * step);
   } else {
     std::size_t start = 0;
-    for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1) {
+    for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos;
+         start = comma + 1) {
       values.push_back(number(text.substr(start, comma - start)));
     }
     values.push_back(number(text.substr(start)));
@@ -430,8 +433,9 @@ std::vector<double> parse_latitude_list(const std::string& text, const std::stri
 
 void add_theory_commands(CLI::App& app, const std::string& default_catalog) {
   CLI::App* theory = app.add_subcommand(
-      "theory", "The analytic failure theory (Sanchez & Scheeres): spins are the non-dimensional "
-                "Omega = omega / sqrt(mu / R^3), angles in degrees");
+      "theory",
+      "The analytic failure theory (Sanchez & Scheeres): spins are the non-dimensional "
+      "Omega = omega / sqrt(mu / R^3), angles in degrees");
   theory->require_subcommand(1);
 
   {
@@ -447,8 +451,8 @@ void add_theory_commands(CLI::App& app, const std::string& default_catalog) {
   }
   {
     auto o = std::make_shared<FirstFailureOptions>();
-    auto* c = add_command(*theory, "first-failure",
-                          "Where and at which spin the surface fails first", o);
+    auto* c =
+        add_command(*theory, "first-failure", "Where and at which spin the surface fails first", o);
     c->add_option("--bond", o->bond, "Bond number B >= 0")->required();
     c->add_option("--friction-angle", o->friction_angle_deg, "Angle of friction [deg], in (0, 90)")
         ->capture_default_str();
@@ -481,8 +485,8 @@ void add_theory_commands(CLI::App& app, const std::string& default_catalog) {
   }
   {
     auto o = std::make_shared<BondOptions>();
-    auto* c = add_command(*theory, "bond",
-                          "Bond number of a grain from the regolith's strength", o);
+    auto* c =
+        add_command(*theory, "bond", "Bond number of a grain from the regolith's strength", o);
     auto* cohesion = c->add_option("--cohesion", o->cohesion, "Cohesion sigma_c [Pa]");
     auto* tensile = c->add_option("--tensile-strength", o->tensile_strength,
                                   "Grain-grain contact tensile strength sigma_yy [Pa]");

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "dynamics/external_field.hpp"
 #include "dynamics/wall.hpp"
@@ -25,8 +25,8 @@ namespace {
 
 using namespace regolith;
 
-constexpr double box_x = 5.3;  // [m]
-constexpr double box_y = 0.3;  // [m]
+constexpr double box_x = 5.3;       // [m]
+constexpr double box_y = 0.3;       // [m]
 constexpr double time_step = 5e-5;  // [s]
 constexpr double skin = 0.002;      // [m], as LAMMPS' 'neighbor 0.002 bin'
 
@@ -34,12 +34,12 @@ contact::ContactParameters bed_contact() {
   contact::ContactParameters p;
   p.youngs_modulus = 1e7;
   p.poisson_ratio = 0.25;
-  p.normal_damping = 0.5;          // [kg/s]
-  p.tangential_stiffness = 5e3;    // [N/m]
+  p.normal_damping = 0.5;        // [kg/s]
+  p.tangential_stiffness = 5e3;  // [N/m]
   p.friction = 0.5;
-  p.rolling_stiffness = 0.195;     // [N m/rad] = LAMMPS k_roll 5e3 N/m times R*^2 of 2.5 cm grains
+  p.rolling_stiffness = 0.195;  // [N m/rad] = LAMMPS k_roll 5e3 N/m times R*^2 of 2.5 cm grains
   p.rolling_friction = 0.1;
-  p.no_attraction = false;         // as LAMMPS
+  p.no_attraction = false;  // as LAMMPS
   p.slip_lever = contact::SlipLever::radius;
   return p;
 }
@@ -79,7 +79,8 @@ sim::ParticleState poured(std::size_t n, unsigned seed) {
     for (std::size_t j = 0; j < ny && s.owned < n; ++j) {
       for (std::size_t i = 0; i < nx && s.owned < n; ++i) {
         const Vec3 x{(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing};
-        s.add_grain(s.owned, x, {jitter(rng), jitter(rng), jitter(rng)}, {}, 0.5 * diameter(rng), 3200.0, false);
+        s.add_grain(s.owned, x, {jitter(rng), jitter(rng), jitter(rng)}, {}, 0.5 * diameter(rng),
+                    3200.0, false);
       }
     }
   }
@@ -126,7 +127,8 @@ double time_rate(const sim::ParticleState& grains, double length, std::size_t st
   sim->run(10);
   const auto t0 = std::chrono::steady_clock::now();
   sim->run(steps);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return static_cast<double>(grains.owned) * static_cast<double>(steps) / seconds;
 }
 
@@ -174,29 +176,37 @@ int main(int argc, char** argv) {
     sim->run(10);  // warm up the list and caches
     const auto t0 = std::chrono::steady_clock::now();
     sim->run(steps);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rates.push_back(static_cast<double>(grains) * static_cast<double>(steps) / seconds);
-    contacts_per_grain = 2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains);
+    contacts_per_grain =
+        2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains);
     rss_after = std::max(rss_after, peak_rss_kb());
   }
   std::sort(rates.begin(), rates.end());
   const double median = rates[rates.size() / 2];
-  fmt::print("workload: {} grains, d = 2-3 cm, settled bed in a {} x {} m box, dt = {} s, {} steps x {} repeats\n",
-             grains, box_x, box_y, time_step, steps, repeats);
+  fmt::print(
+      "workload: {} grains, d = 2-3 cm, settled bed in a {} x {} m box, dt = {} s, {} steps x {} "
+      "repeats\n",
+      grains, box_x, box_y, time_step, steps, repeats);
   fmt::print("contacts per grain: {:.2f}\n", contacts_per_grain);
-  fmt::print("regolith grain-steps/s: median {:.4g} (min {:.4g}, max {:.4g})\n", median, rates.front(), rates.back());
+  fmt::print("regolith grain-steps/s: median {:.4g} (min {:.4g}, max {:.4g})\n", median,
+             rates.front(), rates.back());
   fmt::print("regolith peak memory added per grain: {:.0f} bytes (peak RSS {} kB)\n",
-             1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(grains), rss_after);
+             1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(grains),
+             rss_after);
   fmt::print("bed: {}\n", bed_file.string());
   if (scaling) {
-    fmt::print("scaling (grain-steps/s per core, median of {}; ratio to the {}-grain bed):\n", repeats, grains);
+    fmt::print("scaling (grain-steps/s per core, median of {}; ratio to the {}-grain bed):\n",
+               repeats, grains);
     for (std::size_t n : {std::size_t{1000}, grains, std::size_t{10000}, std::size_t{100000}}) {
       const auto [beds, length] = resized_bed(bed, n);
       const std::size_t scaled_steps = std::max<std::size_t>(50, 10000000 / beds.owned);
       std::vector<double> r;
       for (int k = 0; k < repeats; ++k) r.push_back(time_rate(beds, length, scaled_steps));
       std::sort(r.begin(), r.end());
-      fmt::print("  {:>7} grains: {:.4g} ({:.2f})\n", beds.owned, r[r.size() / 2], r[r.size() / 2] / median);
+      fmt::print("  {:>7} grains: {:.4g} ({:.2f})\n", beds.owned, r[r.size() / 2],
+                 r[r.size() / 2] / median);
     }
   }
   return 0;

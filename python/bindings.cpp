@@ -102,9 +102,9 @@ py::dict read_catalog(const std::string& path, const std::string& min_quality,
   return out;
 }
 
-py::dict assess_asteroids(py::array_t<double> diameter, py::array_t<double> period,
-                          double cohesion, double density, double grain_size,
-                          double friction_angle, bool paper_approximation) {
+py::dict assess_asteroids(py::array_t<double> diameter, py::array_t<double> period, double cohesion,
+                          double density, double grain_size, double friction_angle,
+                          bool paper_approximation) {
   auto dia = diameter.unchecked<1>();
   auto per = period.unchecked<1>();
   if (dia.shape(0) != per.shape(0)) {
@@ -143,16 +143,16 @@ py::dict assess_asteroids(py::array_t<double> diameter, py::array_t<double> peri
 }  // namespace
 
 PYBIND11_MODULE(_regolith, m) {
-  m.doc() = "Analytic failure theory of cohesive regolith on fast-spinning asteroids (compiled core)";
+  m.doc() =
+      "Analytic failure theory of cohesive regolith on fast-spinning asteroids (compiled core)";
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
 
   const py::arg lat("latitude"), bond_arg("bond"), theta("friction_angle"), spin_arg("spin");
 
   m.def("failure_spin",
-        py::vectorize([](double l, double b, double t) { return failure_spin(l, b, t).spin; }),
-        lat, bond_arg, theta, "Failure spin Omega at latitude [rad] (inf at the poles)");
-  m.def("failure_mode_code",
-        py::vectorize([](double l, double b, double t) {
+        py::vectorize([](double l, double b, double t) { return failure_spin(l, b, t).spin; }), lat,
+        bond_arg, theta, "Failure spin Omega at latitude [rad] (inf at the poles)");
+  m.def("failure_mode_code", py::vectorize([](double l, double b, double t) {
           return static_cast<int>(failure_spin(l, b, t).mode);
         }),
         lat, bond_arg, theta, "Failure mode as an index into MODE_NAMES");
@@ -163,8 +163,8 @@ PYBIND11_MODULE(_regolith, m) {
   m.def("first_failure", &first_failure_dict, bond_arg, theta,
         "dict(latitude_lo, latitude_hi [rad], spin, mode)");
   m.def("first_failure_latitude",
-        py::vectorize([](double b, double t) { return first_failure(b, t).latitude_lo; }),
-        bond_arg, theta);
+        py::vectorize([](double b, double t) { return first_failure(b, t).latitude_lo; }), bond_arg,
+        theta);
   m.def("first_failure_spin",
         py::vectorize([](double b, double t) { return first_failure(b, t).spin; }), bond_arg,
         theta);
@@ -173,8 +173,7 @@ PYBIND11_MODULE(_regolith, m) {
   m.def("retained_cap_latitude", py::vectorize(&retained_cap_latitude), spin_arg, bond_arg, theta);
   m.def("complex_line_latitude", py::vectorize(&complex_line_latitude), bond_arg);
   m.def("escape_line_bond", py::vectorize(&escape_line_bond), lat);
-  m.def("escape_latitude",
-        py::vectorize([](double b) {
+  m.def("escape_latitude", py::vectorize([](double b) {
           return escape_latitude(b).value_or(std::numeric_limits<double>::quiet_NaN());
         }),
         bond_arg, "Highest latitude [rad] whose fission ejecta escape; NaN for B < 1");
@@ -183,23 +182,23 @@ PYBIND11_MODULE(_regolith, m) {
         py::arg("contact_tensile_strength"), py::arg("filling_fraction") = 0.55);
   m.def("cohesion_from_tensile_strength", py::vectorize(&cohesion_from_tensile_strength),
         py::arg("aggregate_tensile_strength"), theta);
-  m.def("surface_gravity",
-        py::vectorize([](double rho, double r, bool paper) { return surface_gravity(rho, r, gravity(paper)); }),
+  m.def("surface_gravity", py::vectorize([](double rho, double r, bool paper) {
+          return surface_gravity(rho, r, gravity(paper));
+        }),
         py::arg("density"), py::arg("radius"), py::arg("paper_approximation") = false);
-  m.def("bond_number",
-        py::vectorize([](double c, double rho, double d, double r, bool paper) {
+  m.def("bond_number", py::vectorize([](double c, double rho, double d, double r, bool paper) {
           return bond_number(c, rho, d, r, gravity(paper));
         }),
         py::arg("cohesion"), py::arg("density"), py::arg("grain_size"), py::arg("body_radius"),
         py::arg("paper_approximation") = false);
-  m.def("grain_size_at_unit_bond",
-        py::vectorize([](double c, double rho, double r, bool paper) {
+  m.def("grain_size_at_unit_bond", py::vectorize([](double c, double rho, double r, bool paper) {
           return grain_size_at_unit_bond(c, rho, r, gravity(paper));
         }),
         py::arg("cohesion"), py::arg("density"), py::arg("body_radius"),
         py::arg("paper_approximation") = false);
   m.def("surface_orbit_rate", py::vectorize(&surface_orbit_rate), py::arg("density"));
-  m.def("spin_from_period", py::vectorize(&spin_from_period), py::arg("period"), py::arg("density"));
+  m.def("spin_from_period", py::vectorize(&spin_from_period), py::arg("period"),
+        py::arg("density"));
   m.def("period_from_spin", py::vectorize(&period_from_spin), spin_arg, py::arg("density"));
   m.def("read_lcdb_catalog", &read_catalog, py::arg("path"), py::arg("min_quality") = "2-",
         py::arg("include_period_limits") = false, py::arg("include_wide_field_surveys") = true);

@@ -23,11 +23,11 @@ namespace regolith::contact {
 
 /// One touching pair as seen from grain i; n points from i to j.
 struct PairKinematics {
-  Vec3 normal;          ///< unit vector from i to j
-  double overlap;       ///< xi = r_i + r_j - distance > 0 [m]
+  Vec3 normal;     ///< unit vector from i to j
+  double overlap;  ///< xi = r_i + r_j - distance > 0 [m]
   double radius_i, radius_j;
   double inverse_mass_i, inverse_mass_j;  ///< 0 for a fixed grain
-  Vec3 velocity_i, velocity_j;  ///< predicted end-of-step velocities (for the dashpots)
+  Vec3 velocity_i, velocity_j;            ///< predicted end-of-step velocities (for the dashpots)
   Vec3 angular_velocity_i, angular_velocity_j;
   /// Mid-step velocities, by which the grains actually moved during this step: the springs
   /// are extended by them, so they track the true slip and store exactly the work done on them.
@@ -68,7 +68,8 @@ struct ContactLaw {
     const Vec3 v_t = v_rel - overlap_rate * n;
     const Vec3 drift_rel =
         k.drift_velocity_i - k.drift_velocity_j +
-        cross(slip_lever_i * k.drift_angular_velocity_i + slip_lever_j * k.drift_angular_velocity_j, n);
+        cross(slip_lever_i * k.drift_angular_velocity_i + slip_lever_j * k.drift_angular_velocity_j,
+              n);
     const Vec3 slip = drift_rel - dot(drift_rel, n) * n;
 
     const double f_hertz = hertz_force(xi, k.normal_stiffness);

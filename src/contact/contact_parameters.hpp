@@ -33,13 +33,13 @@ struct GrainMaterial {
 };
 
 struct ContactParameters {
-  double youngs_modulus = 1e7;     ///< E [Pa] of the grains (k_n from E* and R*); material 0
-  double poisson_ratio = 0.25;     ///< nu, in [0, 0.5); material 0
-  double normal_stiffness = 0.0;   ///< k_n [N/m^1.5]; > 0 overrides E and nu
+  double youngs_modulus = 1e7;    ///< E [Pa] of the grains (k_n from E* and R*); material 0
+  double poisson_ratio = 0.25;    ///< nu, in [0, 0.5); material 0
+  double normal_stiffness = 0.0;  ///< k_n [N/m^1.5]; > 0 overrides E and nu
   NormalDamping damping = NormalDamping::linear_dashpot;
-  double normal_damping = 0.0;     ///< gamma_n [kg/s] for the linear dashpot
-  double restitution = 1.0;        ///< e in (0, 1] for constant_restitution
-  double tensile_strength = 0.0;   ///< sigma_yy [Pa], contact tensile strength (cohesion)
+  double normal_damping = 0.0;        ///< gamma_n [kg/s] for the linear dashpot
+  double restitution = 1.0;           ///< e in (0, 1] for constant_restitution
+  double tensile_strength = 0.0;      ///< sigma_yy [Pa], contact tensile strength (cohesion)
   double tangential_stiffness = 0.0;  ///< k_t [N/m]
   double tangential_damping = 0.0;    ///< gamma_t [kg/s]
   double friction = 0.0;              ///< mu >= 0
@@ -55,7 +55,7 @@ struct ContactParameters {
 
 /// Frictionless analytic walls: Hertz with the wall as a flat of modulus E_w, plus a dashpot.
 struct WallParameters {
-  double youngs_modulus = 1e7;   ///< E [Pa] of the wall
+  double youngs_modulus = 1e7;  ///< E [Pa] of the wall
   double poisson_ratio = 0.25;
   double normal_stiffness = 0.0;  ///< k_n [N/m^1.5]; > 0 overrides the moduli
   double normal_damping = 0.0;    ///< gamma_n [kg/s]

@@ -38,7 +38,8 @@ void require_closed_interval(std::string_view name, double value, double lo, dou
 
 void require_positive(std::string_view name, double value, std::string_view unit) {
   if (!(value > 0.0 && std::isfinite(value))) {
-    fail(name, value, fmt::format("positive and finite{}", unit.empty() ? "" : fmt::format(" [{}]", unit)));
+    fail(name, value,
+         fmt::format("positive and finite{}", unit.empty() ? "" : fmt::format(" [{}]", unit)));
   }
 }
 

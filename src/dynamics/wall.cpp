@@ -25,6 +25,8 @@ std::string PlaneWall::describe() const {
 SurfaceWall::SurfaceWall(DistanceFunction distance, std::string description)
     : distance_(std::move(distance)), description_(std::move(description)) {}
 
-double SurfaceWall::signed_distance(const Vec3& x, Vec3& normal) const { return distance_(x, normal); }
+double SurfaceWall::signed_distance(const Vec3& x, Vec3& normal) const {
+  return distance_(x, normal);
+}
 
 }  // namespace regolith::dynamics

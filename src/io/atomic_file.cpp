@@ -11,8 +11,8 @@
 namespace regolith::io {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const auto temporary = path.parent_path() /
-                         fmt::format(".{}.tmp-{}", path.filename().string(), ::getpid());
+  const auto temporary =
+      path.parent_path() / fmt::format(".{}.tmp-{}", path.filename().string(), ::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out.write(content.data(), static_cast<std::streamsize>(content.size()));

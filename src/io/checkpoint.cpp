@@ -47,7 +47,8 @@ class Writer {
 
 class Reader {
  public:
-  Reader(const std::string& bytes, std::string source) : bytes_(bytes), source_(std::move(source)) {}
+  Reader(const std::string& bytes, std::string source)
+      : bytes_(bytes), source_(std::move(source)) {}
   template <class T>
   T value() {
     T v;
@@ -130,7 +131,8 @@ sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
   if (std::memcmp(m, magic, sizeof(magic)) != 0) header.fail("not a regolith checkpoint");
   const auto version = header.value<std::uint32_t>();
   if (version != format_version) {
-    header.fail(fmt::format("format version {}, this build reads version {}", version, format_version));
+    header.fail(
+        fmt::format("format version {}, this build reads version {}", version, format_version));
   }
   const auto size = header.value<std::uint64_t>();
   const auto checksum = header.value<std::uint64_t>();

@@ -69,7 +69,8 @@ std::vector<std::string> CsvReader::split(const std::string& line) const {
     }
   }
   if (quoted) {
-    throw InputError(fmt::format("{}:{}: malformed row: unterminated quote", source_, line_number_));
+    throw InputError(
+        fmt::format("{}:{}: malformed row: unterminated quote", source_, line_number_));
   }
   return fields;
 }

@@ -13,7 +13,7 @@ namespace regolith::io {
 
 namespace {
 
-constexpr std::array<std::string_view, 8> quality_codes = {"1-", "1", "1+", "2-",
+constexpr std::array<std::string_view, 8> quality_codes = {"1-", "1",  "1+", "2-",
                                                            "2",  "2+", "3-", "3"};
 
 std::optional<double> parse_number(std::string_view text) {

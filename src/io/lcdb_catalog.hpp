@@ -34,7 +34,7 @@ class QualityCode {
 
 struct CatalogFilter {
   QualityCode min_quality = QualityCode::parse("2-", "min_quality");
-  bool include_period_limits = false;    ///< keep rows whose period is only a bound (> or <)
+  bool include_period_limits = false;      ///< keep rows whose period is only a bound (> or <)
   bool include_wide_field_surveys = true;  ///< keep SWF/DWF survey-only periods (LCDB: caution)
 };
 

@@ -21,16 +21,21 @@ std::string number_text(double value, int digits) {
 // Text of a scalar cell; `digits` is the precision of floating-point numbers.
 std::string cell_text(const Record& value, int digits, std::string_view null_text) {
   switch (value.type()) {
-    case Record::value_t::null: return std::string(null_text);
-    case Record::value_t::boolean: return value.get<bool>() ? "true" : "false";
-    case Record::value_t::string: return value.get<std::string>();
-    case Record::value_t::number_float: return number_text(value.get<double>(), digits);
+    case Record::value_t::null:
+      return std::string(null_text);
+    case Record::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case Record::value_t::string:
+      return value.get<std::string>();
+    case Record::value_t::number_float:
+      return number_text(value.get<double>(), digits);
     case Record::value_t::number_integer:
-    case Record::value_t::number_unsigned: return value.dump();
+    case Record::value_t::number_unsigned:
+      return value.dump();
     default: {
       // Arrays of numbers (a latitude band) read better with the same precision as the cells.
-      if (value.is_array() && std::all_of(value.begin(), value.end(),
-                                          [](const Record& v) { return v.is_number(); })) {
+      if (value.is_array() &&
+          std::all_of(value.begin(), value.end(), [](const Record& v) { return v.is_number(); })) {
         std::vector<std::string> parts;
         for (const auto& v : value) parts.push_back(cell_text(v, digits, null_text));
         return fmt::format("[{}]", fmt::join(parts, ", "));
@@ -56,7 +61,9 @@ std::vector<std::string> keys_of(const Record& object) {
   return keys;
 }
 
-Record as_rows(const Record& record) { return record.is_array() ? record : Record::array({record}); }
+Record as_rows(const Record& record) {
+  return record.is_array() ? record : Record::array({record});
+}
 
 std::string render_csv(const Record& record) {
   const Record rows = as_rows(record);
@@ -119,9 +126,12 @@ OutputFormat parse_output_format(std::string_view text) {
 
 std::string render(const Record& record, OutputFormat format) {
   switch (format) {
-    case OutputFormat::json: return record.dump(2) + "\n";
-    case OutputFormat::csv: return render_csv(record);
-    case OutputFormat::table: return render_table(record);
+    case OutputFormat::json:
+      return record.dump(2) + "\n";
+    case OutputFormat::csv:
+      return render_csv(record);
+    case OutputFormat::table:
+      return render_table(record);
   }
   return {};
 }

@@ -30,10 +30,12 @@ void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState
   out << grain_csv_header << '\n';
   for (std::size_t i = 0; i < s.owned; ++i) {
     const Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angular_velocity[i];
-    out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{}\n",
-                       s.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
-                       s.mass[i] / (4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i]),
-                       static_cast<int>(s.fixed[i]), s.material[i]);
+    out << fmt::format(
+        "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}"
+        ",{},{}\n",
+        s.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
+        s.mass[i] / (4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i]),
+        static_cast<int>(s.fixed[i]), s.material[i]);
   }
   close_or_throw(out, path);
 }
@@ -45,19 +47,25 @@ void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState
          "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <PolyData>\n";
   out << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n", n, n);
-  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) {
     out << fmt::format("{:.9g} {:.9g} {:.9g}\n", s.position[i].x, s.position[i].y, s.position[i].z);
   }
   out << "        </DataArray>\n      </Points>\n      <PointData Scalars=\"radius_m\">\n";
   auto scalar = [&](const char* name, const char* type, auto value) {
-    out << fmt::format("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type, name);
+    out << fmt::format("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type,
+                       name);
     for (std::size_t i = 0; i < n; ++i) out << value(i) << '\n';
     out << "        </DataArray>\n";
   };
   auto vector = [&](const char* name, const std::vector<Vec3>& v) {
-    out << fmt::format("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
-    for (std::size_t i = 0; i < n; ++i) out << fmt::format("{:.9g} {:.9g} {:.9g}\n", v[i].x, v[i].y, v[i].z);
+    out << fmt::format(
+        "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
+        "format=\"ascii\">\n",
+        name);
+    for (std::size_t i = 0; i < n; ++i)
+      out << fmt::format("{:.9g} {:.9g} {:.9g}\n", v[i].x, v[i].y, v[i].z);
     out << "        </DataArray>\n";
   };
   scalar("radius_m", "Float64", [&](std::size_t i) { return fmt::format("{:.9g}", s.radius[i]); });
@@ -69,7 +77,8 @@ void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState
   out << "      </PointData>\n      <Verts>\n"
          "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << i << '\n';
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+         "format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
   out << "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
   close_or_throw(out, path);
@@ -79,7 +88,8 @@ void PvdSeries::write(const std::filesystem::path& path) const {
   auto out = open_or_throw(path);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& e : entries_) {
-    out << fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", e.time, e.file);
+    out << fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", e.time,
+                       e.file);
   }
   out << "  </Collection>\n</VTKFile>\n";
   close_or_throw(out, path);
@@ -93,13 +103,13 @@ EnergyCsv::EnergyCsv(const std::filesystem::path& path) : out_(open_or_throw(pat
 }
 
 void EnergyCsv::append(const sim::EnergyLedger& e) {
-  out_ << fmt::format("{:.9g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
-                      "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n",
-                      e.time, e.kinetic_translational, e.kinetic_rotational, e.hertz, e.cohesion,
-                      e.tangential_spring, e.rolling_spring, e.wall_elastic, e.field_potential,
-                      e.dissipated_normal_damping, e.dissipated_tangential_damping,
-                      e.dissipated_sliding, e.dissipated_rolling, e.dissipated_wall_damping,
-                      e.dissipated_field, e.total());
+  out_ << fmt::format(
+      "{:.9g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
+      "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n",
+      e.time, e.kinetic_translational, e.kinetic_rotational, e.hertz, e.cohesion,
+      e.tangential_spring, e.rolling_spring, e.wall_elastic, e.field_potential,
+      e.dissipated_normal_damping, e.dissipated_tangential_damping, e.dissipated_sliding,
+      e.dissipated_rolling, e.dissipated_wall_damping, e.dissipated_field, e.total());
   out_.flush();
 }
 
@@ -110,7 +120,8 @@ ContactCsv::ContactCsv(const std::filesystem::path& path) : out_(open_or_throw(p
 
 void ContactCsv::append(double time, const contact::ContactTally& t, std::size_t grains,
                         std::size_t builds) {
-  const double z = grains ? 2.0 * static_cast<double>(t.contacts) / static_cast<double>(grains) : 0.0;
+  const double z =
+      grains ? 2.0 * static_cast<double>(t.contacts) / static_cast<double>(grains) : 0.0;
   out_ << fmt::format("{:.9g},{},{},{:.6g},{:.6g},{}\n", time, t.contacts, t.wall_contacts, z,
                       t.max_overlap_ratio, builds);
   out_.flush();

@@ -45,12 +45,14 @@ std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
   if (!in) throw InputError(fmt::format("grains.file = {}: cannot open the file", path.string()));
   CsvReader reader(in, path.string());
   reader.read_header();
-  const char* names[] = {"x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "wx_rad_s",
-                         "wy_rad_s", "wz_rad_s", "radius_m", "density_kg_m3", "fixed"};
+  const char* names[] = {"x_m",      "y_m",      "z_m",      "vx_m_s",   "vy_m_s",        "vz_m_s",
+                         "wx_rad_s", "wy_rad_s", "wz_rad_s", "radius_m", "density_kg_m3", "fixed"};
   std::size_t col[12];
   for (std::size_t k = 0; k < 12; ++k) {
     const auto c = reader.column(names[k]);
-    if (!c) throw InputError(fmt::format("{}: the header has no '{}' column (needed: {})", path.string(), names[k], grain_csv_header));
+    if (!c)
+      throw InputError(fmt::format("{}: the header has no '{}' column (needed: {})", path.string(),
+                                   names[k], grain_csv_header));
     col[k] = *c;
   }
   const auto material_col = reader.column("material");  // optional: 0 when absent
@@ -85,9 +87,14 @@ std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
       }
       material = index;
     }
-    grains.push_back({{value[0], value[1], value[2]}, {value[3], value[4], value[5]},
-                      {value[6], value[7], value[8]}, value[9], value[10], value[11] != 0.0,
-                      material, where});
+    grains.push_back({{value[0], value[1], value[2]},
+                      {value[3], value[4], value[5]},
+                      {value[6], value[7], value[8]},
+                      value[9],
+                      value[10],
+                      value[11] != 0.0,
+                      material,
+                      where});
   }
   return grains;
 }
@@ -99,7 +106,8 @@ void check_initial_overlaps(const sim::ParticleState& state, double tolerance,
   for (std::size_t i = 0; i < state.owned; ++i) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       const std::size_t j = list.neighbor(e);
-      const double overlap = state.radius[i] + state.radius[j] - norm(state.position[j] - state.position[i]);
+      const double overlap =
+          state.radius[i] + state.radius[j] - norm(state.position[j] - state.position[i]);
       const double allowed = tolerance * std::min(state.radius[i], state.radius[j]);
       if (overlap > allowed) {
         throw InputError(fmt::format(
@@ -118,7 +126,8 @@ Scene load_scene(const std::filesystem::path& path) {
   try {
     root = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
+    throw InputError(
+        fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
   }
   TomlReader top(root, "", path.string());
   Scene scene;
@@ -128,18 +137,22 @@ Scene load_scene(const std::filesystem::path& path) {
   scene.run.duration = run.required_number("duration");
   require_positive(run.where("duration") + run.key_path("duration"), scene.run.duration, "s");
   scene.run.output_interval = run.number("output_interval", scene.run.duration / 10.0);
-  require_positive(run.where("output_interval") + run.key_path("output_interval"), scene.run.output_interval, "s");
+  require_positive(run.where("output_interval") + run.key_path("output_interval"),
+                   scene.run.output_interval, "s");
   const double max_impact_speed = run.number("max_impact_speed", 1.0);
-  require_positive(run.where("max_impact_speed") + run.key_path("max_impact_speed"), max_impact_speed, "m/s");
+  require_positive(run.where("max_impact_speed") + run.key_path("max_impact_speed"),
+                   max_impact_speed, "m/s");
   const double overlap_tolerance = run.number("overlap_tolerance", 1e-3);
-  require_non_negative(run.where("overlap_tolerance") + run.key_path("overlap_tolerance"), overlap_tolerance);
+  require_non_negative(run.where("overlap_tolerance") + run.key_path("overlap_tolerance"),
+                       overlap_tolerance);
   std::optional<double> time_step;  // none: automatic
   if (const toml::node* dt = run.raw("time_step")) {
     if (!dt->is_string()) {
       time_step = run.required_number("time_step");
       require_positive(run.where("time_step") + "run.time_step", *time_step, "s");
     } else if (run.string("time_step", "auto") != "auto") {
-      throw InputError(fmt::format("{}run.time_step: must be a number [s] or \"auto\"", run.where("time_step")));
+      throw InputError(
+          fmt::format("{}run.time_step: must be a number [s] or \"auto\"", run.where("time_step")));
     }
   }
   setup.options.skin = run.number("skin", 0.0);
@@ -151,8 +164,8 @@ Scene load_scene(const std::filesystem::path& path) {
   p.youngs_modulus = contact.number("youngs_modulus", p.youngs_modulus);
   p.poisson_ratio = contact.number("poisson_ratio", p.poisson_ratio);
   p.normal_stiffness = contact.number("normal_stiffness", 0.0);
-  p.damping = contact.choice("damping", "linear_dashpot", {"linear_dashpot", "constant_restitution"}) ==
-                      "constant_restitution"
+  p.damping = contact.choice("damping", "linear_dashpot",
+                             {"linear_dashpot", "constant_restitution"}) == "constant_restitution"
                   ? contact::NormalDamping::constant_restitution
                   : contact::NormalDamping::linear_dashpot;
   p.normal_damping = contact.number("normal_damping", 0.0);
@@ -167,9 +180,10 @@ Scene load_scene(const std::filesystem::path& path) {
                       ? contact::LimitForce::hertz
                       : contact::LimitForce::total;
   p.no_attraction = contact.boolean("no_attraction", true);
-  p.slip_lever = contact.choice("slip_lever", "contact_point", {"contact_point", "radius"}) == "radius"
-                     ? contact::SlipLever::radius
-                     : contact::SlipLever::contact_point;
+  p.slip_lever =
+      contact.choice("slip_lever", "contact_point", {"contact_point", "radius"}) == "radius"
+          ? contact::SlipLever::radius
+          : contact::SlipLever::contact_point;
   contact.finish();
   p.validate(fmt::format("{}contact.", contact.where()));
 
@@ -179,15 +193,19 @@ Scene load_scene(const std::filesystem::path& path) {
     contact::GrainMaterial material;
     material.youngs_modulus = m.required_number("youngs_modulus");
     material.poisson_ratio = m.number("poisson_ratio", 0.25);
-    require_positive(m.where("youngs_modulus") + m.key_path("youngs_modulus"), material.youngs_modulus, "Pa");
-    require_closed_interval(m.where("poisson_ratio") + m.key_path("poisson_ratio"), material.poisson_ratio, 0.0, 0.4999999);
+    require_positive(m.where("youngs_modulus") + m.key_path("youngs_modulus"),
+                     material.youngs_modulus, "Pa");
+    require_closed_interval(m.where("poisson_ratio") + m.key_path("poisson_ratio"),
+                            material.poisson_ratio, 0.0, 0.4999999);
     m.finish();
     setup.materials.push_back(material);
   }
 
   if (!setup.materials.empty() && (contact.has("youngs_modulus") || contact.has("poisson_ratio"))) {
-    throw InputError(fmt::format("{}contact.youngs_modulus/poisson_ratio: give the elastic constants "
-                                 "either there or in [[materials]], not both", contact.where()));
+    throw InputError(
+        fmt::format("{}contact.youngs_modulus/poisson_ratio: give the elastic constants "
+                    "either there or in [[materials]], not both",
+                    contact.where()));
   }
 
   TomlReader walls = top.table("walls");
@@ -200,7 +218,8 @@ Scene load_scene(const std::filesystem::path& path) {
     const Vec3 point = plane.required_vector("point");
     const Vec3 normal = plane.required_vector("normal");
     if (!(norm(normal) > 0.0)) {
-      throw InputError(fmt::format("{}{}: must be a non-zero vector", plane.where("normal"), plane.key_path("normal")));
+      throw InputError(fmt::format("{}{}: must be a non-zero vector", plane.where("normal"),
+                                   plane.key_path("normal")));
     }
     plane.finish();
     setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(point, normal));
@@ -230,7 +249,8 @@ Scene load_scene(const std::filesystem::path& path) {
     g.radius = grain.required_number("radius");
     g.density = grain.number("density", 3200.0);
     g.fixed = grain.boolean("fixed", false);
-    const std::string material = grain.string("material", material_names.empty() ? "" : material_names.front());
+    const std::string material =
+        grain.string("material", material_names.empty() ? "" : material_names.front());
     if (!material.empty() || !material_names.empty()) {
       const auto it = std::find(material_names.begin(), material_names.end(), material);
       if (it == material_names.end()) {
@@ -246,7 +266,8 @@ Scene load_scene(const std::filesystem::path& path) {
   grains.finish();
   top.finish();
   if (inputs.empty()) {
-    throw InputError(fmt::format("{}: no grains: give grains.file or [[grains.grain]] entries", path.string()));
+    throw InputError(
+        fmt::format("{}: no grains: give grains.file or [[grains.grain]] entries", path.string()));
   }
   const std::size_t material_count = std::max<std::size_t>(1, setup.materials.size());
   std::uint64_t id = 0;
@@ -265,7 +286,8 @@ Scene load_scene(const std::filesystem::path& path) {
     setup.options.time_step = *time_step;
     scene.run.time_step_reason = fmt::format("{:.4g} s, given in run.time_step", *time_step);
   } else {
-    const auto choice = sim::choose_time_step(setup.grains, p, w, max_impact_speed, 50.0, setup.materials);
+    const auto choice =
+        sim::choose_time_step(setup.grains, p, w, max_impact_speed, 50.0, setup.materials);
     setup.options.time_step = choice.time_step;
     scene.run.time_step_reason = "automatic: " + choice.reason;
   }

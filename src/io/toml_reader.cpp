@@ -34,7 +34,8 @@ std::string TomlReader::key_path(std::string_view key) const {
 
 std::string TomlReader::where(std::string_view key) const {
   const toml::node* n = key.empty() ? static_cast<const toml::node*>(table_) : table_->get(key);
-  if (n && n->source().begin.line > 0) return fmt::format("{}:{}: ", source_, n->source().begin.line);
+  if (n && n->source().begin.line > 0)
+    return fmt::format("{}:{}: ", source_, n->source().begin.line);
   return fmt::format("{}: ", source_);
 }
 
@@ -50,7 +51,8 @@ std::optional<double> TomlReader::optional_number(std::string_view key) {
   if (!n) return std::nullopt;
   if (auto v = n->value<double>()) {
     if (!std::isfinite(*v)) {
-      throw InputError(fmt::format("{}{} = {}: must be a finite number", where(key), key_path(key), *v));
+      throw InputError(
+          fmt::format("{}{} = {}: must be a finite number", where(key), key_path(key), *v));
     }
     return *v;
   }
@@ -109,7 +111,8 @@ Vec3 TomlReader::vector(std::string_view key, Vec3 fallback) {
 
 Vec3 TomlReader::required_vector(std::string_view key) {
   if (!has(key)) {
-    throw InputError(fmt::format("{}missing key {} (an array of three numbers)", where(), key_path(key)));
+    throw InputError(
+        fmt::format("{}missing key {} (an array of three numbers)", where(), key_path(key)));
   }
   return vector(key, {});
 }
@@ -126,7 +129,9 @@ std::vector<TomlReader> TomlReader::array_of_tables(std::string_view key) {
   const toml::node* n = node(key);
   if (!n) return out;
   const toml::array* a = n->as_array();
-  if (!a) throw InputError(fmt::format("{}{}: must be an array of tables ([[{}]])", where(key), key_path(key), key_path(key)));
+  if (!a)
+    throw InputError(fmt::format("{}{}: must be an array of tables ([[{}]])", where(key),
+                                 key_path(key), key_path(key)));
   std::size_t index = 0;
   for (const auto& item : *a) {
     const toml::table* t = item.as_table();
@@ -153,8 +158,9 @@ void TomlReader::finish() const {
       }
     }
     const auto line = value.source().begin.line;
-    throw InputError(fmt::format("{}:{}: unknown key {}{}", source_, line, key_path(name),
-                                 suggestion.empty() ? "" : fmt::format(" (did you mean {}?)", key_path(suggestion))));
+    throw InputError(fmt::format(
+        "{}:{}: unknown key {}{}", source_, line, key_path(name),
+        suggestion.empty() ? "" : fmt::format(" (did you mean {}?)", key_path(suggestion))));
   }
 }
 

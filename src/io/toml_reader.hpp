@@ -26,7 +26,8 @@ class TomlReader {
   bool boolean(std::string_view key, bool fallback);
   std::string string(std::string_view key, std::string fallback);
   /// One of `choices`; the error lists them.
-  std::string choice(std::string_view key, std::string fallback, const std::vector<std::string>& choices);
+  std::string choice(std::string_view key, std::string fallback,
+                     const std::vector<std::string>& choices);
   Vec3 vector(std::string_view key, Vec3 fallback);
   Vec3 required_vector(std::string_view key);
   bool has(std::string_view key) const;

@@ -128,10 +128,9 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     // so a sparse or widely spread scene does not allocate a huge grid.
     double cell = 2.0 * r_max + skin_;
     auto dims = [&](double c) {
-      return std::array<std::size_t, 3>{
-          static_cast<std::size_t>((hi.x - lo.x) / c) + 1,
-          static_cast<std::size_t>((hi.y - lo.y) / c) + 1,
-          static_cast<std::size_t>((hi.z - lo.z) / c) + 1};
+      return std::array<std::size_t, 3>{static_cast<std::size_t>((hi.x - lo.x) / c) + 1,
+                                        static_cast<std::size_t>((hi.y - lo.y) / c) + 1,
+                                        static_cast<std::size_t>((hi.z - lo.z) / c) + 1};
     };
     auto d = dims(cell);
     while (static_cast<double>(d[0]) * d[1] * d[2] > 8.0 * static_cast<double>(n) + 27.0) {
@@ -146,8 +145,8 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     cell_start_.assign(cells + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3& x = state.position[i];
-      const std::size_t c = (coord(x.z, lo.z, d[2]) * d[1] + coord(x.y, lo.y, d[1])) * d[0] +
-                            coord(x.x, lo.x, d[0]);
+      const std::size_t c =
+          (coord(x.z, lo.z, d[2]) * d[1] + coord(x.y, lo.y, d[1])) * d[0] + coord(x.x, lo.x, d[0]);
       cell_of_[i] = static_cast<std::uint32_t>(c);
       ++cell_start_[c + 1];
     }
@@ -155,7 +154,8 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     sorted_.resize(n);
     {
       std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-      for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+      for (std::size_t i = 0; i < n; ++i)
+        sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     }
 
     for (std::size_t i = 0; i < owned; ++i) {

@@ -10,18 +10,18 @@ struct EnergyLedger {
   double time = 0.0;  ///< [s]
   double kinetic_translational = 0.0;
   double kinetic_rotational = 0.0;
-  double hertz = 0.0;              ///< grain-grain normal springs
-  double cohesion = 0.0;           ///< -f_c xi summed over contacts
+  double hertz = 0.0;     ///< grain-grain normal springs
+  double cohesion = 0.0;  ///< -f_c xi summed over contacts
   double tangential_spring = 0.0;
   double rolling_spring = 0.0;
   double wall_elastic = 0.0;
-  double field_potential = 0.0;    ///< external fields (gravity)
+  double field_potential = 0.0;  ///< external fields (gravity)
   double dissipated_normal_damping = 0.0;
   double dissipated_tangential_damping = 0.0;
   double dissipated_sliding = 0.0;
   double dissipated_rolling = 0.0;
   double dissipated_wall_damping = 0.0;
-  double dissipated_field = 0.0;   ///< drag
+  double dissipated_field = 0.0;  ///< drag
 
   double kinetic() const { return kinetic_translational + kinetic_rotational; }
   double stored() const {

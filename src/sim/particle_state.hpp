@@ -14,14 +14,14 @@
 namespace regolith::sim {
 
 struct ParticleState {
-  std::vector<std::uint64_t> id;  ///< global id, stable across reordering and ranks
-  std::vector<Vec3> position;     ///< [m]
-  std::vector<Vec3> velocity;     ///< [m/s]
-  std::vector<Vec3> angular_velocity;  ///< [rad/s]
-  std::vector<Vec3> force;        ///< [N], accumulated each step
-  std::vector<Vec3> torque;       ///< [N m]
-  std::vector<double> radius;     ///< [m]
-  std::vector<double> mass;       ///< [kg]
+  std::vector<std::uint64_t> id;        ///< global id, stable across reordering and ranks
+  std::vector<Vec3> position;           ///< [m]
+  std::vector<Vec3> velocity;           ///< [m/s]
+  std::vector<Vec3> angular_velocity;   ///< [rad/s]
+  std::vector<Vec3> force;              ///< [N], accumulated each step
+  std::vector<Vec3> torque;             ///< [N m]
+  std::vector<double> radius;           ///< [m]
+  std::vector<double> mass;             ///< [kg]
   std::vector<double> inverse_mass;     ///< [1/kg], 0 for fixed grains
   std::vector<double> inverse_inertia;  ///< [1/(kg m^2)], 0 for fixed grains
   std::vector<std::uint8_t> fixed;      ///< 1: held in place (velocity and spin stay as given)

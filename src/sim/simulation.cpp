@@ -18,37 +18,27 @@ double default_skin(const ParticleState& state) {
   return state.owned > 0 ? 0.1 * sum / static_cast<double>(state.owned) : 1e-3;
 }
 
+}  // namespace
+
 template <class Damping, contact::LimitForce Limit>
-auto law_with_attraction(const contact::ContactParameters& p, double damping, bool no_attraction)
-    -> std::variant<contact::ContactLaw<Damping, Limit, true>, contact::ContactLaw<Damping, Limit, false>> {
-  if (no_attraction) return contact::ContactLaw<Damping, Limit, true>{&p, damping};
+Simulation::LawVariant Simulation::law_for(const contact::ContactParameters& p, double damping) {
+  if (p.no_attraction) return contact::ContactLaw<Damping, Limit, true>{&p, damping};
   return contact::ContactLaw<Damping, Limit, false>{&p, damping};
 }
 
-}  // namespace
-
 Simulation::LawVariant Simulation::make_law(const contact::ContactParameters& p) {
   // The one place that maps configuration to a compiled contact law.
-  const bool restitution = p.damping == contact::NormalDamping::constant_restitution;
-  const double damping = restitution ? contact::restitution_damping_alpha(p.restitution, p.no_attraction)
-                                     : p.normal_damping;
-  LawVariant law;
-  auto assign = [&](auto alternatives) {
-    std::visit([&](auto chosen) { law = chosen; }, alternatives);
-  };
-  const bool hertz_limit = p.limit_force == contact::LimitForce::hertz;
-  if (restitution) {
-    if (hertz_limit) {
-      assign(law_with_attraction<contact::ConstantRestitution, contact::LimitForce::hertz>(p, damping, p.no_attraction));
-    } else {
-      assign(law_with_attraction<contact::ConstantRestitution, contact::LimitForce::total>(p, damping, p.no_attraction));
-    }
-  } else if (hertz_limit) {
-    assign(law_with_attraction<contact::LinearDashpot, contact::LimitForce::hertz>(p, damping, p.no_attraction));
-  } else {
-    assign(law_with_attraction<contact::LinearDashpot, contact::LimitForce::total>(p, damping, p.no_attraction));
+  using contact::ConstantRestitution;
+  using contact::LimitForce;
+  using contact::LinearDashpot;
+  const bool hertz_limit = p.limit_force == LimitForce::hertz;
+  if (p.damping == contact::NormalDamping::constant_restitution) {
+    const double alpha = contact::restitution_damping_alpha(p.restitution, p.no_attraction);
+    return hertz_limit ? law_for<ConstantRestitution, LimitForce::hertz>(p, alpha)
+                       : law_for<ConstantRestitution, LimitForce::total>(p, alpha);
   }
-  return law;
+  return hertz_limit ? law_for<LinearDashpot, LimitForce::hertz>(p, p.normal_damping)
+                     : law_for<LinearDashpot, LimitForce::total>(p, p.normal_damping);
 }
 
 namespace {
@@ -76,8 +66,10 @@ Simulation::Simulation(SimulationSetup setup)
   if (materials.empty()) materials.push_back({contact_.youngs_modulus, contact_.poisson_ratio});
   material_count_ = materials.size();
   for (std::size_t m = 0; m < material_count_; ++m) {
-    require_positive(fmt::format("materials[{}].youngs_modulus", m), materials[m].youngs_modulus, "Pa");
-    require_closed_interval(fmt::format("materials[{}].poisson_ratio", m), materials[m].poisson_ratio, 0.0, 0.4999999);
+    require_positive(fmt::format("materials[{}].youngs_modulus", m), materials[m].youngs_modulus,
+                     "Pa");
+    require_closed_interval(fmt::format("materials[{}].poisson_ratio", m),
+                            materials[m].poisson_ratio, 0.0, 0.4999999);
   }
   for (std::size_t i = 0; i < state_.size(); ++i) {
     if (state_.material[i] >= material_count_) {
@@ -138,7 +130,8 @@ void Simulation::pair_forces(const Law& law) {
       k.drift_angular_velocity_i = drift_angular_velocity_[i];
       k.drift_angular_velocity_j = drift_angular_velocity_[j];
       const double e_star = e_star_[s.material[i] * material_count_ + s.material[j]];
-      k.normal_stiffness = given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
+      k.normal_stiffness =
+          given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
       if (k.inverse_mass_i + k.inverse_mass_j == 0.0) continue;  // two fixed grains
       const auto f = law.evaluate(k, history, dt, tally_);
       s.force[i] += f.force_on_i;
@@ -243,8 +236,8 @@ EnergyLedger Simulation::energy() const {
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.fixed[i]) continue;
     ledger.kinetic_translational += 0.5 * s.mass[i] * norm2(s.velocity[i]);
-    ledger.kinetic_rotational += 0.5 * 0.4 * s.mass[i] * s.radius[i] * s.radius[i] *
-                                 norm2(s.angular_velocity[i]);
+    ledger.kinetic_rotational +=
+        0.5 * 0.4 * s.mass[i] * s.radius[i] * s.radius[i] * norm2(s.angular_velocity[i]);
   }
   ledger.hertz = tally_.hertz_energy;
   ledger.cohesion = tally_.cohesion_energy;
@@ -260,15 +253,17 @@ EnergyLedger Simulation::energy() const {
 namespace regolith::sim {
 
 Snapshot Simulation::snapshot() const {
-  return {state_, time_, steps_, dissipated_, tally_, max_overlap_ratio_, overlap_warned_,
-          neighbors_.stored_histories(state_)};
+  return {state_,          time_,
+          steps_,          dissipated_,
+          tally_,          max_overlap_ratio_,
+          overlap_warned_, neighbors_.stored_histories(state_)};
 }
 
 void Simulation::restore(const Snapshot& snapshot) {
   if (snapshot.grains.owned != state_.owned || snapshot.grains.id != state_.id) {
-    throw InputError(fmt::format(
-        "the checkpoint holds {} grains that do not match this scene's {} (ids differ)",
-        snapshot.grains.owned, state_.owned));
+    throw InputError(
+        fmt::format("the checkpoint holds {} grains that do not match this scene's {} (ids differ)",
+                    snapshot.grains.owned, state_.owned));
   }
   state_ = snapshot.grains;
   time_ = snapshot.time;

@@ -25,8 +25,8 @@
 namespace regolith::sim {
 
 struct SimulationOptions {
-  double time_step = 0.0;  ///< [s], > 0
-  double skin = 0.0;       ///< [m] Verlet skin; 0: 10 % of the mean grain diameter
+  double time_step = 0.0;         ///< [s], > 0
+  double skin = 0.0;              ///< [m] Verlet skin; 0: 10 % of the mean grain diameter
   double overlap_warning = 0.01;  ///< warn once when an overlap exceeds this fraction of a radius
 };
 
@@ -98,6 +98,8 @@ class Simulation {
       contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::hertz, true>,
       contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::hertz, false>>;
   static LawVariant make_law(const contact::ContactParameters& p);
+  template <class Damping, contact::LimitForce Limit>
+  static LawVariant law_for(const contact::ContactParameters& p, double damping);
 
   void compute_forces();
   template <class Law>

@@ -41,8 +41,8 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
     e_wall = std::max(e_wall, contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
                                                          wall.youngs_modulus, wall.poisson_ratio));
   }
-  const double kn = p.normal_stiffness > 0.0 ? p.normal_stiffness
-                                             : contact::hertz_stiffness(e_star, r_eff);
+  const double kn =
+      p.normal_stiffness > 0.0 ? p.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
   // Express the Hertz time through k_n so it also holds when k_n is given directly:
   // E* = 3 k_n / (4 sqrt(R*)).
   const double e_from_kn = 3.0 * kn / (4.0 * std::sqrt(r_eff));
@@ -51,8 +51,9 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
     std::string what;
   };
   std::vector<Limit> limits;
-  limits.push_back({2.87 * std::pow(m_eff * m_eff / (r_eff * e_from_kn * e_from_kn * max_impact_speed), 0.2),
-                    fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
+  limits.push_back(
+      {2.87 * std::pow(m_eff * m_eff / (r_eff * e_from_kn * e_from_kn * max_impact_speed), 0.2),
+       fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
   const double f_c = contact::cohesive_force(r, r, p.tensile_strength);
   if (f_c > 0.0) {
     const double xi0 = std::pow(f_c / kn, 2.0 / 3.0);
@@ -63,22 +64,23 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
   if (p.tangential_stiffness > 0.0) {
     // The contact point moves with translation and spin: for solid spheres its effective mass
     // is 2/7 of m* (1/m + r^2/I = 7/(2m) per grain).
-    limits.push_back({2.0 * pi * std::sqrt(2.0 / 7.0 * m_eff / p.tangential_stiffness),
-                      "tangential spring"});
+    limits.push_back(
+        {2.0 * pi * std::sqrt(2.0 / 7.0 * m_eff / p.tangential_stiffness), "tangential spring"});
   }
   if (p.rolling_stiffness > 0.0) {
     const double inertia_eff = 0.5 * 0.4 * m * r * r;
     limits.push_back({2.0 * pi * std::sqrt(inertia_eff / p.rolling_stiffness), "rolling spring"});
   }
   {
-    const double kw = wall.normal_stiffness > 0.0 ? wall.normal_stiffness
-                                                  : contact::hertz_stiffness(e_wall, r);
+    const double kw =
+        wall.normal_stiffness > 0.0 ? wall.normal_stiffness : contact::hertz_stiffness(e_wall, r);
     const double e_w = 3.0 * kw / (4.0 * std::sqrt(r));
     limits.push_back({2.87 * std::pow(m * m / (r * e_w * e_w * max_impact_speed), 0.2),
                       fmt::format("grain-wall Hertz contact time at {} m/s", max_impact_speed)});
   }
-  const auto shortest = std::min_element(limits.begin(), limits.end(),
-                                         [](const Limit& a, const Limit& b) { return a.period < b.period; });
+  const auto shortest =
+      std::min_element(limits.begin(), limits.end(),
+                       [](const Limit& a, const Limit& b) { return a.period < b.period; });
   const double dt = shortest->period / steps_per_period;
   return {dt, fmt::format("{:.4g} s = 1/{:g} of the {} ({:.4g} s)", dt, steps_per_period,
                           shortest->what, shortest->period)};

@@ -10,10 +10,14 @@ namespace regolith::theory {
 
 std::string_view to_string(SurfaceOutcome outcome) {
   switch (outcome) {
-    case SurfaceOutcome::intact: return "intact";
-    case SurfaceOutcome::landslide: return "landslide";
-    case SurfaceOutcome::fission: return "fission";
-    case SurfaceOutcome::escape: return "escape";
+    case SurfaceOutcome::intact:
+      return "intact";
+    case SurfaceOutcome::landslide:
+      return "landslide";
+    case SurfaceOutcome::fission:
+      return "fission";
+    case SurfaceOutcome::escape:
+      return "escape";
   }
   return "unknown";
 }

@@ -21,12 +21,12 @@ struct RegolithMaterial {
 };
 
 struct AsteroidRegolith {
-  double spin;                             ///< non-dimensional Omega
-  double bond;                             ///< B for the material's grain on this body
-  FirstFailure first_failure;              ///< at this B
-  std::vector<LatitudeInterval> failed;    ///< failed intervals at this spin
-  double retained_cap_latitude;            ///< [rad] intact from here to the pole
-  bool equatorial_ejecta_escape;           ///< equator failed and (Omega)^2 >= 2
+  double spin;                           ///< non-dimensional Omega
+  double bond;                           ///< B for the material's grain on this body
+  FirstFailure first_failure;            ///< at this B
+  std::vector<LatitudeInterval> failed;  ///< failed intervals at this spin
+  double retained_cap_latitude;          ///< [rad] intact from here to the pole
+  bool equatorial_ejecta_escape;         ///< equator failed and (Omega)^2 >= 2
 };
 
 /// What the surface of an asteroid shows at its spin, the survey's one-word verdict.

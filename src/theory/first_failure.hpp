@@ -4,10 +4,10 @@
 
 // Where and at which spin the surface fails first as the spin rises from zero, over all
 // latitudes (section "Failure Spin Rates and Latitudes" and theory-notes.md):
-//   B <= tan(d*), d* = pi/4 - theta/2 : landslide at d*, Omega^2 = 2 (sin th + B cos th) / (1 + sin th)
-//   tan(d*) < B < 1                   : complex, at d = atan(B), Omega^2 = 1 + B^2
-//   B = 1                             : fission over the whole band 0..45 deg at Omega = sqrt(2)
-//   B > 1                             : fission at the equator, Omega^2 = 1 + B
+//   B <= tan(d*), d* = pi/4 - theta/2 : landslide at d*, Omega^2 = 2 (sin th + B cos th) / (1 + sin
+//   th) tan(d*) < B < 1                   : complex, at d = atan(B), Omega^2 = 1 + B^2 B = 1 :
+//   fission over the whole band 0..45 deg at Omega = sqrt(2) B > 1                             :
+//   fission at the equator, Omega^2 = 1 + B
 
 namespace regolith::theory {
 

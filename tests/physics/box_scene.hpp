@@ -48,7 +48,8 @@ inline contact::ContactParameters frictional_rolling(double youngs_modulus) {
 inline double auto_time_step(const std::vector<Grain>& grains, const contact::ContactParameters& p,
                              const contact::WallParameters& wall, double max_impact_speed) {
   sim::ParticleState probe;
-  for (const auto& g : grains) probe.add_grain(0, g.position, g.velocity, {}, g.radius, g.density, g.fixed);
+  for (const auto& g : grains)
+    probe.add_grain(0, g.position, g.velocity, {}, g.radius, g.density, g.fixed);
   return sim::choose_time_step(probe, p, wall, max_impact_speed).time_step;
 }
 

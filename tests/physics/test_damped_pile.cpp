@@ -21,7 +21,8 @@ TEST(DampedPile, SettlesInsideTheBoxWithSmallOverlaps) {
   for (auto& g : grains) g.position.z += spacing;
   for (int j = 0; j < 5; ++j) {
     for (int i = 0; i < 10; ++i) {
-      grains.push_back({{(i + 0.5) * spacing, (j + 0.5) * spacing, 0.011}, {}, {}, 0.011, 3200.0, true});
+      grains.push_back(
+          {{(i + 0.5) * spacing, (j + 0.5) * spacing, 0.011}, {}, {}, 0.011, 3200.0, true});
     }
   }
   auto p = frictional_rolling(1e9);

@@ -35,11 +35,11 @@ double displacement_after(double alpha_over_critical, double* critical_deg) {
   std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
   // Raised from zero over 0.1 s: the rolling spring has no damping, so a sudden load would
   // overshoot to twice the static torque and slip.
-  fields.push_back(std::make_unique<RampedGravity>(
-      Vec3{g * std::sin(alpha), 0.0, -g * std::cos(alpha)}, 0.1));
+  fields.push_back(
+      std::make_unique<RampedGravity>(Vec3{g * std::sin(alpha), 0.0, -g * std::cos(alpha)}, 0.1));
   auto sim = make_simulation(grains, p, 2e-6, std::move(fields));
   const double start = sim->state().position[0].x;
-  sim->run(300000);  // 0.1 s ramp, then 0.5 s at full tilt
+  sim->run(300000);                                     // 0.1 s ramp, then 0.5 s at full tilt
   return std::abs(sim->state().position[0].x - start);  // along the slope
 }
 

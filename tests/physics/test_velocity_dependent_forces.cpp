@@ -31,7 +31,8 @@ class Coriolis final : public dynamics::ExternalField {
  public:
   explicit Coriolis(double omega) : omega_{0.0, 0.0, omega} {}
   void add_forces(const sim::ParticleState& s, double, std::vector<Vec3>& force) const override {
-    for (std::size_t i = 0; i < s.owned; ++i) force[i] -= 2.0 * s.mass[i] * cross(omega_, s.velocity[i]);
+    for (std::size_t i = 0; i < s.owned; ++i)
+      force[i] -= 2.0 * s.mass[i] * cross(omega_, s.velocity[i]);
   }
   double potential_energy(const sim::ParticleState&) const override { return 0.0; }
   std::string describe() const override { return "Coriolis"; }

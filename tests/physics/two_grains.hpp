@@ -17,16 +17,15 @@ struct Grain {
   Vec3 position;
   Vec3 velocity;
   Vec3 angular_velocity;
-  double radius = 0.01;      // [m]
-  double density = 3200.0;   // [kg/m^3]
+  double radius = 0.01;     // [m]
+  double density = 3200.0;  // [kg/m^3]
   bool fixed = false;
 };
 
 inline std::unique_ptr<sim::Simulation> make_simulation(
     const std::vector<Grain>& grains, const contact::ContactParameters& contact, double dt,
     std::vector<std::unique_ptr<dynamics::ExternalField>> fields = {},
-    std::vector<std::unique_ptr<dynamics::Wall>> walls = {},
-    contact::WallParameters wall = {}) {
+    std::vector<std::unique_ptr<dynamics::Wall>> walls = {}, contact::WallParameters wall = {}) {
   sim::SimulationSetup setup;
   std::uint64_t id = 0;
   for (const auto& g : grains) {
@@ -46,7 +45,8 @@ inline std::unique_ptr<sim::Simulation> make_simulation(
 class RampedGravity final : public dynamics::ExternalField {
  public:
   RampedGravity(const Vec3& g, double ramp) : g_(g), ramp_(ramp) {}
-  void add_forces(const sim::ParticleState& s, double time, std::vector<Vec3>& force) const override {
+  void add_forces(const sim::ParticleState& s, double time,
+                  std::vector<Vec3>& force) const override {
     const double scale = std::min(1.0, time / ramp_);
     for (std::size_t i = 0; i < s.owned; ++i) {
       if (!s.fixed[i]) force[i] += s.mass[i] * scale * g_;

@@ -8,8 +8,8 @@
 namespace regolith::testing {
 
 struct BruteForceBody {
-  double radius = 1700.0;  // [m] arbitrary: the non-dimensional results must not depend on it
-  double mu = 3.1;         // [m^3/s^2]
+  double radius = 1700.0;    // [m] arbitrary: the non-dimensional results must not depend on it
+  double mu = 3.1;           // [m^3/s^2]
   double grain_mass = 0.02;  // [kg]
 };
 

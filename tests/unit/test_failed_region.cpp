@@ -33,8 +33,8 @@ TEST(FailedRegion, MatchesBruteForceMembershipAndModeOnALatitudeGrid) {
         const double latitude = degrees_to_radians(lat_deg);
         bool near_edge = false;
         for (const auto& i : region) {
-          near_edge |= std::abs(latitude - i.lo) < edge_margin ||
-                       std::abs(latitude - i.hi) < edge_margin;
+          near_edge |=
+              std::abs(latitude - i.lo) < edge_margin || std::abs(latitude - i.hi) < edge_margin;
         }
         if (near_edge) continue;
         const bool expected = testing::brute_force_failure_spin(latitude, bond, theta) <= spin;

@@ -93,8 +93,8 @@ TEST(ShippedCatalog, LoadsWithTheDocumentedRowCounts) {
   CatalogFilter filter;
   filter.min_quality = QualityCode::parse("1-", "u");
   filter.include_period_limits = true;
-  const auto all = read_lcdb_catalog(std::string(REGOLITH_DATA_DIR) + "/lcdb/lcdb_spin_diameter.csv",
-                                     filter);
+  const auto all =
+      read_lcdb_catalog(std::string(REGOLITH_DATA_DIR) + "/lcdb/lcdb_spin_diameter.csv", filter);
   EXPECT_EQ(all.rows, 33475u);
   EXPECT_EQ(all.skipped_no_diameter, 33475u - 33453u);
   const auto useful = read_lcdb_catalog(
