@@ -45,3 +45,12 @@ add_library(regolith_dem_io
   io/toml_reader.cpp
 )
 target_link_libraries(regolith_dem_io PUBLIC regolith_dem regolith_io tomlplusplus::tomlplusplus PRIVATE regolith_warnings)
+
+# The asteroid lune scenario: shell gravity, rotating frame, lune walls.
+add_library(regolith_scenario
+  scenario/dem_bond_number.cpp
+  scenario/lune_geometry.cpp
+  scenario/rotating_frame.cpp
+  scenario/shell_gravity.cpp
+)
+target_link_libraries(regolith_scenario PUBLIC regolith_dem PRIVATE regolith_warnings)

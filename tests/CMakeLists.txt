@@ -24,6 +24,7 @@ add_executable(regolith_physics_tests
   physics/test_checkpoint.cpp
   physics/test_cohesive_pair.cpp
   physics/test_damped_pile.cpp
+  physics/test_lune_scenario.cpp
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp
@@ -31,5 +32,5 @@ add_executable(regolith_physics_tests
   physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
-target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io GTest::gtest_main regolith_warnings)
+target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io regolith_scenario GTest::gtest_main regolith_warnings)
 gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVERY_TIMEOUT 60)

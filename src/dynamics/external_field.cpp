@@ -11,7 +11,7 @@ void UniformGravity::add_forces(const sim::ParticleState& state, double /*time*/
   }
 }
 
-double UniformGravity::potential_energy(const sim::ParticleState& state) const {
+double UniformGravity::potential_energy(const sim::ParticleState& state, double /*time*/) const {
   double u = 0.0;
   for (std::size_t i = 0; i < state.owned; ++i) {
     if (!state.fixed[i]) u -= state.mass[i] * dot(g_, state.position[i]);

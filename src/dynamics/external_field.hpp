@@ -18,8 +18,8 @@ class ExternalField {
   /// Adds this field's force [N] on each owned grain to `force`.
   virtual void add_forces(const sim::ParticleState& state, double time,
                           std::vector<Vec3>& force) const = 0;
-  /// [J] potential energy of the owned grains in this field (0 if it has none).
-  virtual double potential_energy(const sim::ParticleState& state) const = 0;
+  /// [J] potential energy of the owned grains in this field at `time` (0 if it has none).
+  virtual double potential_energy(const sim::ParticleState& state, double time) const = 0;
   /// [W] power the field removes from the grains (a drag); 0 for conservative fields.
   virtual double dissipated_power(const sim::ParticleState& /*state*/) const { return 0.0; }
   virtual std::string describe() const = 0;
@@ -31,7 +31,7 @@ class UniformGravity final : public ExternalField {
   explicit UniformGravity(const Vec3& acceleration) : g_(acceleration) {}
   void add_forces(const sim::ParticleState& state, double time,
                   std::vector<Vec3>& force) const override;
-  double potential_energy(const sim::ParticleState& state) const override;
+  double potential_energy(const sim::ParticleState& state, double time) const override;
   std::string describe() const override;
   const Vec3& acceleration() const { return g_; }
 

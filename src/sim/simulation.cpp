@@ -244,7 +244,7 @@ EnergyLedger Simulation::energy() const {
   ledger.tangential_spring = tally_.tangential_energy;
   ledger.rolling_spring = tally_.rolling_energy;
   ledger.wall_elastic = tally_.wall_energy;
-  for (const auto& field : fields_) ledger.field_potential += field->potential_energy(s);
+  for (const auto& field : fields_) ledger.field_potential += field->potential_energy(s, time_);
   return ledger;
 }
 

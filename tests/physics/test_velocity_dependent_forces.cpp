@@ -18,7 +18,7 @@ class LinearDrag final : public dynamics::ExternalField {
   void add_forces(const sim::ParticleState& s, double, std::vector<Vec3>& force) const override {
     for (std::size_t i = 0; i < s.owned; ++i) force[i] -= rate_ * s.mass[i] * s.velocity[i];
   }
-  double potential_energy(const sim::ParticleState&) const override { return 0.0; }
+  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "linear drag"; }
 
  private:
@@ -34,7 +34,7 @@ class Coriolis final : public dynamics::ExternalField {
     for (std::size_t i = 0; i < s.owned; ++i)
       force[i] -= 2.0 * s.mass[i] * cross(omega_, s.velocity[i]);
   }
-  double potential_energy(const sim::ParticleState&) const override { return 0.0; }
+  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "Coriolis"; }
 
  private:

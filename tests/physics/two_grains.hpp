@@ -52,7 +52,7 @@ class RampedGravity final : public dynamics::ExternalField {
       if (!s.fixed[i]) force[i] += s.mass[i] * scale * g_;
     }
   }
-  double potential_energy(const sim::ParticleState&) const override { return 0.0; }
+  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "ramped uniform acceleration"; }
 
  private:

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <memory>
+
+#include "dynamics/wall.hpp"
+
+// The lune of the paper mapped to a box: x along the meridian (latitude = x / R, from -pi R / 2
+// at the south pole to +pi R / 2 at the north pole), y across, z up from the core surface
+// (r = R + z). At latitude delta and height z the lune is r cos(delta) d_lambda wide, so its two
+// frictionless side walls are the surfaces y = +-w(x, z), w = (R + z) cos(x / R) d_lambda / 2,
+// which meet at the poles.
+
+namespace regolith::scenario {
+
+struct LuneGeometry {
+  double radius;        ///< R [m], the core surface (the floor)
+  double width_angle;   ///< d_lambda [rad], in (0, pi)
+
+  void validate() const;
+  double latitude(double x) const { return x / radius; }
+  /// [m] full width of the lune at meridian coordinate x and height z.
+  double width(double x, double z) const;
+  double pole_to_pole_length() const;  ///< pi R [m]
+};
+
+/// The side wall at y = +w (side = +1) or y = -w (side = -1), as a signed-distance surface:
+/// d ~ (w - |y|) / |grad|, accurate to first order in the wall's slope, which is below
+/// d_lambda / 2 everywhere.
+std::unique_ptr<dynamics::Wall> lune_side_wall(const LuneGeometry& lune, int side);
+
+}  // namespace regolith::scenario

@@ -1,0 +1,67 @@
+#include "scenario/rotating_frame.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/input_error.hpp"
+
+namespace regolith::scenario {
+
+SpinSchedule SpinSchedule::constant(double omega) {
+  return {[omega](double) { return omega; }, [](double) { return 0.0; }};
+}
+
+FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double omega, double omega_rate,
+                         double reference_radius) {
+  const double latitude = x.x / reference_radius;
+  const double c = std::cos(latitude);
+  const double s = std::sin(latitude);
+  const double r = reference_radius + x.z;
+  const Vec3 axis{c, 0.0, s};
+  FrameForces f;
+  f.centrifugal = m * r * omega * omega * Vec3{-s * c, 0.0, c * c};
+  f.coriolis = -2.0 * m * omega * cross(axis, v);
+  f.euler = -m * omega_rate * cross(axis, Vec3{0.0, 0.0, r});
+  return f;
+}
+
+RotatingFrameField::RotatingFrameField(RotatingFrameOptions options, SpinSchedule spin)
+    : options_(options), spin_(std::move(spin)) {
+  require_positive("reference_radius", options_.reference_radius, "m");
+}
+
+void RotatingFrameField::add_forces(const sim::ParticleState& s, double time,
+                                    std::vector<Vec3>& force) const {
+  const double omega = spin_.rate(time);
+  const double omega_rate = spin_.acceleration(time);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.fixed[i]) continue;
+    const auto f = frame_forces(s.mass[i], s.position[i], s.velocity[i], omega, omega_rate,
+                                options_.reference_radius);
+    if (options_.centrifugal) force[i] += f.centrifugal;
+    if (options_.coriolis) force[i] += f.coriolis;
+    if (options_.euler) force[i] += f.euler;
+  }
+}
+
+double RotatingFrameField::potential_energy(const sim::ParticleState& s, double time) const {
+  if (!options_.centrifugal) return 0.0;
+  const double omega = spin_.rate(time);
+  double u = 0.0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    if (s.fixed[i]) continue;
+    const double c = std::cos(s.position[i].x / options_.reference_radius);
+    const double r = options_.reference_radius + s.position[i].z;
+    u -= 0.5 * s.mass[i] * r * r * omega * omega * c * c;
+  }
+  return u;
+}
+
+std::string RotatingFrameField::describe() const {
+  return fmt::format("rotating frame (R = {} m): centrifugal {}, Coriolis {}, Euler {}",
+                     options_.reference_radius, options_.centrifugal ? "on" : "off",
+                     options_.coriolis ? "on" : "off", options_.euler ? "on" : "off");
+}
+
+}  // namespace regolith::scenario
