@@ -122,14 +122,21 @@ std::pair<sim::ParticleState, double> resized_bed(const sim::ParticleState& bed,
   return {std::move(s), static_cast<double>(copies) * box_x};
 }
 
-double time_rate(const sim::ParticleState& grains, double length, std::size_t steps) {
+struct Timing {
+  double rate;           // grain-steps/s
+  std::size_t rebuilds;  // neighbour-list builds during the timed steps
+};
+
+Timing time_rate(const sim::ParticleState& grains, double length, std::size_t steps) {
   auto sim = make(grains, length);
   sim->run(10);
+  const std::size_t builds = sim->neighbors().builds();
   const auto t0 = std::chrono::steady_clock::now();
   sim->run(steps);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return static_cast<double>(grains.owned) * static_cast<double>(steps) / seconds;
+  return {static_cast<double>(grains.owned) * static_cast<double>(steps) / seconds,
+          sim->neighbors().builds() - builds};
 }
 
 long peak_rss_kb() {
@@ -203,10 +210,15 @@ int main(int argc, char** argv) {
       const auto [beds, length] = resized_bed(bed, n);
       const std::size_t scaled_steps = std::max<std::size_t>(50, 10000000 / beds.owned);
       std::vector<double> r;
-      for (int k = 0; k < repeats; ++k) r.push_back(time_rate(beds, length, scaled_steps));
+      std::size_t rebuilds = 0;
+      for (int k = 0; k < repeats; ++k) {
+        const Timing t = time_rate(beds, length, scaled_steps);
+        r.push_back(t.rate);
+        rebuilds = t.rebuilds;
+      }
       std::sort(r.begin(), r.end());
-      fmt::print("  {:>7} grains: {:.4g} ({:.2f})\n", beds.owned, r[r.size() / 2],
-                 r[r.size() / 2] / median);
+      fmt::print("  {:>7} grains: {:.4g} ({:.2f}), {} list rebuilds in {} steps\n", beds.owned,
+                 r[r.size() / 2], r[r.size() / 2] / median, rebuilds, scaled_steps);
     }
   }
   return 0;
