@@ -14,7 +14,8 @@ void check(double mean_radius, double density, double gravity) {
 
 }  // namespace
 
-double dem_bond_number(double tensile_strength, double mean_radius, double density, double gravity) {
+double dem_bond_number(double tensile_strength, double mean_radius, double density,
+                       double gravity) {
   check(mean_radius, density, gravity);
   require_non_negative("tensile_strength", tensile_strength, "Pa");
   return 3.0 * tensile_strength / (4.0 * mean_radius * density * gravity);

@@ -13,8 +13,8 @@
 namespace regolith::scenario {
 
 struct LuneGeometry {
-  double radius;        ///< R [m], the core surface (the floor)
-  double width_angle;   ///< d_lambda [rad], in (0, pi)
+  double radius;       ///< R [m], the core surface (the floor)
+  double width_angle;  ///< d_lambda [rad], in (0, pi)
 
   void validate() const;
   double latitude(double x) const { return x / radius; }

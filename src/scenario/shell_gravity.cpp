@@ -27,7 +27,8 @@ double shell_gravity(const ShellBody& b, double r) {
 
 double shell_potential(const ShellBody& b, double r) {
   const double k = 4.0 / 3.0 * pi * gravitational_constant;
-  const double a = k * b.core_radius * b.core_radius * b.core_radius * (b.grain_density - b.shell_density());
+  const double a =
+      k * b.core_radius * b.core_radius * b.core_radius * (b.grain_density - b.shell_density());
   const double c = k * b.shell_density();
   return a * (1.0 / b.core_radius - 1.0 / r) + 0.5 * c * (r * r - b.core_radius * b.core_radius);
 }

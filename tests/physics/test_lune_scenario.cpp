@@ -27,13 +27,15 @@ TEST(ShellGravity, FollowsThePapersEquation) {
   EXPECT_NEAR(shell_gravity(body, 1.70), 1.3e-6, 0.2e-6);  // "surface gravity ~1e-6 m/s^2"
   // A full-density shell is a uniform sphere: g = (4/3) pi G rho r.
   const ShellBody uniform{1.58, 1.70, 3200.0, 1.0};
-  EXPECT_NEAR(shell_gravity(uniform, 1.65), 4.0 / 3.0 * pi * gravitational_constant * 3200.0 * 1.65, 1e-18);
+  EXPECT_NEAR(shell_gravity(uniform, 1.65), 4.0 / 3.0 * pi * gravitational_constant * 3200.0 * 1.65,
+              1e-18);
 }
 
 TEST(ShellGravity, PotentialIsTheIntegralOfGravity) {
   for (double r : {1.59, 1.64, 1.69}) {
     const double h = 1e-4;
-    const double derivative = (shell_potential(body, r + h) - shell_potential(body, r - h)) / (2 * h);
+    const double derivative =
+        (shell_potential(body, r + h) - shell_potential(body, r - h)) / (2 * h);
     EXPECT_NEAR(derivative / shell_gravity(body, r), 1.0, 1e-7);  // central difference, O(h^2)
   }
   EXPECT_DOUBLE_EQ(shell_potential(body, body.core_radius), 0.0);
@@ -70,7 +72,8 @@ std::unique_ptr<sim::Simulation> grain_at_30_degrees(RotatingFrameOptions option
   if (with_floor) fields.push_back(std::make_unique<ShellGravityField>(body));
   fields.push_back(std::make_unique<RotatingFrameField>(options, SpinSchedule::constant(omega)));
   std::vector<std::unique_ptr<dynamics::Wall>> walls;
-  if (with_floor) walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
+  if (with_floor)
+    walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
   return testing::make_simulation({{{pi / 6.0 * radius, 0.0, grain}, velocity, {}, grain}},
                                   testing::elastic_hertz(), 1e-3, std::move(fields),
                                   std::move(walls));
@@ -82,7 +85,8 @@ TEST(RotatingFrame, FreeGrainOnTheFrictionlessFloorAcceleratesTowardTheEquator) 
   auto sim = grain_at_30_degrees(options, omega, {}, true);
   sim->run(2000);  // 2 s: the grain slides ~0.2 um
   const double r = body.core_radius + 0.0125;
-  const double expected = -r * omega * omega * std::cos(pi / 6.0) * std::sin(pi / 6.0) * sim->time();
+  const double expected =
+      -r * omega * omega * std::cos(pi / 6.0) * std::sin(pi / 6.0) * sim->time();
   EXPECT_NEAR(sim->state().velocity[0].x / expected, 1.0, 0.01);
   EXPECT_GT(sim->last_tally().wall_contacts, 0u);  // it stayed on the floor
 }
@@ -138,7 +142,8 @@ TEST(DemBondNumber, IsTheMeanGrainsCohesivePullOverItsWeight) {
   const double f_c = contact::cohesive_force(r, r, sigma);
   const double weight = rho * 4.0 / 3.0 * pi * r * r * r * g;
   EXPECT_NEAR(dem_bond_number(sigma, r, rho, g), f_c / weight, 1e-9 * f_c / weight);
-  EXPECT_NEAR(tensile_strength_for_bond(dem_bond_number(sigma, r, rho, g), r, rho, g), sigma, 1e-12);
+  EXPECT_NEAR(tensile_strength_for_bond(dem_bond_number(sigma, r, rho, g), r, rho, g), sigma,
+              1e-12);
 }
 
 }  // namespace
