@@ -25,6 +25,7 @@ add_executable(regolith_physics_tests
   physics/test_cohesive_pair.cpp
   physics/test_damped_pile.cpp
   physics/test_lune_scenario.cpp
+  physics/test_periodic.cpp
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp

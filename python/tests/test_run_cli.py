@@ -124,3 +124,29 @@ radius = 0.01
     proc = run(cli, "run", str(bad), "--out", str(tmp_path / "bad"))
     assert proc.returncode == 2
     assert 'grains.grain[0].material = "granite": no such [[materials]] name' in proc.stderr
+
+
+def test_periodic_domain(cli, tmp_path):
+    body = """
+[run]
+duration = 0.05
+time_step = 1e-4
+[domain]
+periodic = ["x"]
+lo = [0.0, -0.1, -0.1]
+hi = [0.2, 0.1, 0.1]
+[[grains.grain]]
+position = [0.19, 0.0, 0.0]
+velocity = [1.0, 0.0, 0.0]
+radius = 0.01
+"""
+    scene = write_scene(tmp_path, body)
+    out = tmp_path / "out"
+    proc = run(cli, "run", str(scene), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    last = sorted(n for n in os.listdir(out) if n.endswith(".csv") and n.startswith("grains_"))[-1]
+    x = float(list(csv.DictReader(open(out / last)))[0]["x_m"])
+    assert x == pytest.approx(0.19 + 0.05 - 0.2, abs=1e-9)  # wrapped through the x faces
+    bad = write_scene(tmp_path, body.replace('periodic = ["x"]', 'periodic = ["w"]'))
+    proc = run(cli, "run", str(bad), "--out", str(tmp_path / "bad"))
+    assert proc.returncode == 2 and "domain.periodic" in proc.stderr

@@ -227,6 +227,33 @@ Scene load_scene(const std::filesystem::path& path) {
   walls.finish();
   w.validate(fmt::format("{}walls.", walls.where()));
 
+  TomlReader domain = top.table("domain");
+  if (const toml::node* axes = domain.raw("periodic")) {
+    const toml::array* list = axes->as_array();
+    if (!list) {
+      throw InputError(
+          fmt::format("{}domain.periodic: must be an array of axis names, e.g. [\"x\", \"y\"]",
+                      domain.where("periodic")));
+    }
+    for (const auto& item : *list) {
+      const auto name = item.value<std::string>();
+      const int axis =
+          !name ? -1 : (*name == "x" ? 0 : (*name == "y" ? 1 : (*name == "z" ? 2 : -1)));
+      if (axis < 0) {
+        throw InputError(fmt::format("{}domain.periodic: each entry must be \"x\", \"y\" or \"z\"",
+                                     domain.where("periodic")));
+      }
+      setup.options.periodic[static_cast<std::size_t>(axis)] = true;
+    }
+  }
+  const bool any_periodic =
+      setup.options.periodic[0] || setup.options.periodic[1] || setup.options.periodic[2];
+  if (any_periodic) {
+    setup.options.box_lo = domain.required_vector("lo");
+    setup.options.box_hi = domain.required_vector("hi");
+  }
+  domain.finish();
+
   TomlReader gravity = top.table("gravity");
   const Vec3 g = gravity.vector("acceleration", {});
   gravity.finish();

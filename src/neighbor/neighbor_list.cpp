@@ -169,7 +169,10 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
             const std::size_t cc = (z * d[1] + y) * d[0] + x;
             for (std::uint32_t s = cell_start_[cc]; s < cell_start_[cc + 1]; ++s) {
               const std::uint32_t j = sorted_[s];
-              if (j < owned && j <= i) continue;  // each owned pair once; ghosts always
+              // Each pair once: owned pairs by index; a grain and a ghost (a copy of a grain
+              // owned elsewhere, with that grain's id) only from the side of the smaller id,
+              // since the partner sees a ghost of this grain too. A grain's own image is skipped.
+              if (j < owned ? j <= i : state.id[j] <= state.id[i]) continue;
               const double range = state.radius[i] + state.radius[j] + skin_;
               if (norm2(state.position[j] - xi) < range * range) neighbors_.push_back(j);
             }

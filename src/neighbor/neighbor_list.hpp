@@ -9,7 +9,8 @@
 #include "sim/particle_state.hpp"
 
 // Verlet neighbour list built from linked cells. Each owned grain i lists the grains j within
-// r_i + r_j + skin: owned j > i (a half list, so each owned pair appears once) and every ghost.
+// r_i + r_j + skin: owned j > i and ghosts whose id exceeds i's (a half list: each pair once,
+// its force on a ghost folded back onto the ghost's owner by the simulation).
 // The list is rebuilt when any grain has moved more than half the skin since the last build, so
 // no pair can come into contact unseen. Contact histories live beside the list entries and are
 // carried across rebuilds by grain-id pair.
@@ -33,6 +34,9 @@ class NeighborList {
   std::size_t builds() const { return builds_; }
   double skin() const { return skin_; }
 
+  /// True when some grain has moved more than half the skin since the last build.
+  bool needs_rebuild(const sim::ParticleState& state) const;
+
   /// Non-zero contact histories keyed by (smaller id, larger id), for checkpoints and tests.
   struct StoredHistory {
     std::uint64_t id_a;
@@ -47,7 +51,6 @@ class NeighborList {
  private:
   void rebuild(const sim::ParticleState& state);
   std::vector<StoredHistory> stored_histories_by_id(const std::vector<std::uint64_t>& ids) const;
-  bool needs_rebuild(const sim::ParticleState& state) const;
 
   double skin_;
   std::vector<std::size_t> offsets_;

@@ -26,7 +26,26 @@ void ParticleState::add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3&
   ++owned;
 }
 
+void ParticleState::add_ghost(std::size_t owner, const Vec3& shift) {
+  id.push_back(id[owner]);
+  position.push_back(position[owner] + shift);
+  velocity.push_back(velocity[owner]);
+  angular_velocity.push_back(angular_velocity[owner]);
+  force.push_back({});
+  torque.push_back({});
+  radius.push_back(radius[owner]);
+  mass.push_back(mass[owner]);
+  inverse_mass.push_back(inverse_mass[owner]);
+  inverse_inertia.push_back(inverse_inertia[owner]);
+  fixed.push_back(fixed[owner]);
+  material.push_back(material[owner]);
+  ghost_owner.push_back(static_cast<std::uint32_t>(owner));
+  ghost_shift.push_back(shift);
+}
+
 void ParticleState::clear_ghosts() {
+  ghost_owner.clear();
+  ghost_shift.clear();
   id.resize(owned);
   position.resize(owned);
   velocity.resize(owned);

@@ -27,12 +27,20 @@ struct ParticleState {
   std::vector<std::uint8_t> fixed;      ///< 1: held in place (velocity and spin stay as given)
   std::vector<std::uint16_t> material;  ///< index into the contact material table
   std::size_t owned = 0;
+  // For each ghost k (grain owned + k): the owned grain it copies and the shift of its position
+  // (a periodic image is its owner moved by a box length).
+  std::vector<std::uint32_t> ghost_owner;
+  std::vector<Vec3> ghost_shift;
 
   std::size_t size() const { return id.size(); }
 
   /// Appends an owned grain (before any ghost). Solid sphere: I = 2/5 m r^2.
   void add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,
                  double density, bool is_fixed, std::uint16_t material_index = 0);
+
+  /// Appends a ghost copy of owned grain `owner`, displaced by `shift` [m]; it keeps the
+  /// owner's id, so contact histories follow the pair whichever image touches.
+  void add_ghost(std::size_t owner, const Vec3& shift);
 
   /// Drops all ghost copies, leaving the owned grains.
   void clear_ghosts();

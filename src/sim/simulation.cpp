@@ -1,5 +1,6 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -87,10 +88,124 @@ Simulation::Simulation(SimulationSetup setup)
   }
   // Ghosts (none yet) would carry their owner's mid-step velocities; until then they drift with
   // their current ones.
-  drift_velocity_ = state_.velocity;
-  drift_angular_velocity_ = state_.angular_velocity;
-  neighbors_.update(state_, true);
+  periodic_ = options_.periodic[0] || options_.periodic[1] || options_.periodic[2];
+  if (periodic_) {
+    double r_max = 0.0;
+    for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
+    const double range = 2.0 * r_max + neighbors_.skin();
+    const char* axes[] = {"x", "y", "z"};
+    const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
+    const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
+    for (int a = 0; a < 3; ++a) {
+      if (options_.periodic[a] && !(hi[a] - lo[a] > 2.0 * range)) {
+        throw InputError(fmt::format(
+            "periodic {} length {} m: must exceed twice the interaction range (2 x {} m)", axes[a],
+            format_number(hi[a] - lo[a]), format_number(range)));
+      }
+    }
+  }
+  state_.clear_ghosts();
+  update_neighbors(true);
   compute_forces();
+}
+
+bool Simulation::wrap_positions() {
+  ParticleState& s = state_;
+  const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
+  const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
+  bool wrapped = false;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    double* x[] = {&s.position[i].x, &s.position[i].y, &s.position[i].z};
+    for (int a = 0; a < 3; ++a) {
+      if (!options_.periodic[a] || (*x[a] >= lo[a] && *x[a] < hi[a])) continue;
+      const double length = hi[a] - lo[a];
+      *x[a] -= length * std::floor((*x[a] - lo[a]) / length);
+      wrapped = true;
+    }
+  }
+  return wrapped;
+}
+
+void Simulation::make_ghosts() {
+  ParticleState& s = state_;
+  s.clear_ghosts();
+  const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
+  const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < s.owned; ++i) r_max = std::max(r_max, s.radius[i]);
+  const double margin = 2.0 * r_max + neighbors_.skin();
+  auto component = [](Vec3& v, int a) -> double& { return a == 0 ? v.x : (a == 1 ? v.y : v.z); };
+  // Images shifted by -L, 0, +L along each periodic axis (not all zero) that fall within the
+  // interaction margin of the box.
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    for (int sx = -1; sx <= 1; ++sx) {
+      for (int sy = -1; sy <= 1; ++sy) {
+        for (int sz = -1; sz <= 1; ++sz) {
+          const int shift_index[] = {sx, sy, sz};
+          if (sx == 0 && sy == 0 && sz == 0) continue;
+          Vec3 shift;
+          bool inside = true;
+          for (int a = 0; a < 3 && inside; ++a) {
+            if (shift_index[a] == 0) continue;
+            if (!options_.periodic[a]) {
+              inside = false;
+              break;
+            }
+            component(shift, a) = shift_index[a] * (hi[a] - lo[a]);
+            Vec3 p = s.position[i];
+            const double image = component(p, a) + component(shift, a);
+            inside = image > lo[a] - margin && image < hi[a] + margin;
+          }
+          if (inside) s.add_ghost(i, shift);
+        }
+      }
+    }
+  }
+  drift_velocity_.resize(s.size());
+  drift_angular_velocity_.resize(s.size());
+  update_ghosts();
+}
+
+void Simulation::update_ghosts() {
+  ParticleState& s = state_;
+  for (std::size_t g = s.owned; g < s.size(); ++g) {
+    const std::size_t k = g - s.owned;
+    const std::size_t owner = s.ghost_owner[k];
+    s.position[g] = s.position[owner] + s.ghost_shift[k];
+    s.velocity[g] = s.velocity[owner];
+    s.angular_velocity[g] = s.angular_velocity[owner];
+    drift_velocity_[g] = drift_velocity_[owner];
+    drift_angular_velocity_[g] = drift_angular_velocity_[owner];
+  }
+}
+
+void Simulation::fold_ghost_forces() {
+  ParticleState& s = state_;
+  for (std::size_t g = s.owned; g < s.size(); ++g) {
+    const std::size_t owner = s.ghost_owner[g - s.owned];
+    s.force[owner] += s.force[g];
+    s.torque[owner] += s.torque[g];
+    s.force[g] = {};
+    s.torque[g] = {};
+  }
+}
+
+void Simulation::update_neighbors(bool force_rebuild) {
+  drift_velocity_.resize(state_.size());
+  drift_angular_velocity_.resize(state_.size());
+  if (!periodic_) {
+    neighbors_.update(state_, force_rebuild);
+    return;
+  }
+  // Wrapping as soon as a grain crosses a face (not at list builds) keeps the trajectory
+  // independent of when the list happens to be rebuilt, so a resumed run matches bit for bit.
+  const bool wrapped = wrap_positions();
+  if (!force_rebuild && !wrapped) {
+    update_ghosts();
+    if (!neighbors_.needs_rebuild(state_)) return;
+  }
+  make_ghosts();
+  neighbors_.update(state_, true);
 }
 
 template <class Law>
@@ -174,6 +289,7 @@ void Simulation::compute_forces() {
   }
   tally_ = {};
   std::visit([&](const auto& law) { pair_forces(law); }, law_);
+  fold_ghost_forces();
   wall_forces();
   for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
   max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
@@ -207,7 +323,7 @@ void Simulation::step() {
     s.angular_velocity[i] += half * alpha_old[i];
   }
   time_ += dt;
-  neighbors_.update(s);
+  update_neighbors(false);
   double field_power = 0.0;
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
   compute_forces();
@@ -253,14 +369,19 @@ EnergyLedger Simulation::energy() const {
 namespace regolith::sim {
 
 Snapshot Simulation::snapshot() const {
-  return {state_,          time_,
-          steps_,          dissipated_,
-          tally_,          max_overlap_ratio_,
-          overlap_warned_, neighbors_.stored_histories(state_)};
+  Snapshot snapshot{state_,          time_,
+                    steps_,          dissipated_,
+                    tally_,          max_overlap_ratio_,
+                    overlap_warned_, neighbors_.stored_histories(state_)};
+  snapshot.grains.clear_ghosts();  // remade from the owned grains on restore
+  return snapshot;
 }
 
 void Simulation::restore(const Snapshot& snapshot) {
-  if (snapshot.grains.owned != state_.owned || snapshot.grains.id != state_.id) {
+  const bool same_grains =
+      snapshot.grains.owned == state_.owned && snapshot.grains.size() == snapshot.grains.owned &&
+      std::equal(snapshot.grains.id.begin(), snapshot.grains.id.end(), state_.id.begin());
+  if (!same_grains) {
     throw InputError(
         fmt::format("the checkpoint holds {} grains that do not match this scene's {} (ids differ)",
                     snapshot.grains.owned, state_.owned));
@@ -274,7 +395,7 @@ void Simulation::restore(const Snapshot& snapshot) {
   overlap_warned_ = snapshot.overlap_warned;
   // The forces stored with the grains are those of the interrupted step (evaluated with its
   // predicted velocities); they must not be recomputed, or the continuation would differ.
-  neighbors_.update(state_, true);
+  update_neighbors(true);
   neighbors_.restore_histories(state_, snapshot.histories);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <variant>
@@ -28,6 +29,12 @@ struct SimulationOptions {
   double time_step = 0.0;         ///< [s], > 0
   double skin = 0.0;              ///< [m] Verlet skin; 0: 10 % of the mean grain diameter
   double overlap_warning = 0.01;  ///< warn once when an overlap exceeds this fraction of a radius
+  /// Periodic axes (x, y, z) and the box they wrap around [m]: a grain leaving through one face
+  /// re-enters through the other, and grains near a face touch ghost images of those near the
+  /// opposite one. Each periodic length must exceed twice the interaction range.
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3 box_lo;
+  Vec3 box_hi;
 };
 
 /// Fixed grains are kinematically prescribed: contacts and fields do not move them; they keep
@@ -102,6 +109,17 @@ class Simulation {
   static LawVariant law_for(const contact::ContactParameters& p, double damping);
 
   void compute_forces();
+  bool is_periodic() const { return periodic_; }
+  /// Wraps owned grains that left the periodic box back into it; true if any did.
+  bool wrap_positions();
+  /// Makes the ghost images of the grains near the periodic faces.
+  void make_ghosts();
+  /// Moves the ghosts with their owners (between neighbour-list builds).
+  void update_ghosts();
+  /// Adds the forces and torques on ghosts to their owners, in ghost order.
+  void fold_ghost_forces();
+  /// Wraps, refreshes ghosts and the neighbour list as needed, before a force evaluation.
+  void update_neighbors(bool force_rebuild);
   template <class Law>
   void pair_forces(const Law& law);
   void wall_forces();
@@ -126,6 +144,7 @@ class Simulation {
   std::vector<std::string> warnings_;
   std::vector<Vec3> accel_old_;  // scratch of step(), kept to avoid an allocation per step
   std::vector<Vec3> alpha_old_;
+  bool periodic_ = false;
   std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
   std::vector<Vec3> drift_angular_velocity_;
 };
