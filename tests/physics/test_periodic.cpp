@@ -13,15 +13,8 @@ std::unique_ptr<sim::Simulation> periodic(const std::vector<Grain>& grains,
                                           const contact::ContactParameters& p, double dt,
                                           std::array<bool, 3> axes,
                                           std::vector<std::unique_ptr<dynamics::Wall>> walls = {}) {
-  sim::SimulationSetup setup;
-  std::uint64_t id = 0;
-  for (const auto& g : grains) {
-    setup.grains.add_grain(id++, g.position, g.velocity, g.angular_velocity, g.radius, g.density,
-                           g.fixed);
-  }
-  setup.contact = p;
+  sim::SimulationSetup setup = make_setup(grains, p, dt);
   setup.walls = std::move(walls);
-  setup.options.time_step = dt;
   setup.options.periodic = axes;
   setup.options.box_lo = {0.0, 0.0, 0.0};
   setup.options.box_hi = {box, box, box};

@@ -22,10 +22,9 @@ struct Grain {
   bool fixed = false;
 };
 
-inline std::unique_ptr<sim::Simulation> make_simulation(
-    const std::vector<Grain>& grains, const contact::ContactParameters& contact, double dt,
-    std::vector<std::unique_ptr<dynamics::ExternalField>> fields = {},
-    std::vector<std::unique_ptr<dynamics::Wall>> walls = {}, contact::WallParameters wall = {}) {
+/// A setup with these grains (ids 0, 1, ...), contact law and time step; the rest default.
+inline sim::SimulationSetup make_setup(const std::vector<Grain>& grains,
+                                       const contact::ContactParameters& contact, double dt) {
   sim::SimulationSetup setup;
   std::uint64_t id = 0;
   for (const auto& g : grains) {
@@ -33,10 +32,18 @@ inline std::unique_ptr<sim::Simulation> make_simulation(
                            g.fixed);
   }
   setup.contact = contact;
+  setup.options.time_step = dt;
+  return setup;
+}
+
+inline std::unique_ptr<sim::Simulation> make_simulation(
+    const std::vector<Grain>& grains, const contact::ContactParameters& contact, double dt,
+    std::vector<std::unique_ptr<dynamics::ExternalField>> fields = {},
+    std::vector<std::unique_ptr<dynamics::Wall>> walls = {}, contact::WallParameters wall = {}) {
+  sim::SimulationSetup setup = make_setup(grains, contact, dt);
   setup.wall = wall;
   setup.fields = std::move(fields);
   setup.walls = std::move(walls);
-  setup.options.time_step = dt;
   return std::make_unique<sim::Simulation>(std::move(setup));
 }
 
