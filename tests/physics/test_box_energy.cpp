@@ -17,8 +17,7 @@ TEST(BoxEnergy, UndampedFrictionlessGrainsConserveEnergy) {
   auto p = elastic_hertz();
   contact::WallParameters wall;
   wall.youngs_modulus = 1e7;
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  auto fields = earth_gravity();
   const double dt = auto_time_step(grains, p, wall, 1.0);
   auto sim = make_simulation(grains, p, dt, std::move(fields),
                              box_walls(5 * spacing, 5 * spacing, 8 * spacing + 0.1), wall);

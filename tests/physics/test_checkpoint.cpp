@@ -20,8 +20,7 @@ std::unique_ptr<sim::Simulation> pile() {
   contact::WallParameters wall;
   wall.youngs_modulus = 1e8;
   wall.normal_damping = 1.0;
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  auto fields = earth_gravity();
   return make_simulation(grains, p, 2e-5, std::move(fields), box_walls(0.13, 0.13, 0.3), wall);
 }
 

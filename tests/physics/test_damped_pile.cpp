@@ -31,8 +31,7 @@ TEST(DampedPile, SettlesInsideTheBoxWithSmallOverlaps) {
   contact::WallParameters wall;
   wall.youngs_modulus = 1e9;
   wall.normal_damping = 2.0;
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  auto fields = earth_gravity();
   auto sim = make_simulation(grains, p, auto_time_step(grains, p, wall, 2.0), std::move(fields),
                              box_walls(lx, ly, lz), wall);
   const double e0 = sim->energy().total();

@@ -10,8 +10,7 @@ namespace regolith::testing {
 namespace {
 
 std::unique_ptr<sim::Simulation> falling_grain(std::unique_ptr<dynamics::Wall> wall, Vec3 start) {
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  auto fields = earth_gravity();
   std::vector<std::unique_ptr<dynamics::Wall>> walls;
   walls.push_back(std::move(wall));
   contact::WallParameters w;

@@ -22,6 +22,13 @@ struct Grain {
   bool fixed = false;
 };
 
+/// Earth's gravity, -9.81 m/s^2 along z, as the field list of a test scene.
+inline std::vector<std::unique_ptr<dynamics::ExternalField>> earth_gravity() {
+  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
+  fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  return fields;
+}
+
 /// A setup with these grains (ids 0, 1, ...), contact law and time step; the rest default.
 inline sim::SimulationSetup make_setup(const std::vector<Grain>& grains,
                                        const contact::ContactParameters& contact, double dt) {
