@@ -29,6 +29,7 @@ add_library(regolith_dem
   contact/contact_parameters.cpp
   contact/normal_damping.cpp
   dynamics/external_field.cpp
+  dynamics/stokes_drag.cpp
   dynamics/wall.cpp
   neighbor/neighbor_list.cpp
   sim/particle_state.cpp
@@ -40,6 +41,7 @@ target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE regolith_warning
 # Scene files and run outputs of the DEM engine.
 add_library(regolith_dem_io
   io/checkpoint.cpp
+  io/contact_table.cpp
   io/run_output.cpp
   io/scene.cpp
   io/toml_reader.cpp
@@ -54,3 +56,4 @@ add_library(regolith_scenario
   scenario/shell_gravity.cpp
 )
 target_link_libraries(regolith_scenario PUBLIC regolith_dem PRIVATE regolith_warnings)
+

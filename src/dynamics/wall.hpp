@@ -18,6 +18,9 @@ class Wall {
   /// Signed distance [m] of point x from the wall; writes the unit normal at the nearest point.
   virtual double signed_distance(const Vec3& x, Vec3& normal) const = 0;
   virtual std::string describe() const = 0;
+  /// Moves a wall that moves (the lune's closing side walls) to its place at `time` [s]; called
+  /// by the simulation before each force evaluation.
+  virtual void set_time(double /*time*/) {}
 };
 
 /// The plane through `point` with unit `normal` pointing into the domain.

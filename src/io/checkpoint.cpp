@@ -16,7 +16,7 @@ namespace regolith::io {
 namespace {
 
 constexpr char magic[8] = {'R', 'E', 'G', 'O', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;  // 2: grain tags, attachments
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -38,6 +38,10 @@ class Writer {
   void array(const std::vector<T>& v) {
     value<std::uint64_t>(v.size());
     bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void text(const std::string& t) {
+    value<std::uint64_t>(t.size());
+    bytes_.append(t);
   }
   const std::string& bytes() const { return bytes_; }
 
@@ -62,6 +66,13 @@ class Reader {
     std::vector<T> v(n);
     take(v.data(), n * sizeof(T));
     return v;
+  }
+  std::string text() {
+    const auto n = value<std::uint64_t>();
+    if (n > bytes_.size() - offset_) fail("a text runs past the end of the file");
+    std::string t(bytes_.data() + offset_, n);
+    offset_ += n;
+    return t;
   }
   bool done() const { return offset_ == bytes_.size(); }
   [[noreturn]] void fail(const std::string& what) const {
@@ -88,7 +99,8 @@ std::uint64_t layout() {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s) {
+void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s,
+                      const Attachments& attachments) {
   Writer w;
   w.value(layout());
   const auto& g = s.grains;
@@ -105,6 +117,7 @@ void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s)
   w.array(g.inverse_inertia);
   w.array(g.fixed);
   w.array(g.material);
+  w.array(g.tag);
   w.value(s.time);
   w.value(s.steps);
   w.value(s.dissipated);
@@ -112,6 +125,11 @@ void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s)
   w.value(s.max_overlap_ratio);
   w.value<std::uint8_t>(s.overlap_warned ? 1 : 0);
   w.array(s.histories);
+  w.value<std::uint64_t>(attachments.size());
+  for (const auto& [name, content] : attachments) {
+    w.text(name);
+    w.text(content);
+  }
 
   Writer file;
   for (char c : magic) file.value(c);
@@ -121,7 +139,7 @@ void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s)
   write_file_atomically(path, file.bytes() + w.bytes());
 }
 
-sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
+Checkpoint read_checkpoint_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("checkpoint {}: cannot open the file", path.string()));
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -146,7 +164,8 @@ sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
 
   Reader r(payload, path.string());
   if (r.value<std::uint64_t>() != layout()) r.fail("written by an incompatible build");
-  sim::Snapshot s;
+  Checkpoint file;
+  sim::Snapshot& s = file.snapshot;
   auto& g = s.grains;
   g.owned = r.value<std::uint64_t>();
   g.id = r.array<std::uint64_t>();
@@ -161,6 +180,7 @@ sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
   g.inverse_inertia = r.array<double>();
   g.fixed = r.array<std::uint8_t>();
   g.material = r.array<std::uint16_t>();
+  g.tag = r.array<std::uint8_t>();
   s.time = r.value<double>();
   s.steps = r.value<std::uint64_t>();
   s.dissipated = r.value<sim::EnergyLedger>();
@@ -168,12 +188,25 @@ sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
   s.max_overlap_ratio = r.value<double>();
   s.overlap_warned = r.value<std::uint8_t>() != 0;
   s.histories = r.array<neighbor::NeighborList::StoredHistory>();
+  const auto attachment_count = r.value<std::uint64_t>();
+  for (std::uint64_t k = 0; k < attachment_count; ++k) {
+    std::string name = r.text();
+    file.attachments[name] = r.text();
+  }
   if (!r.done()) r.fail("unexpected bytes after the last record");
   const std::size_t n = g.id.size();
-  if (g.position.size() != n || g.velocity.size() != n || g.radius.size() != n || g.owned > n) {
+  const auto same = [n](const auto& v) { return v.size() == n; };
+  if (!same(g.position) || !same(g.velocity) || !same(g.angular_velocity) || !same(g.force) ||
+      !same(g.torque) || !same(g.radius) || !same(g.mass) || !same(g.inverse_mass) ||
+      !same(g.inverse_inertia) || !same(g.fixed) || !same(g.material) || !same(g.tag) ||
+      g.owned != n) {
     r.fail("inconsistent grain arrays");
   }
-  return s;
+  return file;
+}
+
+sim::Snapshot read_checkpoint(const std::filesystem::path& path) {
+  return read_checkpoint_file(path).snapshot;
 }
 
 }  // namespace regolith::io

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "sim/simulation.hpp"
 
@@ -11,9 +13,22 @@
 
 namespace regolith::io {
 
-void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& snapshot);
+/// Named texts stored with a snapshot: what a protocol driver needs to continue (its stage, its
+/// logs), numbers written with 17 significant digits so they read back exactly.
+using Attachments = std::map<std::string, std::string>;
+
+struct Checkpoint {
+  sim::Snapshot snapshot;
+  Attachments attachments;
+};
+
+void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& snapshot,
+                      const Attachments& attachments = {});
 
 /// Throws InputError naming the file and what is wrong with it.
+Checkpoint read_checkpoint_file(const std::filesystem::path& path);
+
+/// The snapshot alone.
 sim::Snapshot read_checkpoint(const std::filesystem::path& path);
 
 }  // namespace regolith::io

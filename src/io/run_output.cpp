@@ -32,15 +32,16 @@ void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState
     const Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angular_velocity[i];
     out << fmt::format(
         "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}"
-        ",{},{}\n",
+        ",{},{},{}\n",
         s.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
         s.mass[i] / (4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i]),
-        static_cast<int>(s.fixed[i]), s.material[i]);
+        static_cast<int>(s.fixed[i]), s.material[i], s.tag[i]);
   }
   close_or_throw(out, path);
 }
 
-void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& s) {
+void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& s,
+                     const std::vector<GrainScalar>& extra) {
   auto out = open_or_throw(path);
   const std::size_t n = s.owned;
   out << "<?xml version=\"1.0\"?>\n"
@@ -74,6 +75,11 @@ void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState
   scalar("fixed", "UInt8", [&](std::size_t i) { return std::to_string(s.fixed[i]); });
   scalar("material", "UInt16", [&](std::size_t i) { return std::to_string(s.material[i]); });
   scalar("id", "UInt64", [&](std::size_t i) { return std::to_string(s.id[i]); });
+  scalar("tag", "UInt8", [&](std::size_t i) { return std::to_string(s.tag[i]); });
+  for (const auto& array : extra) {
+    scalar(array.name.c_str(), "Float64",
+           [&](std::size_t i) { return fmt::format("{:.9g}", array.values[i]); });
+  }
   out << "      </PointData>\n      <Verts>\n"
          "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << i << '\n';
@@ -96,20 +102,29 @@ void PvdSeries::write(const std::filesystem::path& path) const {
 }
 
 EnergyCsv::EnergyCsv(const std::filesystem::path& path) : out_(open_or_throw(path)) {
-  out_ << "time_s,kinetic_translational_j,kinetic_rotational_j,hertz_j,cohesion_j,"
-          "tangential_spring_j,rolling_spring_j,wall_elastic_j,field_potential_j,"
-          "dissipated_normal_damping_j,dissipated_tangential_damping_j,dissipated_sliding_j,"
-          "dissipated_rolling_j,dissipated_wall_damping_j,dissipated_field_j,total_j\n";
+  out_ << energy_csv_header << '\n';
 }
 
-void EnergyCsv::append(const sim::EnergyLedger& e) {
-  out_ << fmt::format(
+const char* const energy_csv_header =
+    "time_s,kinetic_translational_j,kinetic_rotational_j,hertz_j,cohesion_j,"
+    "tangential_spring_j,rolling_spring_j,wall_elastic_j,field_potential_j,"
+    "dissipated_normal_damping_j,dissipated_tangential_damping_j,dissipated_sliding_j,"
+    "dissipated_rolling_j,dissipated_wall_damping_j,dissipated_field_j,carried_off_j,supplied_j,"
+    "total_j";
+
+std::string energy_csv_row(const sim::EnergyLedger& e) {
+  return fmt::format(
       "{:.9g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
-      "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n",
+      "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}",
       e.time, e.kinetic_translational, e.kinetic_rotational, e.hertz, e.cohesion,
       e.tangential_spring, e.rolling_spring, e.wall_elastic, e.field_potential,
       e.dissipated_normal_damping, e.dissipated_tangential_damping, e.dissipated_sliding,
-      e.dissipated_rolling, e.dissipated_wall_damping, e.dissipated_field, e.total());
+      e.dissipated_rolling, e.dissipated_wall_damping, e.dissipated_field, e.carried_off,
+      e.supplied, e.total());
+}
+
+void EnergyCsv::append(const sim::EnergyLedger& e) {
+  out_ << energy_csv_row(e) << '\n';
   out_.flush();
 }
 

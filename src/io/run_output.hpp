@@ -17,8 +17,16 @@ namespace regolith::io {
 /// Grain states in the grain_csv_header layout (readable back as a scene's grains.file).
 void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& state);
 
-/// Grain states as VTK XML PolyData: points with radius, velocity, angular velocity, fixed, id.
-void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& state);
+/// A per-grain number for the .vtp files beyond the state itself (e.g. latitude_deg).
+struct GrainScalar {
+  std::string name;  ///< with its unit, e.g. "latitude_deg"
+  std::vector<double> values;
+};
+
+/// Grain states as VTK XML PolyData: points with radius, velocity, angular velocity, fixed,
+/// material, id, tag and the `extra` arrays.
+void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& state,
+                     const std::vector<GrainScalar>& extra = {});
 
 /// A ParaView time series (.pvd) of the .vtp files written so far.
 class PvdSeries {
@@ -33,6 +41,10 @@ class PvdSeries {
   };
   std::vector<Entry> entries_;
 };
+
+/// The energy.csv header and one row of it (no newline): every ledger entry in joules.
+extern const char* const energy_csv_header;
+std::string energy_csv_row(const sim::EnergyLedger& ledger);
 
 /// energy.csv: one row per output, every ledger entry in joules.
 class EnergyCsv {

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "dynamics/external_field.hpp"
 #include "dynamics/wall.hpp"
+#include "io/contact_table.hpp"
 #include "io/csv_reader.hpp"
 #include "io/toml_reader.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -18,7 +19,7 @@ namespace regolith::io {
 
 const char* const grain_csv_header =
     "id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,density_kg_m3,fixed,"
-    "material";
+    "material,tag";
 
 namespace {
 
@@ -161,29 +162,7 @@ Scene load_scene(const std::filesystem::path& path) {
 
   TomlReader contact = top.table("contact");
   auto& p = setup.contact;
-  p.youngs_modulus = contact.number("youngs_modulus", p.youngs_modulus);
-  p.poisson_ratio = contact.number("poisson_ratio", p.poisson_ratio);
-  p.normal_stiffness = contact.number("normal_stiffness", 0.0);
-  p.damping = contact.choice("damping", "linear_dashpot",
-                             {"linear_dashpot", "constant_restitution"}) == "constant_restitution"
-                  ? contact::NormalDamping::constant_restitution
-                  : contact::NormalDamping::linear_dashpot;
-  p.normal_damping = contact.number("normal_damping", 0.0);
-  p.restitution = contact.number("restitution", 1.0);
-  p.tensile_strength = contact.number("tensile_strength", 0.0);
-  p.tangential_stiffness = contact.number("tangential_stiffness", 0.0);
-  p.tangential_damping = contact.number("tangential_damping", 0.0);
-  p.friction = contact.number("friction", 0.0);
-  p.rolling_stiffness = contact.number("rolling_stiffness", 0.0);
-  p.rolling_friction = contact.number("rolling_friction", 0.0);
-  p.limit_force = contact.choice("limit_force", "total", {"total", "hertz"}) == "hertz"
-                      ? contact::LimitForce::hertz
-                      : contact::LimitForce::total;
-  p.no_attraction = contact.boolean("no_attraction", true);
-  p.slip_lever =
-      contact.choice("slip_lever", "contact_point", {"contact_point", "radius"}) == "radius"
-          ? contact::SlipLever::radius
-          : contact::SlipLever::contact_point;
+  p = read_contact_table(contact, contact::ContactParameters{});
   contact.finish();
   p.validate(fmt::format("{}contact.", contact.where()));
 

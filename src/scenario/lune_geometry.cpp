@@ -1,5 +1,6 @@
 #include "scenario/lune_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -20,24 +21,43 @@ double LuneGeometry::width(double x, double z) const {
 
 double LuneGeometry::pole_to_pole_length() const { return pi * radius; }
 
+LuneSideWall::LuneSideWall(const LuneGeometry& lune, int side, WallClosing closing)
+    : lune_(lune), side_(side > 0 ? 1.0 : -1.0), closing_(closing) {
+  lune_.validate();
+  require_non_negative("wall closing duration", closing_.duration, "s");
+  set_time(closing_.start_time);
+}
+
+void LuneSideWall::set_time(double time) {
+  closed_ = closing_.duration > 0.0
+                ? std::clamp((time - closing_.start_time) / closing_.duration, 0.0, 1.0)
+                : 1.0;
+}
+
+double LuneSideWall::signed_distance(const Vec3& x, Vec3& n) const {
+  const double half = 0.5 * lune_.width_angle;
+  const double delta = lune_.latitude(x.x);
+  const double w_lune = (lune_.radius + x.z) * std::cos(delta) * half;
+  const double w = closed_ * w_lune + (1.0 - closed_) * closing_.start_half_width;
+  const double w_x = -closed_ * (lune_.radius + x.z) / lune_.radius * std::sin(delta) * half;
+  const double w_z = closed_ * std::cos(delta) * half;
+  // f = w - s y is positive inside; its gradient points into the lune.
+  const Vec3 gradient{w_x, -side_, w_z};
+  const double length = norm(gradient);
+  n = gradient / length;
+  return (w - side_ * x.y) / length;
+}
+
+std::string LuneSideWall::describe() const {
+  return fmt::format(
+      "lune side wall y = {}w(x, z), d_lambda = {} rad{}", side_ > 0 ? "+" : "-", lune_.width_angle,
+      closing_.duration > 0.0 ? fmt::format(", closing from |y| = {} m over {} s",
+                                            closing_.start_half_width, closing_.duration)
+                              : std::string());
+}
+
 std::unique_ptr<dynamics::Wall> lune_side_wall(const LuneGeometry& lune, int side) {
-  lune.validate();
-  const double s = side > 0 ? 1.0 : -1.0;
-  return std::make_unique<dynamics::SurfaceWall>(
-      [lune, s](const Vec3& x, Vec3& n) {
-        const double half = 0.5 * lune.width_angle;
-        const double delta = lune.latitude(x.x);
-        const double w = (lune.radius + x.z) * std::cos(delta) * half;
-        const double w_x = -(lune.radius + x.z) / lune.radius * std::sin(delta) * half;
-        const double w_z = std::cos(delta) * half;
-        // f = w - s y is positive inside; its gradient points into the lune.
-        const Vec3 gradient{w_x, -s, w_z};
-        const double length = norm(gradient);
-        n = gradient / length;
-        return (w - s * x.y) / length;
-      },
-      fmt::format("lune side wall y = {}w(x, z), d_lambda = {} rad", side > 0 ? "+" : "-",
-                  lune.width_angle));
+  return std::make_unique<LuneSideWall>(lune, side);
 }
 
 }  // namespace regolith::scenario

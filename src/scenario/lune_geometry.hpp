@@ -23,9 +23,34 @@ struct LuneGeometry {
   double pole_to_pole_length() const;  ///< pi R [m]
 };
 
+/// How the side walls close in from outside (the paper's preparation): from the flat planes
+/// y = +-start_half_width at start_time to the lune at start_time + duration, blending the two
+/// half-widths linearly in time.
+struct WallClosing {
+  double start_half_width = 0.0;  ///< [m]
+  double start_time = 0.0;        ///< [s]
+  double duration = 0.0;          ///< [s]; 0: the walls are the lune's from the start
+};
+
 /// The side wall at y = +w (side = +1) or y = -w (side = -1), as a signed-distance surface:
 /// d ~ (w - |y|) / |grad|, accurate to first order in the wall's slope, which is below
 /// d_lambda / 2 everywhere.
+class LuneSideWall final : public dynamics::Wall {
+ public:
+  LuneSideWall(const LuneGeometry& lune, int side, WallClosing closing = {});
+  double signed_distance(const Vec3& x, Vec3& normal) const override;
+  std::string describe() const override;
+  void set_time(double time) override;
+  /// 0 while the walls are at their start, 1 once they form the lune.
+  double closed_fraction() const { return closed_; }
+
+ private:
+  LuneGeometry lune_;
+  double side_;
+  WallClosing closing_;
+  double closed_ = 1.0;
+};
+
 std::unique_ptr<dynamics::Wall> lune_side_wall(const LuneGeometry& lune, int side);
 
 }  // namespace regolith::scenario

@@ -22,8 +22,14 @@ struct EnergyLedger {
   double dissipated_rolling = 0.0;
   double dissipated_wall_damping = 0.0;
   double dissipated_field = 0.0;  ///< drag
+  /// Mechanical energy that left with grains removed from the run (lost through the top).
+  double carried_off = 0.0;
+  /// Energy the run's protocol put in at its changes (a gravity cut, re-randomised velocities,
+  /// a new field): the jump in kinetic + stored energy at each change, summed.
+  double supplied = 0.0;
 
   double kinetic() const { return kinetic_translational + kinetic_rotational; }
+  double mechanical() const { return kinetic() + stored(); }
   double stored() const {
     return hertz + cohesion + tangential_spring + rolling_spring + wall_elastic + field_potential;
   }
@@ -31,8 +37,8 @@ struct EnergyLedger {
     return dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding +
            dissipated_rolling + dissipated_wall_damping + dissipated_field;
   }
-  /// Kinetic + stored + dissipated: conserved by the physics.
-  double total() const { return kinetic() + stored() + dissipated(); }
+  /// Kinetic + stored + dissipated + carried off - supplied: conserved by the physics.
+  double total() const { return mechanical() + dissipated() + carried_off - supplied; }
 };
 
 }  // namespace regolith::sim

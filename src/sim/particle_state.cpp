@@ -23,6 +23,7 @@ void ParticleState::add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3&
   inverse_inertia.push_back(is_fixed ? 0.0 : 1.0 / (0.4 * m * r * r));
   fixed.push_back(is_fixed ? 1 : 0);
   material.push_back(material_index);
+  tag.push_back(0);
   ++owned;
 }
 
@@ -39,6 +40,7 @@ void ParticleState::add_ghost(std::size_t owner, const Vec3& shift) {
   inverse_inertia.push_back(inverse_inertia[owner]);
   fixed.push_back(fixed[owner]);
   material.push_back(material[owner]);
+  tag.push_back(tag[owner]);
   ghost_owner.push_back(static_cast<std::uint32_t>(owner));
   ghost_shift.push_back(shift);
 }
@@ -58,6 +60,56 @@ void ParticleState::clear_ghosts() {
   inverse_inertia.resize(owned);
   fixed.resize(owned);
   material.resize(owned);
+  tag.resize(owned);
+}
+
+namespace {
+
+template <class T>
+void split(std::vector<T>& kept, std::vector<T>& taken, const std::vector<std::uint8_t>& remove) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    if (remove[i]) {
+      taken.push_back(kept[i]);
+    } else {
+      kept[k++] = kept[i];
+    }
+  }
+  kept.resize(k);
+}
+
+}  // namespace
+
+ParticleState ParticleState::extract(const std::vector<std::uint8_t>& remove) {
+  if (owned != size()) throw std::logic_error("extract: clear the ghosts first");
+  if (remove.size() != owned) throw std::logic_error("extract: one flag per owned grain");
+  ParticleState out;
+  split(id, out.id, remove);
+  split(position, out.position, remove);
+  split(velocity, out.velocity, remove);
+  split(angular_velocity, out.angular_velocity, remove);
+  split(force, out.force, remove);
+  split(torque, out.torque, remove);
+  split(radius, out.radius, remove);
+  split(mass, out.mass, remove);
+  split(inverse_mass, out.inverse_mass, remove);
+  split(inverse_inertia, out.inverse_inertia, remove);
+  split(fixed, out.fixed, remove);
+  split(material, out.material, remove);
+  split(tag, out.tag, remove);
+  out.owned = out.id.size();
+  owned = id.size();
+  return out;
+}
+
+void ParticleState::set_fixed(std::size_t i, bool is_fixed) {
+  fixed[i] = is_fixed ? 1 : 0;
+  inverse_mass[i] = is_fixed ? 0.0 : 1.0 / mass[i];
+  inverse_inertia[i] = is_fixed ? 0.0 : 1.0 / (0.4 * mass[i] * radius[i] * radius[i]);
+  if (is_fixed) {
+    velocity[i] = {};
+    angular_velocity[i] = {};
+  }
 }
 
 }  // namespace regolith::sim

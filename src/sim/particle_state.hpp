@@ -26,6 +26,9 @@ struct ParticleState {
   std::vector<double> inverse_inertia;  ///< [1/(kg m^2)], 0 for fixed grains
   std::vector<std::uint8_t> fixed;      ///< 1: held in place (velocity and spin stay as given)
   std::vector<std::uint16_t> material;  ///< index into the contact material table
+  /// A label carried with the grain and written to the outputs; the engine never reads it (the
+  /// lune scenario marks the fixed floor and the uppermost layer with it).
+  std::vector<std::uint8_t> tag;
   std::size_t owned = 0;
   // For each ghost k (grain owned + k): the owned grain it copies and the shift of its position
   // (a periodic image is its owner moved by a box length).
@@ -44,6 +47,13 @@ struct ParticleState {
 
   /// Drops all ghost copies, leaving the owned grains.
   void clear_ghosts();
+
+  /// Removes the owned grains with remove[i] != 0 (ghosts must have been cleared), keeping the
+  /// order of the rest; returns the removed ones as a state of their own.
+  ParticleState extract(const std::vector<std::uint8_t>& remove);
+
+  /// Makes grain i fixed (kinematic, zero velocity and spin) or free.
+  void set_fixed(std::size_t i, bool is_fixed);
 };
 
 }  // namespace regolith::sim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -290,6 +291,7 @@ void Simulation::compute_forces() {
   tally_ = {};
   std::visit([&](const auto& law) { pair_forces(law); }, law_);
   fold_ghost_forces();
+  for (const auto& wall : walls_) wall->set_time(time_);
   wall_forces();
   for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
   max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
@@ -310,6 +312,10 @@ void Simulation::step() {
   std::vector<Vec3>& alpha_old = alpha_old_;
   accel_old.resize(s.owned);
   alpha_old.resize(s.owned);
+  // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
+  // trajectory is.
+  double field_power = 0.0;
+  for (const auto& field : fields_) field_power += field->dissipated_power(s);
   for (std::size_t i = 0; i < s.owned; ++i) {
     accel_old[i] = s.force[i] * s.inverse_mass[i];
     alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
@@ -324,7 +330,6 @@ void Simulation::step() {
   }
   time_ += dt;
   update_neighbors(false);
-  double field_power = 0.0;
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
   compute_forces();
   for (std::size_t i = 0; i < s.owned; ++i) {
@@ -337,7 +342,7 @@ void Simulation::step() {
   dissipated_.dissipated_sliding += tally_.sliding;
   dissipated_.dissipated_rolling += tally_.rolling_slip;
   dissipated_.dissipated_wall_damping += tally_.wall_damping;
-  dissipated_.dissipated_field += field_power * dt;
+  dissipated_.dissipated_field += 0.5 * field_power * dt;
   ++steps_;
 }
 
@@ -397,6 +402,39 @@ void Simulation::restore(const Snapshot& snapshot) {
   // predicted velocities); they must not be recomputed, or the continuation would differ.
   update_neighbors(true);
   neighbors_.restore_histories(state_, snapshot.histories);
+}
+
+void Simulation::continue_from(const Snapshot& snapshot, double mechanical_energy_before) {
+  continue_from(snapshot);
+  book_supplied(mechanical_energy_before);
+}
+
+void Simulation::continue_from(const Snapshot& snapshot) {
+  restore(snapshot);
+  compute_forces();
+}
+
+void Simulation::book_supplied(double mechanical_energy_before) {
+  dissipated_.supplied += energy().mechanical() - mechanical_energy_before;
+}
+
+ParticleState Simulation::remove_grains(const std::vector<std::uint8_t>& remove) {
+  auto histories = neighbors_.stored_histories(state_);
+  state_.clear_ghosts();
+  ParticleState removed = state_.extract(remove);
+  std::unordered_set<std::uint64_t> gone(removed.id.begin(), removed.id.end());
+  std::erase_if(histories, [&](const auto& h) { return gone.count(h.id_a) || gone.count(h.id_b); });
+  for (std::size_t i = 0; i < removed.owned; ++i) {
+    if (removed.fixed[i]) continue;
+    dissipated_.carried_off += 0.5 * removed.mass[i] * norm2(removed.velocity[i]) +
+                               0.2 * removed.mass[i] * removed.radius[i] * removed.radius[i] *
+                                   norm2(removed.angular_velocity[i]);
+  }
+  for (const auto& field : fields_)
+    dissipated_.carried_off += field->potential_energy(removed, time_);
+  update_neighbors(true);
+  neighbors_.restore_histories(state_, histories);
+  return removed;
 }
 
 }  // namespace regolith::sim

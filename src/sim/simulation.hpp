@@ -93,6 +93,24 @@ class Simulation {
   /// Continues from a snapshot taken of a simulation with the same setup. Throws InputError
   /// if the grains do not match this setup (count or ids).
   void restore(const Snapshot& snapshot);
+  /// Continues from a snapshot of a different setup of the same grains (a new stage of a
+  /// protocol: other fields, walls or time step, grains changed by the protocol): time, step
+  /// count, ledger and contact histories carry over and the forces are evaluated anew. The
+  /// mechanical energy the previous setup had at the snapshot, `mechanical_energy_before`, is
+  /// compared with the new one and the jump booked as supplied, so the ledger's total stays
+  /// continuous; without it nothing is booked (a ledger that starts here).
+  void continue_from(const Snapshot& snapshot, double mechanical_energy_before);
+  void continue_from(const Snapshot& snapshot);
+
+  /// After the caller changed the grains' state (e.g. re-randomised their velocities), books
+  /// the change in mechanical energy (kinetic + stored) from `mechanical_energy_before` as
+  /// supplied.
+  void book_supplied(double mechanical_energy_before);
+
+  /// Removes the owned grains flagged in `remove` (one flag per owned grain) and returns them.
+  /// Their kinetic and field energy is booked as carried off. Meant for grains that have left
+  /// the bed (no contacts): forces of contacts they had are not undone.
+  ParticleState remove_grains(const std::vector<std::uint8_t>& remove);
 
  private:
   using LawVariant = std::variant<
@@ -138,7 +156,7 @@ class Simulation {
   double time_ = 0.0;
   std::size_t steps_ = 0;
   contact::ContactTally tally_;
-  EnergyLedger dissipated_;  ///< only the dissipated_* fields are used
+  EnergyLedger dissipated_;  ///< only the dissipated_*, carried_off and supplied fields are used
   double max_overlap_ratio_ = 0.0;
   bool overlap_warned_ = false;
   std::vector<std::string> warnings_;
