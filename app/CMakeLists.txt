@@ -2,10 +2,11 @@ add_executable(regolith
   main.cpp
   command_output.cpp
   figures_command.cpp
+  lune_commands.cpp
   run_command.cpp
   theory_commands.cpp
 )
-target_link_libraries(regolith PRIVATE regolith_theory regolith_io regolith_dem_io CLI11::CLI11 regolith_warnings)
+target_link_libraries(regolith PRIVATE regolith_theory regolith_io regolith_dem_io regolith_lune CLI11::CLI11 regolith_warnings)
 target_compile_definitions(regolith PRIVATE
   REGOLITH_VERSION="${PROJECT_VERSION}"
   REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -1,4 +1,5 @@
-// The `regolith` command line: the analytic failure theory, its figures, and the DEM scene runner.
+// The `regolith` command line: the analytic failure theory, its figures, the DEM scene runner and
+// the asteroid lune runs.
 
 #include <exception>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "core/input_error.hpp"
 #include "figures_command.hpp"
+#include "lune_commands.hpp"
 #include "run_command.hpp"
 #include "theory_commands.hpp"
 
@@ -29,6 +31,7 @@ int main(int argc, char** argv) {
       app, std::string(REGOLITH_DATA_DIR) + "/lcdb/lcdb_spin_diameter.csv");
   regolith::app::add_figures_command(app);
   regolith::app::add_run_command(app);
+  regolith::app::add_lune_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -38,6 +41,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that ends without error but not done (e.g. stopped)
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "regolith: error: {}\n", e.what());
     fmt::print(stderr, "run with --help for usage\n");

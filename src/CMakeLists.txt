@@ -57,3 +57,10 @@ add_library(regolith_scenario
 )
 target_link_libraries(regolith_scenario PUBLIC regolith_dem PRIVATE regolith_warnings)
 
+# The lune run: its config, the bed's construction and measures, the staged protocol and driver.
+add_library(regolith_lune
+  lune/lune_config.cpp
+  lune/lune_packing.cpp
+  lune/lune_run.cpp
+)
+target_link_libraries(regolith_lune PUBLIC regolith_scenario regolith_dem_io PRIVATE regolith_warnings)

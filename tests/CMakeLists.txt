@@ -24,6 +24,7 @@ add_executable(regolith_physics_tests
   physics/test_checkpoint.cpp
   physics/test_cohesive_pair.cpp
   physics/test_damped_pile.cpp
+  physics/test_lune_building_blocks.cpp
   physics/test_lune_scenario.cpp
   physics/test_periodic.cpp
   physics/test_normal_collision.cpp
@@ -33,5 +34,13 @@ add_executable(regolith_physics_tests
   physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
-target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io regolith_scenario GTest::gtest_main regolith_warnings)
+target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io regolith_scenario regolith_lune GTest::gtest_main regolith_warnings)
 gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVERY_TIMEOUT 60)
+
+# Longer validation runs (tens of seconds each): in the default test run, left out of the
+# sanitizer pass.
+add_executable(regolith_long_tests
+  long/test_lune_settling.cpp
+)
+target_link_libraries(regolith_long_tests PRIVATE regolith_lune GTest::gtest_main regolith_warnings)
+gtest_discover_tests(regolith_long_tests PROPERTIES LABELS "long" DISCOVERY_TIMEOUT 60)

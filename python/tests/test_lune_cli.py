@@ -1,0 +1,156 @@
+"""`regolith settle` / `regolith simulate`: the tiny lune runs through every stage, an interrupted
+run resumed gives the same bits as an uninterrupted one (also when its newest checkpoint is
+truncated), a settled bed is reused, and bad input is refused clearly without touching earlier
+output."""
+
+import csv
+import json
+import pathlib
+import shutil
+import subprocess
+
+import pytest
+
+TINY = pathlib.Path(__file__).resolve().parents[2] / "examples" / "lune" / "tiny_lune.toml"
+
+
+def run(cli, *args):
+    return subprocess.run([cli, *args], capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("lune") / "a"
+    proc = run(cli, "simulate", str(TINY), "--out", str(out), "--progress-interval", "1")
+    assert proc.returncode == 0, proc.stderr
+    return out, proc.stderr
+
+
+def test_every_stage_runs_and_every_output_is_written(uninterrupted):
+    out, log = uninterrupted
+    for name in ["config.resolved.toml", "energy.csv", "events.jsonl", "lost_grains.csv",
+                 "grains.pvd", "stages.csv", "settled.ckpt", "settled_grains.csv",
+                 "final_grains.csv", "summary.json"]:
+        assert (out / name).is_file(), name
+    stages = list(csv.DictReader(open(out / "stages.csv")))
+    assert [s["stage"] for s in stages][0] == "settle_9.81"
+    assert stages[-2]["stage"] == "settle_shell_gravity" and stages[-1]["stage"] == "run"
+    # Each settling stage ends on its kinetic-energy threshold, not its cap.
+    assert all(s["end"] == "kinetic energy below the threshold" for s in stages[:-1])
+    assert "d_lambda = 17.31" in log and "Bond number" in log
+    events = [json.loads(line) for line in open(out / "events.jsonl")]
+    kinds = {e["event"] for e in events}
+    assert {"start", "stage_start", "stage_end"} <= kinds
+    ends = [e for e in events if e["event"] == "stage_end"]
+    assert ends[0]["fixed_floor_grains"] > 0
+    assert [e for e in ends if "uppermost_layer_grains" in e][0]["uppermost_layer_grains"] > 0
+    grains = list(csv.DictReader(open(out / "final_grains.csv")))
+    assert len(grains) == 150 and {g["tag"] for g in grains} == {"0", "1", "2"}
+    resolved = (out / "config.resolved.toml").read_text()
+    for key in ["width_angle_deg", "gravity_stages", "relax_max_time", "escape_height",
+                "tangential_stiffness", "keep_checkpoints"]:
+        assert key in resolved
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["settled"]["grains_outside"] == 0
+    vtp = sorted((out / "snapshots").glob("*.vtp"))
+    assert len(vtp) >= 5 and "latitude_deg" in vtp[-1].read_text()
+    assert len(list((out / "checkpoints").glob("*.ckpt"))) == 3  # output.keep_checkpoints
+
+
+def test_ledger_of_the_run_balances(uninterrupted):
+    out, _ = uninterrupted
+    rows = [r for r in csv.DictReader(open(out / "energy.csv")) if r["stage"] == "run"]
+    assert len(rows) >= 10
+    total = [float(r["total_j"]) for r in rows]
+    kinetic = max(float(r["kinetic_translational_j"]) for r in rows)
+    scale = max(abs(float(r["field_potential_j"])) for r in rows)
+    assert max(total) - min(total) < 1e-6 * scale, (min(total), max(total), kinetic)
+
+
+def test_interrupted_and_resumed_run_matches_bit_for_bit(cli, tmp_path, uninterrupted):
+    a, _ = uninterrupted
+    stages = list(csv.DictReader(open(a / "stages.csv")))
+    settled_time = sum(float(s["simulated_s"]) for s in stages[:-1])
+    b = tmp_path / "b"
+    proc = run(cli, "simulate", str(TINY), "--out", str(b), "--stop-at-time",
+               str(settled_time + 1.2))
+    assert proc.returncode == 3, proc.stderr
+    assert f"--resume {b}" in proc.stderr
+    assert not (b / "final_grains.csv").exists()
+    checkpoints = sorted((b / "checkpoints").glob("*.ckpt"))
+    assert len(checkpoints) >= 2
+    # Truncate the newest: it is refused, named, kept, and an older one carries on.
+    newest = checkpoints[-1]
+    data = newest.read_bytes()
+    newest.write_bytes(data[: len(data) // 2])
+    proc = run(cli, "simulate", "--resume", str(b))
+    assert proc.returncode == 0, proc.stderr
+    assert "refusing checkpoint" in proc.stderr and "truncated" in proc.stderr
+    assert newest.name in proc.stderr
+    for name in ["final_grains.csv", "energy.csv", "lost_grains.csv", "run_grains.csv"]:
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+
+
+def test_settled_bed_is_reused_by_a_later_run(cli, tmp_path, uninterrupted):
+    a, _ = uninterrupted
+    config = tmp_path / "from_settled.toml"
+    config.write_text(TINY.read_text().replace(
+        "[run]\n", f"[run]\nsettled = \"{a}\"\n"))
+    out = tmp_path / "c"
+    proc = run(cli, "simulate", str(config), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    stages = list(csv.DictReader(open(out / "stages.csv")))
+    assert [s["stage"] for s in stages] == ["run"]
+    # The bed it started from is the settled one.
+    settled = list(csv.DictReader(open(a / "settled_grains.csv")))
+    first = sorted((out / "snapshots").glob("*.vtp"))
+    assert len(settled) == 150 and first
+
+
+def test_a_bed_of_another_body_is_refused(cli, tmp_path, uninterrupted):
+    a, _ = uninterrupted
+    config = tmp_path / "other.toml"
+    config.write_text(TINY.read_text().replace("core_radius = 0.2", "core_radius = 0.21")
+                      .replace("[run]\n", f"[run]\nsettled = \"{a}\"\n"))
+    proc = run(cli, "simulate", str(config), "--out", str(tmp_path / "d"))
+    assert proc.returncode == 2
+    assert "settled for another body" in proc.stderr
+
+
+def test_existing_run_and_finished_run_are_protected(cli, uninterrupted):
+    a, _ = uninterrupted
+    before = (a / "final_grains.csv").read_bytes()
+    proc = run(cli, "simulate", str(TINY), "--out", str(a))
+    assert proc.returncode == 2 and "already holds a run" in proc.stderr
+    proc = run(cli, "simulate", "--resume", str(a))
+    assert proc.returncode == 2 and "has finished" in proc.stderr
+    assert (a / "final_grains.csv").read_bytes() == before
+
+
+@pytest.mark.parametrize("text, message", [
+    ("[grains]\ncuont = 10\n", "did you mean grains.count"),
+    ("[body]\nregolith_thickness = -0.1\n", "body.regolith_thickness"),
+    ("[grains]\ncount = 3\n", "less than one grain"),
+    ("[settle]\ngravity_stages = [1.0, 5.0]\n", "strictly decreasing"),
+])
+def test_bad_config_is_named_and_nothing_is_written(cli, tmp_path, text, message):
+    config = tmp_path / "bad.toml"
+    config.write_text(text)
+    out = tmp_path / "never"
+    proc = run(cli, "settle", str(config), "--out", str(out))
+    assert proc.returncode == 2
+    assert message in proc.stderr and "bad.toml" in proc.stderr
+    assert not out.exists()
+
+
+def test_only_corrupt_checkpoints_refuse_the_resume(cli, tmp_path):
+    b = tmp_path / "b"
+    proc = run(cli, "settle", str(TINY), "--out", str(b), "--stop-at-time", "0.3", "--quiet")
+    assert proc.returncode == 3, proc.stderr
+    for checkpoint in (b / "checkpoints").glob("*.ckpt"):
+        data = bytearray(checkpoint.read_bytes())
+        data[-10] ^= 0xFF
+        checkpoint.write_bytes(bytes(data))
+    proc = run(cli, "settle", "--resume", str(b))
+    assert proc.returncode == 2
+    assert "checksum mismatch" in proc.stderr and "no readable checkpoint" in proc.stderr

@@ -1,0 +1,329 @@
+#include "lune/lune_config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "core/angles.hpp"
+#include "core/constants.hpp"
+#include "core/input_error.hpp"
+#include "io/contact_table.hpp"
+#include "io/toml_reader.hpp"
+#include "scenario/dem_bond_number.hpp"
+
+namespace regolith::lune {
+
+scenario::ShellBody BodyConfig::shell() const {
+  return {core_radius, surface_radius(), grain_density, filling_fraction};
+}
+
+double BodyConfig::surface_gravity() const {
+  return scenario::shell_gravity(shell(), surface_radius());
+}
+
+double BodyConfig::spin_unit() const { return std::sqrt(surface_gravity() / surface_radius()); }
+
+double GrainsConfig::mean_volume() const {
+  const double a = diameter_min, b = diameter_max;
+  const double mean_cube = b > a ? (b * b * b * b - a * a * a * a) / (4.0 * (b - a)) : a * a * a;
+  return pi / 6.0 * mean_cube;
+}
+
+double auto_width_angle(const BodyConfig& body, const GrainsConfig& grains) {
+  const double r1 = body.core_radius, h = body.regolith_thickness;
+  const double volume = static_cast<double>(grains.count) * grains.mean_volume();
+  return volume / (body.filling_fraction * 2.0 * r1 * (r1 * h + 0.5 * h * h));
+}
+
+namespace {
+
+using io::TomlReader;
+
+std::string at(TomlReader& t, std::string_view key) { return t.where(key) + t.key_path(key); }
+
+double positive(TomlReader& t, std::string_view key, double fallback, std::string_view unit) {
+  const double v = t.number(key, fallback);
+  require_positive(at(t, key), v, unit);
+  return v;
+}
+
+std::size_t count(TomlReader& t, std::string_view key, std::size_t fallback, std::size_t lo) {
+  const double v = t.number(key, static_cast<double>(fallback));
+  if (!(v >= static_cast<double>(lo)) || v != std::floor(v) || v > 1e12) {
+    throw InputError(
+        fmt::format("{} = {}: must be a whole number >= {}", at(t, key), format_number(v), lo));
+  }
+  return static_cast<std::size_t>(v);
+}
+
+contact::ContactParameters settle_contact_defaults() {
+  contact::ContactParameters p;
+  p.damping = contact::NormalDamping::constant_restitution;
+  p.restitution = 0.5;
+  return p;  // frictionless and cohesionless, as the paper settles
+}
+
+contact::ContactParameters run_contact_defaults() {
+  contact::ContactParameters p;
+  p.damping = contact::NormalDamping::constant_restitution;
+  p.restitution = 0.5;
+  p.friction = 0.5;
+  p.tangential_stiffness = 100.0;
+  p.rolling_friction = 0.1;
+  p.rolling_stiffness = 100.0 * 0.006 * 0.006;  // k_t R*^2 for the mean pair
+  return p;
+}
+
+std::vector<double> default_gravity_stages(const BodyConfig& body) {
+  std::vector<double> stages;
+  const double floor = body.surface_gravity();
+  for (double g = 9.81; g >= floor; g /= 10.0) stages.push_back(g);
+  if (stages.empty()) stages.push_back(9.81);
+  return stages;
+}
+
+LuneConfig read(const toml::table& root, const std::string& source,
+                const std::filesystem::path& base) {
+  LuneConfig c;
+  c.source = source;
+  c.base_directory = base;
+  TomlReader top(root, "", source);
+
+  TomlReader body = top.table("body");
+  c.body.core_radius = positive(body, "core_radius", c.body.core_radius, "m");
+  c.body.regolith_thickness = positive(body, "regolith_thickness", c.body.regolith_thickness, "m");
+  c.body.grain_density = positive(body, "grain_density", c.body.grain_density, "kg/m^3");
+  c.body.filling_fraction = body.number("filling_fraction", c.body.filling_fraction);
+  require_open_interval(at(body, "filling_fraction"), c.body.filling_fraction, 0.0, 1.0);
+  body.finish();
+
+  TomlReader grains = top.table("grains");
+  c.grains.count = count(grains, "count", c.grains.count, 1);
+  c.grains.diameter_min = positive(grains, "diameter_min", c.grains.diameter_min, "m");
+  c.grains.diameter_max = positive(grains, "diameter_max", c.grains.diameter_max, "m");
+  if (c.grains.diameter_max < c.grains.diameter_min) {
+    throw InputError(fmt::format("{}: must be >= grains.diameter_min = {} m",
+                                 at(grains, "diameter_max"), format_number(c.grains.diameter_min)));
+  }
+  c.grains.seed = count(grains, "seed", c.grains.seed, 0);
+  grains.finish();
+  if (c.grains.diameter_max > 0.5 * c.body.regolith_thickness) {
+    throw InputError(fmt::format(
+        "{}: grains.diameter_max = {} m is more than half the regolith layer "
+        "(body.regolith_thickness = {} m): the layer would be one grain thick",
+        source, format_number(c.grains.diameter_max), format_number(c.body.regolith_thickness)));
+  }
+
+  TomlReader lune = top.table("lune");
+  const double width_deg = lune.number("width_angle_deg", 0.0);
+  if (width_deg != 0.0)
+    require_open_interval(at(lune, "width_angle_deg"), width_deg, 0.0, 180.0, "deg");
+  lune.finish();
+  c.width_angle =
+      width_deg != 0.0 ? degrees_to_radians(width_deg) : auto_width_angle(c.body, c.grains);
+  if (!(c.width_angle < pi)) {
+    throw InputError(fmt::format(
+        "{}: {} grains cannot make a {} m layer on a core of radius {} m even with a lune of "
+        "180 deg (they need d_lambda = {} deg): use fewer grains or a thicker layer",
+        source, c.grains.count, format_number(c.body.regolith_thickness),
+        format_number(c.body.core_radius), format_number(radians_to_degrees(c.width_angle))));
+  }
+  const double equator_width = c.body.core_radius * c.width_angle;
+  if (equator_width < c.grains.diameter_max) {
+    throw InputError(fmt::format(
+        "{}: the lune is {} m wide at the equator (d_lambda = {} deg), less than one grain "
+        "(grains.diameter_max = {} m): use more grains, a thinner layer or a smaller body",
+        source, format_number(equator_width), format_number(radians_to_degrees(c.width_angle)),
+        format_number(c.grains.diameter_max)));
+  }
+
+  TomlReader settle = top.table("settle");
+  auto& s = c.settle;
+  TomlReader settle_contact = settle.table("contact");
+  s.contact = io::read_contact_table(settle_contact, settle_contact_defaults());
+  settle_contact.finish();
+  s.contact.validate(settle_contact.where() + "settle.contact.");
+  if (const toml::node* n = settle.raw("gravity_stages")) {
+    const toml::array* list = n->as_array();
+    if (!list || list->empty()) {
+      throw InputError(fmt::format("{}: must be a non-empty array of gravities [m/s^2]",
+                                   at(settle, "gravity_stages")));
+    }
+    for (const auto& item : *list) {
+      const auto g = item.value<double>();
+      if (!g || !(*g > 0.0) || !std::isfinite(*g) ||
+          (!s.gravity_stages.empty() && !(*g < s.gravity_stages.back()))) {
+        throw InputError(
+            fmt::format("{}: each entry must be a positive gravity [m/s^2], strictly decreasing",
+                        at(settle, "gravity_stages")));
+      }
+      s.gravity_stages.push_back(*g);
+    }
+  } else {
+    s.gravity_stages = default_gravity_stages(c.body);
+  }
+  s.flatten_stages = count(settle, "flatten_stages", s.flatten_stages, 0);
+  s.lattice_spacing = settle.number("lattice_spacing", s.lattice_spacing);
+  require_closed_interval(at(settle, "lattice_spacing"), s.lattice_spacing, 1.0, 10.0,
+                          "largest diameters");
+  s.random_speed = settle.number("random_speed", s.random_speed);
+  require_non_negative(at(settle, "random_speed"), s.random_speed, "sqrt(g d)");
+  s.closing_time = positive(settle, "closing_time", s.closing_time, "s");
+  s.drag_time = positive(settle, "drag_time", s.drag_time, "sqrt(d/g)");
+  s.relax_drag_time = positive(settle, "relax_drag_time", s.relax_drag_time, "contact periods");
+  s.relax_min_time = settle.number("relax_min_time", s.relax_min_time);
+  require_non_negative(at(settle, "relax_min_time"), s.relax_min_time, "contact periods");
+  s.relax_max_time = positive(settle, "relax_max_time", s.relax_max_time, "contact periods");
+  if (s.relax_max_time < s.relax_min_time) {
+    throw InputError(fmt::format("{}: must be >= settle.relax_min_time = {}",
+                                 at(settle, "relax_max_time"), format_number(s.relax_min_time)));
+  }
+  s.kinetic_energy_threshold =
+      positive(settle, "kinetic_energy_threshold", s.kinetic_energy_threshold, "N m g d");
+  s.min_stage_time = settle.number("min_stage_time", s.min_stage_time);
+  require_non_negative(at(settle, "min_stage_time"), s.min_stage_time, "sqrt(d/g)");
+  s.max_stage_time = positive(settle, "max_stage_time", s.max_stage_time, "sqrt(d/g)");
+  if (s.max_stage_time < s.min_stage_time) {
+    throw InputError(fmt::format("{}: must be >= settle.min_stage_time = {}",
+                                 at(settle, "max_stage_time"), format_number(s.min_stage_time)));
+  }
+  s.floor_layer = settle.number("floor_layer", s.floor_layer);
+  require_closed_interval(at(settle, "floor_layer"), s.floor_layer, 0.0, 1.0, "d_min");
+  s.max_impact_speed_first = settle.number("max_impact_speed_first", 0.0);
+  require_non_negative(at(settle, "max_impact_speed_first"), s.max_impact_speed_first, "m/s");
+  settle.finish();
+
+  TomlReader run = top.table("run");
+  auto& r = c.run;
+  r.enabled = run.boolean("enabled", r.enabled);
+  r.settled = run.string("settled", "");
+  TomlReader run_contact = run.table("contact");
+  r.contact = io::read_contact_table(run_contact, run_contact_defaults());
+  run_contact.finish();
+  r.bond = run.number("bond", r.bond);
+  const double mean_radius = 0.5 * c.grains.mean_diameter();
+  if (r.bond >= 0.0) {
+    const double strength = scenario::tensile_strength_for_bond(
+        r.bond, mean_radius, c.body.grain_density, c.body.surface_gravity());
+    // A resolved config carries both; they must agree.
+    if (run_contact.has("tensile_strength") &&
+        std::abs(r.contact.tensile_strength - strength) > 1e-9 * strength) {
+      throw InputError(fmt::format(
+          "{}: run.bond = {} means tensile_strength = {} Pa, but run.contact.tensile_strength = "
+          "{} Pa: give one of them",
+          at(run, "bond"), format_number(r.bond), format_number(strength),
+          format_number(r.contact.tensile_strength)));
+    }
+    r.contact.tensile_strength = strength;
+  }
+  r.contact.validate(run_contact.where() + "run.contact.");
+  r.bond = scenario::dem_bond_number(r.contact.tensile_strength, mean_radius, c.body.grain_density,
+                                     c.body.surface_gravity());
+  r.spin = run.number("spin", r.spin);
+  require_non_negative(at(run, "spin"), r.spin, "sqrt(g/R)");
+  r.duration = positive(run, "duration", r.duration, "s");
+  r.centrifugal = run.boolean("centrifugal", r.centrifugal);
+  r.coriolis = run.boolean("coriolis", r.coriolis);
+  r.euler = run.boolean("euler", r.euler);
+  r.escape_height = run.number("escape_height", 0.5 * c.body.core_radius);
+  require_positive(at(run, "escape_height"), r.escape_height, "m");
+  const double escape_speed = std::sqrt(2.0 * c.body.surface_gravity() * c.body.surface_radius());
+  r.max_impact_speed = run.number("max_impact_speed", escape_speed);
+  require_positive(at(run, "max_impact_speed"), r.max_impact_speed, "m/s");
+  run.finish();
+
+  TomlReader output = top.table("output");
+  auto& o = c.output;
+  o.snapshot_interval = positive(output, "snapshot_interval", o.snapshot_interval, "s");
+  o.energy_every = count(output, "energy_every", o.energy_every, 1);
+  o.checkpoint_interval = positive(output, "checkpoint_interval", o.checkpoint_interval, "s");
+  o.checkpoint_wall_interval =
+      positive(output, "checkpoint_wall_interval", o.checkpoint_wall_interval, "s");
+  o.keep_checkpoints = count(output, "keep_checkpoints", o.keep_checkpoints, 1);
+  output.finish();
+  top.finish();
+  return c;
+}
+
+}  // namespace
+
+LuneConfig parse_lune_config(const std::string& text, const std::string& source,
+                             const std::filesystem::path& base_directory) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}: {}", source, e.source().begin.line, e.description()));
+  }
+  return read(root, source, base_directory);
+}
+
+LuneConfig load_lune_config(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the config file", path.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_lune_config(text.str(), path.string(), path.parent_path());
+}
+
+std::string resolved_toml(const LuneConfig& c) {
+  toml::array stages;
+  for (double g : c.settle.gravity_stages) stages.push_back(g);
+  toml::table settle_contact = io::contact_table(c.settle.contact);
+  toml::table run_contact = io::contact_table(c.run.contact);
+  toml::table root{
+      {"body", toml::table{{"core_radius", c.body.core_radius},
+                           {"regolith_thickness", c.body.regolith_thickness},
+                           {"grain_density", c.body.grain_density},
+                           {"filling_fraction", c.body.filling_fraction}}},
+      {"grains", toml::table{{"count", static_cast<std::int64_t>(c.grains.count)},
+                             {"diameter_min", c.grains.diameter_min},
+                             {"diameter_max", c.grains.diameter_max},
+                             {"seed", static_cast<std::int64_t>(c.grains.seed)}}},
+      {"lune", toml::table{{"width_angle_deg", radians_to_degrees(c.width_angle)}}},
+      {"settle", toml::table{{"gravity_stages", stages},
+                             {"flatten_stages", static_cast<std::int64_t>(c.settle.flatten_stages)},
+                             {"lattice_spacing", c.settle.lattice_spacing},
+                             {"random_speed", c.settle.random_speed},
+                             {"closing_time", c.settle.closing_time},
+                             {"drag_time", c.settle.drag_time},
+                             {"relax_drag_time", c.settle.relax_drag_time},
+                             {"relax_min_time", c.settle.relax_min_time},
+                             {"relax_max_time", c.settle.relax_max_time},
+                             {"kinetic_energy_threshold", c.settle.kinetic_energy_threshold},
+                             {"min_stage_time", c.settle.min_stage_time},
+                             {"max_stage_time", c.settle.max_stage_time},
+                             {"floor_layer", c.settle.floor_layer},
+                             {"max_impact_speed_first", c.settle.max_impact_speed_first},
+                             {"contact", settle_contact}}},
+      {"run", toml::table{{"enabled", c.run.enabled},
+                          {"settled", c.run.settled},
+                          {"bond", c.run.bond},
+                          {"spin", c.run.spin},
+                          {"duration", c.run.duration},
+                          {"centrifugal", c.run.centrifugal},
+                          {"coriolis", c.run.coriolis},
+                          {"euler", c.run.euler},
+                          {"escape_height", c.run.escape_height},
+                          {"max_impact_speed", c.run.max_impact_speed},
+                          {"contact", run_contact}}},
+      {"output",
+       toml::table{{"snapshot_interval", c.output.snapshot_interval},
+                   {"energy_every", static_cast<std::int64_t>(c.output.energy_every)},
+                   {"checkpoint_interval", c.output.checkpoint_interval},
+                   {"checkpoint_wall_interval", c.output.checkpoint_wall_interval},
+                   {"keep_checkpoints", static_cast<std::int64_t>(c.output.keep_checkpoints)}}},
+  };
+  std::ostringstream out;
+  out << "# Every setting of this run, defaults included (regolith writes this file).\n"
+      << "# Lengths [m], times [s], gravities [m/s^2], densities [kg/m^3], angles [deg];\n"
+      << "# settle: times in sqrt(d_mean/g) (relax_*: in loaded-contact periods), speeds in\n"
+      << "# sqrt(g d_mean), energies in N m g d.\n"
+      << root << '\n';
+  return out.str();
+}
+
+}  // namespace regolith::lune

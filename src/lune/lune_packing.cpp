@@ -1,0 +1,158 @@
+#include "lune/lune_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/constants.hpp"
+#include "core/random.hpp"
+
+namespace regolith::lune {
+
+Lattice initial_lattice(const LuneConfig& c) {
+  const double d_max = c.grains.diameter_max;
+  const double a = c.settle.lattice_spacing * d_max;
+  const double row = a * std::sqrt(3.0) / 2.0;                         // between rows of a layer
+  const double layer = a * std::sqrt(2.0 / 3.0);                       // between layers
+  const double half_width = 0.5 * c.body.core_radius * c.width_angle;  // the lune at the equator
+  const double half_length = 0.5 * pi * c.body.core_radius;
+  const double y_room = std::max(0.0, 2.0 * (half_width - 0.5 * d_max) - row / 3.0);
+  const auto rows = static_cast<std::size_t>(std::floor(y_room / row)) + 1;
+  const auto columns = static_cast<std::size_t>(std::floor(2.0 * (half_length - a) / a)) + 1;
+
+  Lattice out;
+  RandomStream sizes(c.grains.seed);
+  std::size_t placed = 0;
+  for (std::size_t k = 0; placed < c.grains.count; ++k) {
+    // HCP: layers alternate between the A and B sites of the triangular net.
+    const bool b_layer = k % 2 == 1;
+    const double z = 0.5 * a + static_cast<double>(k) * layer;
+    std::vector<Vec3> sites;
+    for (std::size_t j = 0; j < rows; ++j) {
+      const double y = rows == 1
+                           ? 0.0
+                           : (static_cast<double>(j) - 0.5 * static_cast<double>(rows - 1)) * row +
+                                 (b_layer ? row / 6.0 : -row / 6.0);
+      for (std::size_t i = 0; i < columns; ++i) {
+        const double x = (static_cast<double>(i) - 0.5 * static_cast<double>(columns - 1)) * a +
+                         (j % 2 == 1 ? 0.25 * a : -0.25 * a) + (b_layer ? 0.25 * a : -0.25 * a);
+        sites.push_back({x, y, z});
+      }
+    }
+    // A partial top layer fills from the equator outward, so the pile stays symmetric.
+    std::stable_sort(sites.begin(), sites.end(),
+                     [](const Vec3& p, const Vec3& q) { return std::abs(p.x) < std::abs(q.x); });
+    for (const Vec3& site : sites) {
+      if (placed == c.grains.count) break;
+      const double d = sizes.uniform(c.grains.diameter_min, d_max);
+      out.grains.add_grain(placed, site, {}, {}, 0.5 * d, c.body.grain_density, false);
+      out.top = std::max(out.top, site.z + 0.5 * d);
+      ++placed;
+    }
+  }
+  out.start_half_width = half_width + a;
+  return out;
+}
+
+std::size_t fix_floor_grains(sim::ParticleState& g, double tolerance) {
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.position[i].z - g.radius[i] < tolerance) {
+      g.set_fixed(i, true);
+      g.tag[i] = floor_layer;
+      ++fixed;
+    }
+  }
+  return fixed;
+}
+
+std::size_t tag_uppermost_layer(sim::ParticleState& g) {
+  std::vector<std::size_t> by_x(g.owned);
+  std::iota(by_x.begin(), by_x.end(), 0);
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t p, std::size_t q) { return g.position[p].x < g.position[q].x; });
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < g.owned; ++i) r_max = std::max(r_max, g.radius[i]);
+  std::size_t tagged = 0;
+  for (std::size_t n = 0; n < by_x.size(); ++n) {
+    const std::size_t i = by_x[n];
+    if (g.fixed[i]) continue;
+    bool covered = false;
+    const double reach = g.radius[i] + r_max;
+    for (std::size_t m = n;
+         !covered && m-- > 0 && g.position[i].x - g.position[by_x[m]].x < reach;) {
+      const std::size_t j = by_x[m];
+      const double dx = g.position[j].x - g.position[i].x, dy = g.position[j].y - g.position[i].y;
+      const double r = g.radius[i] + g.radius[j];
+      covered = !g.fixed[j] && g.position[j].z > g.position[i].z && dx * dx + dy * dy < r * r;
+    }
+    for (std::size_t m = n + 1;
+         !covered && m < by_x.size() && g.position[by_x[m]].x - g.position[i].x < reach; ++m) {
+      const std::size_t j = by_x[m];
+      const double dx = g.position[j].x - g.position[i].x, dy = g.position[j].y - g.position[i].y;
+      const double r = g.radius[i] + g.radius[j];
+      covered = !g.fixed[j] && g.position[j].z > g.position[i].z && dx * dx + dy * dy < r * r;
+    }
+    if (!covered) {
+      g.tag[i] = uppermost_layer;
+      ++tagged;
+    }
+  }
+  return tagged;
+}
+
+BedMeasures measure_bed(const sim::ParticleState& g, const LuneConfig& c) {
+  BedMeasures m;
+  const scenario::LuneGeometry lune = c.lune();
+  const double r1 = lune.radius;
+  const double bin = 6.0 * pi / 180.0;
+  const std::size_t bins = 30;  // 6 deg each, pole to pole
+  std::vector<double> top(bins, 0.0);
+  std::vector<std::size_t> in_bin(bins, 0);
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    const Vec3& x = g.position[i];
+    const double lat = lune.latitude(x.x);
+    const auto b = static_cast<std::size_t>(
+        std::clamp((lat + 0.5 * pi) / bin, 0.0, static_cast<double>(bins) - 1.0));
+    top[b] = std::max(top[b], x.z + g.radius[i]);
+    ++in_bin[b];
+    const double half = 0.5 * lune.width(x.x, x.z);
+    if (!g.fixed[i]) {  // the floor layer keeps the overlap it was fixed with
+      m.max_wall_overlap =
+          std::max({m.max_wall_overlap, std::abs(x.y) + g.radius[i] - half, g.radius[i] - x.z});
+    }
+    if (std::abs(x.y) > half || x.z < 0.0) ++m.outside;
+  }
+  std::vector<double> central;
+  for (std::size_t b = 0; b < bins; ++b) {
+    const double centre = -0.5 * pi + (static_cast<double>(b) + 0.5) * bin;
+    if (in_bin[b] == 0) continue;
+    if (std::abs(centre) < 60.0 * pi / 180.0) central.push_back(top[b]);
+  }
+  if (central.empty()) return m;
+  std::sort(central.begin(), central.end());
+  m.thickness = central[central.size() / 2];
+  m.surface_range = central.back() - central.front();
+  // Solid fraction of the interior, one largest diameter away from the floor and the top (whose
+  // wall layers are looser): the part of each sphere between the two planes (exact; a centre
+  // count would follow the layering of the grains), over the mapped lune's volume there.
+  const double z_lo = c.grains.diameter_max, z_hi = m.thickness - c.grains.diameter_max;
+  const double lat_max = 60.0 * pi / 180.0;
+  if (z_hi > z_lo) {
+    double solid = 0.0;
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      const Vec3& x = g.position[i];
+      if (std::abs(lune.latitude(x.x)) >= lat_max) continue;
+      const double r = g.radius[i];
+      const double a = std::max(z_lo, x.z - r) - x.z, b = std::min(z_hi, x.z + r) - x.z;
+      if (b > a) solid += pi * (r * r * (b - a) - (b * b * b - a * a * a) / 3.0);
+    }
+    const auto column = [r1](double z) { return r1 * z + 0.5 * z * z; };  // integral of r dz
+    const double volume =
+        lune.width_angle * (column(z_hi) - column(z_lo)) * 2.0 * r1 * std::sin(lat_max);
+    m.packing = solid / volume;
+  }
+  return m;
+}
+
+}  // namespace regolith::lune

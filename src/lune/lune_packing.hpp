@@ -1,0 +1,45 @@
+#pragma once
+
+#include "lune/lune_config.hpp"
+#include "sim/particle_state.hpp"
+
+// Building the regolith bed of a lune and measuring it: the paper's initial lattice, the fixed
+// floor layer, the uppermost layer, and the settled layer's thickness, packing and flatness.
+
+namespace regolith::lune {
+
+/// Grain tags (ParticleState::tag) of the lune scenario.
+enum GrainTag : std::uint8_t { bulk = 0, floor_layer = 1, uppermost_layer = 2 };
+
+struct Lattice {
+  sim::ParticleState grains;
+  double top = 0.0;               ///< [m] highest grain top
+  double start_half_width = 0.0;  ///< [m] where the side walls start, outside every grain
+};
+
+/// The paper's start: grains of random diameter (uniform in [d_min, d_max]) on a hexagonal
+/// close-packed lattice spaced lattice_spacing * d_max, filling the box |y| < R1 d_lambda / 2 and
+/// the lune's length layer by layer from the floor up (the last layer from the equator out),
+/// at rest (velocities come with the first stage). Ids 0..count-1; grain sizes from the seed.
+Lattice initial_lattice(const LuneConfig& config);
+
+/// Fixes the grains whose bottom is within `tolerance` [m] of the floor z = 0 (the rough core)
+/// and tags them floor_layer; returns how many.
+std::size_t fix_floor_grains(sim::ParticleState& grains, double tolerance);
+
+/// Tags uppermost_layer the free grains that no other free grain covers: none with a higher
+/// centre whose horizontal distance is below the sum of the radii. Returns how many.
+std::size_t tag_uppermost_layer(sim::ParticleState& grains);
+
+struct BedMeasures {
+  double thickness = 0.0;      ///< [m] median of the bed's top over 6 deg bins, |lat| < 60 deg
+                               ///< (a bin's top: its highest grain top)
+  double surface_range = 0.0;  ///< [m] max - min of the bed's top over 6 deg bins, |lat| < 60 deg
+  double packing = 0.0;        ///< solid fraction, d_max < z < thickness - d_max, |lat| < 60 deg
+  double max_wall_overlap = 0.0;  ///< [m] deepest reach of a free grain past a side wall or floor
+  std::size_t outside = 0;        ///< grains whose centre is outside the lune or below the floor
+};
+
+BedMeasures measure_bed(const sim::ParticleState& grains, const LuneConfig& config);
+
+}  // namespace regolith::lune

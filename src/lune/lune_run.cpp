@@ -1,0 +1,805 @@
+#include "lune/lune_run.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "contact/hertz.hpp"
+#include "core/angles.hpp"
+#include "core/constants.hpp"
+#include "core/input_error.hpp"
+#include "core/random.hpp"
+#include "dynamics/stokes_drag.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/run_output.hpp"
+#include "io/scene.hpp"
+#include "lune/lune_packing.hpp"
+#include "scenario/dem_bond_number.hpp"
+#include "scenario/rotating_frame.hpp"
+#include "sim/simulation.hpp"
+#include "sim/time_step.hpp"
+
+namespace regolith::lune {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+double rest_contact_period(const LuneConfig& c, double gravity) {
+  const auto& p = c.settle.contact;
+  const double d = c.grains.mean_diameter();
+  const double m = c.body.grain_density * c.grains.mean_volume();
+  const double k_n =
+      p.normal_stiffness > 0.0
+          ? p.normal_stiffness
+          : contact::hertz_stiffness(contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
+                                                                p.youngs_modulus, p.poisson_ratio),
+                                     0.25 * d);
+  const double layers = std::max(1.0, c.body.regolith_thickness / d);
+  const double load = m * gravity * layers;
+  const double overlap = std::cbrt(load * load / (k_n * k_n));  // k_n xi^(3/2) = load
+  const double stiffness = 1.5 * k_n * std::sqrt(overlap);
+  return 2.0 * pi * std::sqrt(0.5 * m / stiffness);
+}
+
+std::vector<StageSpec> plan_stages(const LuneConfig& c, bool with_run) {
+  std::vector<StageSpec> stages;
+  const double d = c.grains.mean_diameter();
+  const double m = c.body.grain_density * c.grains.mean_volume();
+  const auto free_grains = static_cast<double>(c.grains.count);
+  const auto& s = c.settle;
+  if (c.run.settled.empty()) {
+    const std::size_t uniform = s.gravity_stages.size();
+    for (std::size_t k = 0; k <= uniform; ++k) {
+      StageSpec st;
+      st.kind = StageSpec::Kind::settle;
+      const bool shell = k == uniform;
+      const double g = shell ? c.body.surface_gravity() : s.gravity_stages[k];
+      st.gravity = shell ? 0.0 : g;
+      st.name = shell ? "settle_shell_gravity" : fmt::format("settle_{:.3g}", g);
+      st.close_walls = k == 0;
+      st.randomize = k == 0;
+      st.flatten = k > 0 && k <= s.flatten_stages;
+      st.fix_floor_after = k == 0;
+      st.tag_top_after = shell;
+      st.random_speed = st.randomize || st.flatten ? s.random_speed * std::sqrt(g * d) : 0.0;
+      if (k == 0 || st.flatten) {
+        // Grains fall and rearrange: the time unit is the fall across a grain.
+        const double tau = std::sqrt(d / g);
+        st.drag_time = s.drag_time * tau;
+        st.min_time = s.min_stage_time * tau;
+        st.max_time = s.max_stage_time * tau;
+      } else {
+        // The packing only relaxes its springs: the time unit is a loaded contact's period.
+        const double period = rest_contact_period(c, g);
+        st.drag_time = s.relax_drag_time * period;
+        st.min_time = s.relax_min_time * period;
+        st.max_time = s.relax_max_time * period;
+      }
+      if (k == 0) st.min_time = std::max(st.min_time, s.closing_time);
+      st.kinetic_threshold = s.kinetic_energy_threshold * free_grains * m * g * d;
+      // The fastest impacts: the random speed plus a fall of two largest diameters, or, in the
+      // first stage, the fall from the lattice at the drag's terminal speed g tau_drag.
+      const double fall = std::sqrt(2.0 * g * 2.0 * c.grains.diameter_max);
+      st.max_impact_speed = st.random_speed + (k == 0 ? std::max(fall, g * st.drag_time) : fall);
+      if (k == 0 && s.max_impact_speed_first > 0.0) st.max_impact_speed = s.max_impact_speed_first;
+      stages.push_back(st);
+    }
+  }
+  if (with_run && c.run.enabled) {
+    StageSpec st;
+    st.kind = StageSpec::Kind::run;
+    st.name = "run";
+    st.max_time = c.run.duration;
+    st.min_time = c.run.duration;
+    st.max_impact_speed = c.run.max_impact_speed;
+    stages.push_back(st);
+  }
+  return stages;
+}
+
+namespace {
+
+constexpr std::size_t check_every = 50;  // steps between stage-end and lost-grain checks
+
+std::string number(double v) { return fmt::format("{:.17g}", v); }
+
+std::string stage_kind_name(StageSpec::Kind k) {
+  return k == StageSpec::Kind::run ? "run" : "settle";
+}
+
+// Everything the driver must carry through a checkpoint besides the grains.
+struct DriverState {
+  std::size_t stage = 0;
+  bool started = false;  // false: the stage has not begun (grains are the last end)
+  bool with_run = true;
+  double stage_start_time = 0.0;
+  std::uint64_t stage_start_step = 0;
+  double time_step = 0.0;
+  double lid = 0.0;  // [m] lid height; 0: none
+  double start_half_width = 0.0;
+  double mechanical_before = 0.0;  // the previous stage's energy at its end (for the ledger)
+  double next_snapshot_time = 0.0;
+  double next_checkpoint_time = 0.0;
+  std::size_t snapshot_index = 0;
+  std::size_t lost = 0;
+  double lost_mass = 0.0;
+  std::string energy_rows;
+  std::string events;
+  std::string lost_rows;
+  std::string pvd;  // "time file" lines
+  json stages_done = json::array();
+  json settled;               // the settled bed's measures, once settled
+  double wall_seconds = 0.0;  // of the earlier sessions of this run
+
+  json to_json() const {
+    return {{"stage", stage},
+            {"started", started},
+            {"with_run", with_run},
+            {"stage_start_time", number(stage_start_time)},
+            {"stage_start_step", stage_start_step},
+            {"time_step", number(time_step)},
+            {"lid", number(lid)},
+            {"start_half_width", number(start_half_width)},
+            {"mechanical_before", number(mechanical_before)},
+            {"next_snapshot_time", number(next_snapshot_time)},
+            {"next_checkpoint_time", number(next_checkpoint_time)},
+            {"snapshot_index", snapshot_index},
+            {"lost", lost},
+            {"lost_mass", number(lost_mass)},
+            {"stages_done", stages_done},
+            {"settled", settled},
+            {"wall_seconds", number(wall_seconds)}};
+  }
+  static DriverState from(const io::Attachments& a, const std::string& where) {
+    DriverState d;
+    try {
+      const json j = json::parse(a.at("driver"));
+      auto num = [&](const char* key) { return std::stod(j.at(key).get<std::string>()); };
+      d.stage = j.at("stage").get<std::size_t>();
+      d.started = j.at("started").get<bool>();
+      d.with_run = j.at("with_run").get<bool>();
+      d.stage_start_time = num("stage_start_time");
+      d.stage_start_step = j.at("stage_start_step").get<std::uint64_t>();
+      d.time_step = num("time_step");
+      d.lid = num("lid");
+      d.start_half_width = num("start_half_width");
+      d.mechanical_before = num("mechanical_before");
+      d.next_snapshot_time = num("next_snapshot_time");
+      d.next_checkpoint_time = num("next_checkpoint_time");
+      d.snapshot_index = j.at("snapshot_index").get<std::size_t>();
+      d.lost = j.at("lost").get<std::size_t>();
+      d.lost_mass = num("lost_mass");
+      d.stages_done = j.at("stages_done");
+      d.settled = j.at("settled");
+      d.wall_seconds = num("wall_seconds");
+      d.energy_rows = a.at("energy.csv");
+      d.events = a.at("events.jsonl");
+      d.lost_rows = a.at("lost_grains.csv");
+      d.pvd = a.at("grains.pvd");
+    } catch (const std::exception& e) {
+      throw InputError(
+          fmt::format("checkpoint {}: its run state is unreadable ({})", where, e.what()));
+    }
+    return d;
+  }
+};
+
+const char* const lost_header =
+    "step,time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,mass_kg,"
+    "latitude_deg,tag";
+
+class Progress {
+ public:
+  explicit Progress(const DriverOptions& o)
+      : quiet_(o.quiet), terminal_(::isatty(::fileno(stderr)) != 0) {
+    interval_ = o.progress_interval > 0.0 ? o.progress_interval : (terminal_ ? 2.0 : 30.0);
+  }
+  bool due(double wall) const { return !quiet_ && wall - last_ >= interval_; }
+  void line(double wall, const std::string& text) {
+    last_ = wall;
+    if (terminal_) {
+      fmt::print(stderr, "\r{:<110}", text);
+      pending_newline_ = true;
+    } else {
+      fmt::print(stderr, "{}\n", text);
+    }
+    std::fflush(stderr);
+  }
+  void message(const std::string& text) {
+    if (quiet_) return;
+    if (pending_newline_) fmt::print(stderr, "\n");
+    pending_newline_ = false;
+    fmt::print(stderr, "{}\n", text);
+  }
+
+ private:
+  bool quiet_;
+  bool terminal_;
+  double interval_ = 30.0;
+  double last_ = 0.0;
+  bool pending_newline_ = false;
+};
+
+class Driver {
+ public:
+  Driver(LuneConfig config, fs::path out, DriverOptions options)
+      : c_(std::move(config)), out_(std::move(out)), o_(options), progress_(o_) {}
+
+  DriverResult start() {
+    d_.with_run = o_.with_run;
+    plan_ = plan_stages(c_, d_.with_run);
+    if (plan_.empty()) throw InputError("nothing to do: run.enabled = false and no settling");
+    sim::Snapshot first;
+    if (c_.run.settled.empty()) {
+      Lattice lattice = initial_lattice(c_);
+      d_.lid = lattice.top + c_.grains.diameter_max;
+      d_.start_half_width = lattice.start_half_width;
+      first.grains = std::move(lattice.grains);
+    } else {
+      first = load_settled();
+      first.dissipated = {};  // this run's ledger starts here
+      settled_start_ = true;
+      d_.lid = 0.0;
+    }
+    announce();
+    d_.stage = 0;
+    d_.started = false;
+    return loop(std::move(first));
+  }
+
+  DriverResult resume(const io::Checkpoint& checkpoint, const std::string& where) {
+    d_ = DriverState::from(checkpoint.attachments, where);
+    plan_ = plan_stages(c_, d_.with_run);
+    if (d_.stage > plan_.size())
+      throw InputError(fmt::format("checkpoint {}: no such stage", where));
+    event(checkpoint.snapshot.steps, checkpoint.snapshot.time, "resumed",
+          {{"checkpoint", fs::path(where).filename().string()}});
+    progress_.message(fmt::format("resuming {} at t = {:.6g} s (stage {} of {}, {})", out_.string(),
+                                  checkpoint.snapshot.time, d_.stage + 1, plan_.size(),
+                                  d_.stage < plan_.size() ? plan_[d_.stage].name : "done"));
+    return loop(checkpoint.snapshot);
+  }
+
+ private:
+  // ---- the stage loop ------------------------------------------------------------------------
+  DriverResult loop(sim::Snapshot state) {
+    session_start_ = clock::now();
+    last_checkpoint_wall_ = 0.0;
+    while (d_.stage < plan_.size()) {
+      const StageSpec& st = plan_[d_.stage];
+      if (!d_.started) {
+        begin_stage(st, state);
+      } else {
+        sim_ = build(st, state.grains);
+        sim_->restore(state);
+      }
+      if (run_stage(st) == DriverResult::stopped) return DriverResult::stopped;
+      state = end_stage(st);
+    }
+    finish(state);
+    return DriverResult::finished;
+  }
+
+  void begin_stage(const StageSpec& st, sim::Snapshot& state) {
+    sim::ParticleState& g = state.grains;
+    if (st.flatten) {
+      double top = 0.0;
+      for (std::size_t i = 0; i < g.owned; ++i) top = std::max(top, g.position[i].z + g.radius[i]);
+      d_.lid = top;
+    }
+    if (st.randomize || st.flatten) {
+      RandomStream random(c_.grains.seed * 0x100000001b3ULL + 0x5eedULL + d_.stage);
+      for (std::size_t i = 0; i < g.owned; ++i) {
+        if (!g.fixed[i]) g.velocity[i] = st.random_speed * random.direction();
+      }
+    }
+    if (st.kind == StageSpec::Kind::run) d_.lid = 0.0;  // nothing holds the grains down
+    d_.time_step = choose_step(st, g);
+    d_.stage_start_time = state.time;
+    d_.stage_start_step = state.steps;
+    d_.next_snapshot_time = state.time + c_.output.snapshot_interval;
+    d_.next_checkpoint_time = state.time + c_.output.checkpoint_interval;
+    sim_ = build(st, g);
+    if (d_.stage > 0) {
+      sim_->continue_from(state, d_.mechanical_before);
+    } else if (settled_start_) {
+      sim_->continue_from(state);
+    }
+    d_.started = true;
+    json details = {{"gravity_m_s2", st.gravity > 0.0 ? st.gravity : c_.body.surface_gravity()},
+                    {"time_step_s", d_.time_step},
+                    {"time_step_reason", step_reason_},
+                    {"kind", stage_kind_name(st.kind)}};
+    if (d_.lid > 0.0) details["lid_m"] = d_.lid;
+    if (st.drag_time > 0.0) details["drag_time_s"] = st.drag_time;
+    if (st.random_speed > 0.0) details["random_speed_m_s"] = st.random_speed;
+    event(sim_->steps_taken(), sim_->time(), "stage_start", details);
+    progress_.message(fmt::format(
+        "stage {}/{} {}: g = {:.4g} m/s^2, dt = {:.4g} s ({}), ends {}", d_.stage + 1, plan_.size(),
+        st.name, st.gravity > 0.0 ? st.gravity : c_.body.surface_gravity(), d_.time_step,
+        step_reason_,
+        st.kind == StageSpec::Kind::run
+            ? fmt::format("after {:.6g} s", st.max_time)
+            : fmt::format("when KE < {:.3g} J (after {:.3g} s, at most {:.3g} s)",
+                          st.kinetic_threshold, st.min_time, st.max_time)));
+    write_energy_row();
+    if (d_.stage == 0) snapshot_output();
+  }
+
+  DriverResult run_stage(const StageSpec& st) {
+    const bool is_run = st.kind == StageSpec::Kind::run;
+    const auto run_steps = static_cast<std::uint64_t>(std::ceil(st.max_time / d_.time_step - 1e-9));
+    std::size_t warnings_seen = sim_->warnings().size();
+    stage_wall_start_ = wall();
+    const std::uint64_t steps_at_session = sim_->steps_taken();
+    for (;;) {
+      sim_->step();
+      const std::uint64_t step = sim_->steps_taken();
+      const double t = sim_->time();
+      const double stage_time = t - d_.stage_start_time;
+      if (step % c_.output.energy_every == 0) write_energy_row();
+      for (; warnings_seen < sim_->warnings().size(); ++warnings_seen) {
+        event(step, t, "warning", {{"message", sim_->warnings()[warnings_seen]}});
+        progress_.message("warning: " + sim_->warnings()[warnings_seen]);
+      }
+      bool done = false;
+      std::string reason;
+      if (is_run) {
+        if (step % check_every == 0) remove_lost_grains();
+        if (t >= d_.next_snapshot_time) {
+          snapshot_output();
+          d_.next_snapshot_time += c_.output.snapshot_interval;
+        }
+        done = step - d_.stage_start_step >= run_steps;
+        reason = "duration reached";
+      } else if (step % check_every == 0 && stage_time >= st.min_time) {
+        const double ke = sim_->energy().kinetic();
+        if (ke < st.kinetic_threshold) {
+          done = true;
+          reason = "kinetic energy below the threshold";
+        } else if (stage_time >= st.max_time) {
+          done = true;
+          reason = "time cap reached";
+          const std::string text = fmt::format(
+              "stage {} ended at its time cap {:.4g} s with kinetic energy {:.3g} J, above the "
+              "threshold {:.3g} J (raise settle.max_stage_time for a quieter bed)",
+              st.name, st.max_time, ke, st.kinetic_threshold);
+          event(step, t, "warning", {{"message", text}});
+          progress_.message("warning: " + text);
+        }
+      }
+      if (done) {
+        end_reason_ = reason;
+        return DriverResult::finished;
+      }
+      const double now = wall();
+      const bool stop = t >= o_.stop_at_time || (o_.stop_requested && o_.stop_requested->load());
+      if (stop || (is_run && t >= d_.next_checkpoint_time) ||
+          now - last_checkpoint_wall_ >= c_.output.checkpoint_wall_interval) {
+        if (is_run && t >= d_.next_checkpoint_time) {
+          d_.next_checkpoint_time += c_.output.checkpoint_interval;
+        }
+        write_checkpoint(sim_->snapshot());
+        if (stop) {
+          progress_.message(fmt::format(
+              "stopped at t = {:.6g} s after a checkpoint; continue with: regolith {} --resume {}",
+              t, d_.with_run ? "simulate" : "settle", out_.string()));
+          return DriverResult::stopped;
+        }
+      }
+      if (progress_.due(now)) report(st, stage_time, step - steps_at_session, now);
+    }
+  }
+
+  sim::Snapshot end_stage(const StageSpec& st) {
+    sim::Snapshot s = sim_->snapshot();
+    d_.mechanical_before = sim_->energy().mechanical();
+    write_energy_row();
+    json details = {{"reason", end_reason_},
+                    {"stage_time_s", s.time - d_.stage_start_time},
+                    {"steps", s.steps - d_.stage_start_step},
+                    {"kinetic_energy_j", sim_->energy().kinetic()},
+                    {"wall_s", wall() - stage_wall_start_}};
+    if (st.fix_floor_after) {
+      details["fixed_floor_grains"] =
+          fix_floor_grains(s.grains, c_.settle.floor_layer * c_.grains.diameter_min);
+    }
+    if (st.tag_top_after) details["uppermost_layer_grains"] = tag_uppermost_layer(s.grains);
+    event(s.steps, s.time, "stage_end", details);
+    d_.stages_done.push_back(
+        {{"stage", st.name},
+         {"gravity_m_s2", st.gravity > 0.0 ? st.gravity : c_.body.surface_gravity()},
+         {"time_step_s", d_.time_step},
+         {"steps", s.steps - d_.stage_start_step},
+         {"simulated_s", s.time - d_.stage_start_time},
+         {"wall_s", wall() - stage_wall_start_},
+         {"end", end_reason_}});
+    progress_.message(
+        fmt::format("stage {} done: {} after {:.4g} s simulated, {} steps, {:.1f} s "
+                    "wall",
+                    st.name, end_reason_, s.time - d_.stage_start_time,
+                    s.steps - d_.stage_start_step, wall() - stage_wall_start_));
+    io::write_grain_csv(out_ / fmt::format("{}_grains.csv", st.name), s.grains);
+    snapshot_output(&s.grains, s.time);
+    const bool last_settle =
+        st.kind == StageSpec::Kind::settle &&
+        (d_.stage + 1 == plan_.size() || plan_[d_.stage + 1].kind != StageSpec::Kind::settle);
+    if (last_settle) write_settled(s);
+    ++d_.stage;
+    d_.started = false;
+    sim_.reset();
+    write_checkpoint(s);
+    return s;
+  }
+
+  // ---- building a stage -----------------------------------------------------------------------
+  double choose_step(const StageSpec& st, const sim::ParticleState& g) {
+    const auto& contact = st.kind == StageSpec::Kind::run ? c_.run.contact : c_.settle.contact;
+    const auto choice =
+        sim::choose_time_step(g, contact, wall_parameters(contact), st.max_impact_speed, 50.0);
+    step_reason_ = choice.reason;
+    return choice.time_step;
+  }
+
+  static contact::WallParameters wall_parameters(const contact::ContactParameters& p) {
+    contact::WallParameters w;
+    w.youngs_modulus = p.youngs_modulus;
+    w.poisson_ratio = p.poisson_ratio;
+    w.normal_stiffness = p.normal_stiffness;
+    return w;
+  }
+
+  std::unique_ptr<sim::Simulation> build(const StageSpec& st, const sim::ParticleState& grains) {
+    const bool is_run = st.kind == StageSpec::Kind::run;
+    sim::SimulationSetup setup;
+    setup.grains = grains;
+    setup.grains.clear_ghosts();
+    setup.contact = is_run ? c_.run.contact : c_.settle.contact;
+    setup.wall = wall_parameters(setup.contact);
+    setup.options.time_step = d_.time_step;
+    // Settling at 9.81 m/s^2 loads these soft grains to about 1.5 % of a radius at rest.
+    setup.options.overlap_warning = is_run ? 0.01 : 0.05;
+    setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
+    scenario::WallClosing closing;
+    if (st.close_walls) {
+      closing = {d_.start_half_width, d_.stage_start_time, c_.settle.closing_time};
+    }
+    for (int side : {1, -1}) {
+      setup.walls.push_back(std::make_unique<scenario::LuneSideWall>(c_.lune(), side, closing));
+    }
+    if (d_.lid > 0.0) {
+      setup.walls.push_back(
+          std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, d_.lid}, Vec3{0, 0, -1}));
+    }
+    if (st.gravity > 0.0) {
+      setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -st.gravity}));
+    } else {
+      setup.fields.push_back(std::make_unique<scenario::ShellGravityField>(c_.body.shell()));
+    }
+    if (st.drag_time > 0.0)
+      setup.fields.push_back(std::make_unique<dynamics::StokesDrag>(st.drag_time));
+    if (is_run) {
+      scenario::RotatingFrameOptions frame{c_.body.core_radius, c_.run.centrifugal, c_.run.coriolis,
+                                           c_.run.euler};
+      setup.fields.push_back(std::make_unique<scenario::RotatingFrameField>(
+          frame, scenario::SpinSchedule::constant(c_.run.spin * c_.body.spin_unit())));
+    }
+    return std::make_unique<sim::Simulation>(std::move(setup));
+  }
+
+  // ---- grains leaving ---------------------------------------------------------------------------
+  void remove_lost_grains() {
+    const sim::ParticleState& g = sim_->state();
+    std::vector<std::uint8_t> leaving(g.owned, 0);
+    bool any = false;
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      if (g.position[i].z > c_.run.escape_height) leaving[i] = 1, any = true;
+    }
+    if (!any) return;
+    const sim::ParticleState gone = sim_->remove_grains(leaving);
+    for (std::size_t i = 0; i < gone.owned; ++i) {
+      const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
+      const double lat = radians_to_degrees(c_.lune().latitude(x.x));
+      d_.lost_rows += fmt::format(
+          "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+          "{:.17g},{:.17g},{:.9g},{}\n",
+          sim_->steps_taken(), sim_->time(), gone.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y,
+          w.z, gone.radius[i], gone.mass[i], lat, gone.tag[i]);
+      ++d_.lost;
+      d_.lost_mass += gone.mass[i];
+      event(sim_->steps_taken(), sim_->time(), "grain_lost",
+            {{"id", gone.id[i]}, {"latitude_deg", lat}, {"speed_m_s", norm(v)}});
+    }
+  }
+
+  // ---- outputs ------------------------------------------------------------------------------
+  void event(std::uint64_t step, double time, const std::string& what, json details) {
+    json e = {{"step", step},
+              {"time_s", time},
+              {"stage", d_.stage < plan_.size() ? plan_[d_.stage].name : "done"},
+              {"event", what}};
+    for (auto& [key, value] : details.items()) e[key] = value;
+    d_.events += e.dump() + "\n";
+    io::write_file_atomically(out_ / "events.jsonl", d_.events);
+  }
+
+  void write_energy_row() {
+    const std::string stage = d_.stage < plan_.size() ? plan_[d_.stage].name : "done";
+    d_.energy_rows +=
+        fmt::format("{},{},{}\n", sim_->steps_taken(), stage, io::energy_csv_row(sim_->energy()));
+    if (sim_->steps_taken() % (20 * c_.output.energy_every) == 0) flush_logs();
+  }
+
+  void flush_logs() {
+    io::write_file_atomically(
+        out_ / "energy.csv",
+        fmt::format("step,stage,{}\n", io::energy_csv_header) + d_.energy_rows);
+    io::write_file_atomically(out_ / "lost_grains.csv",
+                              std::string(lost_header) + "\n" + d_.lost_rows);
+    std::string pvd =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  "
+        "<Collection>\n";
+    std::istringstream lines(d_.pvd);
+    double time = 0.0;
+    std::string file;
+    while (lines >> time >> file) {
+      pvd += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", time, file);
+    }
+    pvd += "  </Collection>\n</VTKFile>\n";
+    io::write_file_atomically(out_ / "grains.pvd", pvd);
+  }
+
+  void snapshot_output(const sim::ParticleState* grains = nullptr, double time = -1.0) {
+    const sim::ParticleState& g = grains ? *grains : sim_->state();
+    if (time < 0.0) time = sim_->time();
+    io::GrainScalar latitude{"latitude_deg", {}};
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      latitude.values.push_back(radians_to_degrees(c_.lune().latitude(g.position[i].x)));
+    }
+    const std::string name = fmt::format("snapshots/grains_{:06d}.vtp", d_.snapshot_index++);
+    fs::create_directories(out_ / "snapshots");
+    const fs::path target = out_ / name;
+    const fs::path temporary = out_ / (name + ".partial");
+    io::write_grain_vtp(temporary, g, {latitude});
+    fs::rename(temporary, target);
+    d_.pvd += fmt::format("{:.17g} {}\n", time, name);
+    flush_logs();
+  }
+
+  void write_checkpoint(const sim::Snapshot& s) {
+    flush_logs();
+    const double now = wall();
+    DriverState saved = d_;
+    saved.wall_seconds = d_.wall_seconds + now;
+    const io::Attachments attachments{{"driver", saved.to_json().dump()},
+                                      {"energy.csv", d_.energy_rows},
+                                      {"events.jsonl", d_.events},
+                                      {"lost_grains.csv", d_.lost_rows},
+                                      {"grains.pvd", d_.pvd}};
+    const fs::path dir = out_ / "checkpoints";
+    fs::create_directories(dir);
+    io::write_checkpoint(dir / fmt::format("checkpoint_{:012d}.ckpt", s.steps), s, attachments);
+    last_checkpoint_wall_ = now;
+    // Keep the newest few; the older ones go only once the new one is safely written.
+    std::vector<fs::path> all;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
+    }
+    std::sort(all.begin(), all.end());
+    for (std::size_t k = 0; k + c_.output.keep_checkpoints < all.size(); ++k) fs::remove(all[k]);
+  }
+
+  void write_settled(const sim::Snapshot& s) {
+    io::write_checkpoint(out_ / "settled.ckpt", s, {{"config", resolved_toml(c_)}});
+    io::write_grain_csv(out_ / "settled_grains.csv", s.grains);
+    const BedMeasures bed = measure_bed(s.grains, c_);
+    d_.settled = bed_json(bed);
+    progress_.message(fmt::format(
+        "settled: layer {:.4g} m thick, packing {:.3f}, top flat within {:.3g} m, deepest wall "
+        "overlap {:.3g} m, {} grains outside",
+        bed.thickness, bed.packing, bed.surface_range, bed.max_wall_overlap, bed.outside));
+  }
+
+  void finish(const sim::Snapshot& s) {
+    io::write_grain_csv(out_ / "final_grains.csv", s.grains);
+    const double total_wall = d_.wall_seconds + wall();
+    json summary = {{"grains", c_.grains.count},
+                    {"grains_now", s.grains.owned},
+                    {"width_angle_deg", radians_to_degrees(c_.width_angle)},
+                    {"surface_gravity_m_s2", c_.body.surface_gravity()},
+                    {"spin_unit_rad_s", c_.body.spin_unit()},
+                    {"bond_number", c_.run.bond},
+                    {"simulated_s", s.time},
+                    {"steps", s.steps},
+                    {"wall_s", total_wall},
+                    {"grains_lost", d_.lost},
+                    {"mass_lost_kg", d_.lost_mass},
+                    {"stages", d_.stages_done}};
+    if (!d_.settled.is_null()) summary["settled"] = d_.settled;
+    summary["final"] = bed_json(measure_bed(s.grains, c_));
+    for (const auto& stage : d_.stages_done) {
+      if (stage["stage"] == "run" && stage["simulated_s"].get<double>() > 0.0) {
+        summary["run_wall_s_per_simulated_s"] =
+            stage["wall_s"].get<double>() / stage["simulated_s"].get<double>();
+      }
+    }
+    io::write_file_atomically(out_ / "summary.json", summary.dump(2) + "\n");
+    flush_logs();
+    io::write_file_atomically(out_ / "stages.csv", stages_csv());
+    progress_.message(fmt::format("done: {:.6g} s simulated in {:.1f} s wall; outputs in {}",
+                                  s.time, total_wall, out_.string()));
+  }
+
+  static json bed_json(const BedMeasures& m) {
+    return {{"thickness_m", m.thickness},
+            {"packing", m.packing},
+            {"surface_range_m", m.surface_range},
+            {"max_wall_overlap_m", m.max_wall_overlap},
+            {"grains_outside", m.outside}};
+  }
+
+  std::string stages_csv() const {
+    std::string out = "stage,gravity_m_s2,time_step_s,steps,simulated_s,wall_s,end\n";
+    for (const auto& s : d_.stages_done) {
+      out += fmt::format("{},{:.6g},{:.6g},{},{:.6g},{:.3f},{}\n", s["stage"].get<std::string>(),
+                         s["gravity_m_s2"].get<double>(), s["time_step_s"].get<double>(),
+                         s["steps"].get<std::uint64_t>(), s["simulated_s"].get<double>(),
+                         s["wall_s"].get<double>(), s["end"].get<std::string>());
+    }
+    return out;
+  }
+
+  // ---- start-up -----------------------------------------------------------------------------
+  sim::Snapshot load_settled() {
+    fs::path dir = c_.run.settled;
+    if (dir.is_relative()) dir = c_.base_directory / dir;
+    const fs::path file = dir / "settled.ckpt";
+    io::Checkpoint settled = io::read_checkpoint_file(file);
+    const auto it = settled.attachments.find("config");
+    if (it == settled.attachments.end()) {
+      throw InputError(fmt::format("{}: not a settled bed (no config attached)", file.string()));
+    }
+    const LuneConfig bed = parse_lune_config(it->second, file.string() + " (its config)", dir);
+    auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::abs(b); };
+    if (differs(bed.body.core_radius, c_.body.core_radius) ||
+        differs(bed.body.regolith_thickness, c_.body.regolith_thickness) ||
+        differs(bed.body.grain_density, c_.body.grain_density) ||
+        differs(bed.body.filling_fraction, c_.body.filling_fraction) ||
+        differs(bed.width_angle, c_.width_angle) || bed.grains.count != c_.grains.count) {
+      throw InputError(fmt::format(
+          "run.settled = {}: that bed was settled for another body, lune or grain count "
+          "([body], [grains].count, [lune] must match the settle config)",
+          c_.run.settled));
+    }
+    return settled.snapshot;
+  }
+
+  void announce() {
+    const double g = c_.body.surface_gravity();
+    progress_.message(fmt::format(
+        "lune: {} grains, d = {}..{} m, core R1 = {:.4g} m (floor {:.4g} m pole to pole), "
+        "regolith {:.4g} m, d_lambda = {:.4f} deg{}",
+        c_.grains.count, c_.grains.diameter_min, c_.grains.diameter_max, c_.body.core_radius,
+        c_.lune().pole_to_pole_length(), c_.body.regolith_thickness,
+        radians_to_degrees(c_.width_angle),
+        std::abs(c_.width_angle / auto_width_angle(c_.body, c_.grains) - 1.0) < 1e-9
+            ? " (chosen to fill the layer)"
+            : ""));
+    progress_.message(fmt::format(
+        "surface gravity {:.4g} m/s^2, spin unit sqrt(g/R2) = {:.4g} rad/s; run: spin {:.4g} "
+        "(omega = {:.4g} rad/s), Bond number B = 3 sigma_yy / (4 r rho g) = {:.4g} "
+        "(sigma_yy = {:.4g} Pa)",
+        g, c_.body.spin_unit(), c_.run.spin, c_.run.spin * c_.body.spin_unit(), c_.run.bond,
+        c_.run.contact.tensile_strength));
+    event(0, 0.0, "start",
+          {{"grains", c_.grains.count},
+           {"width_angle_deg", radians_to_degrees(c_.width_angle)},
+           {"surface_gravity_m_s2", g},
+           {"bond_number", c_.run.bond},
+           {"tensile_strength_pa", c_.run.contact.tensile_strength},
+           {"stages", plan_.size()}});
+  }
+
+  void report(const StageSpec& st, double stage_time, std::uint64_t session_steps, double now) {
+    const double rate = static_cast<double>(session_steps) / std::max(now, 1e-9);
+    const double left_s = std::max(0.0, st.max_time - stage_time);
+    const double eta = rate > 0 ? left_s / d_.time_step / rate : 0.0;
+    progress_.line(
+        now,
+        fmt::format("[{}/{} {}] t = {:.6g} s (stage {:.4g} / {} {:.4g} s), spin {:.3g}, lost {}, "
+                    "{:.0f} steps/s, ETA {} {:.0f} s",
+                    d_.stage + 1, plan_.size(), st.name, sim_->time(), stage_time,
+                    st.kind == StageSpec::Kind::run ? "" : "at most", st.max_time,
+                    st.kind == StageSpec::Kind::run ? c_.run.spin : 0.0, d_.lost, rate,
+                    st.kind == StageSpec::Kind::run ? "" : "at most", eta));
+  }
+
+  using clock = std::chrono::steady_clock;
+  double wall() const {
+    return std::chrono::duration<double>(clock::now() - session_start_).count();
+  }
+
+  LuneConfig c_;
+  fs::path out_;
+  DriverOptions o_;
+  Progress progress_;
+  std::vector<StageSpec> plan_;
+  DriverState d_;
+  std::unique_ptr<sim::Simulation> sim_;
+  std::string step_reason_;
+  std::string end_reason_;
+  clock::time_point session_start_ = clock::now();
+  double last_checkpoint_wall_ = 0.0;
+  double stage_wall_start_ = 0.0;
+  bool settled_start_ = false;  // the run starts from a bed settled by an earlier run
+};
+
+void prepare_new_output(const fs::path& out) {
+  if (fs::exists(out / "config.resolved.toml")) {
+    throw InputError(
+        fmt::format("{} already holds a run: continue it with --resume {} or choose another --out",
+                    out.string(), out.string()));
+  }
+  fs::create_directories(out);
+}
+
+}  // namespace
+
+DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
+                            const DriverOptions& options) {
+  // The run uses the config as read back from its resolved file, so a resume (which reads that
+  // file) rebuilds exactly the same stages.
+  const std::string resolved = resolved_toml(config);
+  LuneConfig exact = parse_lune_config(resolved, config.source, config.base_directory);
+  exact.run.settled = config.run.settled;
+  prepare_new_output(out);
+  io::write_file_atomically(out / "config.resolved.toml", resolved);
+  Driver driver(std::move(exact), out, options);
+  return driver.start();
+}
+
+DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) {
+  const fs::path config_file = out / "config.resolved.toml";
+  if (!fs::exists(config_file)) {
+    throw InputError(
+        fmt::format("--resume {}: no run there (no config.resolved.toml)", out.string()));
+  }
+  if (fs::exists(out / "summary.json")) {
+    throw InputError(
+        fmt::format("--resume {}: that run has finished (summary.json is written)", out.string()));
+  }
+  LuneConfig config = load_lune_config(config_file);
+  std::vector<fs::path> checkpoints;
+  if (fs::exists(out / "checkpoints")) {
+    for (const auto& entry : fs::directory_iterator(out / "checkpoints")) {
+      if (entry.path().extension() == ".ckpt") checkpoints.push_back(entry.path());
+    }
+  }
+  std::sort(checkpoints.rbegin(), checkpoints.rend());
+  for (const auto& file : checkpoints) {
+    io::Checkpoint checkpoint;
+    try {
+      checkpoint = io::read_checkpoint_file(file);
+    } catch (const InputError& e) {
+      // Refused (truncated, corrupted, foreign); it stays on disk, and an older one may do.
+      fmt::print(stderr, "regolith: refusing {}\n", e.what());
+      continue;
+    }
+    Driver driver(config, out, options);
+    return driver.resume(checkpoint, file.string());
+  }
+  throw InputError(fmt::format("--resume {}: no readable checkpoint in {}/checkpoints",
+                               out.string(), out.string()));
+}
+
+}  // namespace regolith::lune

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "lune/lune_config.hpp"
+
+// The protocol of a lune run as a list of stages (the paper's settling, then the run at spin),
+// and the driver that carries the grains through them: it writes the outputs, checkpoints,
+// reports progress and resumes an interrupted run bit for bit.
+//
+// Output folder:
+//   config.resolved.toml  every setting, defaults included (a resume reads this one)
+//   energy.csv            the ledger every output.energy_every steps, with step and stage
+//   events.jsonl          stage starts and ends, warnings, grains lost, checkpoints, resumes
+//   lost_grains.csv       grains that left through the top, with their state and time
+//   snapshots/*.vtp, grains.pvd   grain snapshots (stage ends; the run's snapshot_interval)
+//   stages.csv            one row per finished stage: gravity, time step, steps, times, reason
+//   settled.ckpt, settled_grains.csv   the settled bed, reusable by run.settled
+//   final_grains.csv      the grains at the end of the run
+//   summary.json          the bed's measures and the timings
+//   checkpoints/          the newest output.keep_checkpoints checkpoints
+
+namespace regolith::lune {
+
+struct StageSpec {
+  enum class Kind { settle, run };
+  std::string name;
+  Kind kind = Kind::settle;
+  double gravity = 0.0;      ///< [m/s^2] uniform gravity; 0: the exact shell gravity
+  bool close_walls = false;  ///< the side walls close in from outside at the start
+  bool flatten = false;      ///< lower the lid onto the highest grain, re-randomise velocities
+  bool randomize = false;    ///< random velocities at the start
+  bool fix_floor_after = false;
+  bool tag_top_after = false;
+  double drag_time = 0.0;          ///< [s] Stokes drag relaxation time; 0: no drag
+  double random_speed = 0.0;       ///< [m/s]
+  double min_time = 0.0;           ///< [s]
+  double max_time = 0.0;           ///< [s] (the run's duration)
+  double kinetic_threshold = 0.0;  ///< [J] a settle stage ends below it
+  double max_impact_speed = 0.0;   ///< [m/s] for the automatic time step
+};
+
+/// [s] small-oscillation period of a mean contact carrying the weight of the layer at gravity g
+/// (Hertz with the settling contact law): the time unit of the relaxation stages.
+double rest_contact_period(const LuneConfig& config, double gravity);
+
+/// The stages of `config`: the settling (unless run.settled names a settled bed) and, when
+/// run.enabled and `with_run`, the run.
+std::vector<StageSpec> plan_stages(const LuneConfig& config, bool with_run);
+
+struct DriverOptions {
+  bool with_run = true;  ///< false: `regolith settle` (stop after the settling)
+  bool quiet = false;
+  double progress_interval = 0.0;  ///< [s] wall clock; 0: 2 s on a terminal, 30 s otherwise
+  double stop_at_time = std::numeric_limits<double>::infinity();  ///< [s] simulated: checkpoint
+                                                                  ///< and stop there
+  const std::atomic<bool>* stop_requested = nullptr;              ///< set by a signal handler
+};
+
+enum class DriverResult { finished, stopped };
+
+/// Starts a new run of `config` in `out` (which must not hold a run yet).
+DriverResult start_lune_run(const LuneConfig& config, const std::filesystem::path& out,
+                            const DriverOptions& options);
+
+/// Continues the run in `out` from its newest readable checkpoint (older ones are tried when the
+/// newest is refused, each refusal reported); InputError when there is none.
+DriverResult resume_lune_run(const std::filesystem::path& out, const DriverOptions& options);
+
+}  // namespace regolith::lune
