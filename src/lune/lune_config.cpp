@@ -13,6 +13,7 @@
 #include "io/contact_table.hpp"
 #include "io/toml_reader.hpp"
 #include "scenario/dem_bond_number.hpp"
+#include "theory/first_failure.hpp"
 
 namespace regolith::lune {
 
@@ -203,9 +204,11 @@ LuneConfig read(const toml::table& root, const std::string& source,
   TomlReader run_contact = run.table("contact");
   r.contact = io::read_contact_table(run_contact, run_contact_defaults());
   run_contact.finish();
+  const bool bond_given = run.has("bond");
   r.bond = run.number("bond", r.bond);
+  require_non_negative(at(run, "bond"), r.bond);
   const double mean_radius = 0.5 * c.grains.mean_diameter();
-  if (r.bond >= 0.0) {
+  if (bond_given) {
     const double strength = scenario::tensile_strength_for_bond(
         r.bond, mean_radius, c.body.grain_density, c.body.surface_gravity());
     // A resolved config carries both; they must agree.
@@ -222,8 +225,32 @@ LuneConfig read(const toml::table& root, const std::string& source,
   r.contact.validate(run_contact.where() + "run.contact.");
   r.bond = scenario::dem_bond_number(r.contact.tensile_strength, mean_radius, c.body.grain_density,
                                      c.body.surface_gravity());
-  r.spin = run.number("spin", r.spin);
+  const double theta_deg = run.number("friction_angle_deg", radians_to_degrees(r.friction_angle));
+  require_open_interval(at(run, "friction_angle_deg"), theta_deg, 0.0, 90.0, "deg");
+  r.friction_angle = degrees_to_radians(theta_deg);
+  r.critical_spin = theory::first_failure(r.bond, r.friction_angle).spin;
+  if (run.has("spin") && run.has("spin_over_critical")) {
+    throw InputError(fmt::format("{}: give run.spin or run.spin_over_critical, not both",
+                                 at(run, "spin_over_critical")));
+  }
+  r.spin = run.number("spin", r.critical_spin * run.number("spin_over_critical", 0.0));
   require_non_negative(at(run, "spin"), r.spin, "sqrt(g/R)");
+  const bool cohesive = r.bond > 0.0;
+  r.spin_up = run.boolean("spin_up", r.spin_up);
+  r.spin_up_start = run.number("spin_up_start", cohesive ? 0.1 : 0.9);
+  require_non_negative(at(run, "spin_up_start"), r.spin_up_start, "Omega_c");
+  r.spin_up_step = positive(run, "spin_up_step", r.spin_up_step, "Omega_c");
+  r.spin_up_end = run.number("spin_up_end", r.spin_up_end);
+  if (r.spin_up_end < r.spin_up_start) {
+    throw InputError(fmt::format("{} = {}: must be >= run.spin_up_start = {}",
+                                 at(run, "spin_up_end"), format_number(r.spin_up_end),
+                                 format_number(r.spin_up_start)));
+  }
+  r.spin_up_interval = positive(run, "spin_up_interval", cohesive ? 10.0 : 100.0, "s");
+  r.spin_up_ramp = run.number("spin_up_ramp", r.spin_up_ramp);
+  require_open_interval(at(run, "spin_up_ramp"), r.spin_up_ramp, 0.0, r.spin_up_interval,
+                        "s (below run.spin_up_interval)");
+  r.stop_on_rise = run.boolean("stop_on_rise", r.stop_on_rise);
   r.duration = positive(run, "duration", r.duration, "s");
   r.centrifugal = run.boolean("centrifugal", r.centrifugal);
   r.coriolis = run.boolean("coriolis", r.coriolis);
@@ -238,6 +265,7 @@ LuneConfig read(const toml::table& root, const std::string& source,
   TomlReader output = top.table("output");
   auto& o = c.output;
   o.snapshot_interval = positive(output, "snapshot_interval", o.snapshot_interval, "s");
+  o.profile_interval = positive(output, "profile_interval", o.profile_interval, "s");
   o.energy_every = count(output, "energy_every", o.energy_every, 1);
   o.checkpoint_interval = positive(output, "checkpoint_interval", o.checkpoint_interval, "s");
   o.checkpoint_wall_interval =
@@ -302,7 +330,15 @@ std::string resolved_toml(const LuneConfig& c) {
       {"run", toml::table{{"enabled", c.run.enabled},
                           {"settled", c.run.settled},
                           {"bond", c.run.bond},
+                          {"friction_angle_deg", radians_to_degrees(c.run.friction_angle)},
                           {"spin", c.run.spin},
+                          {"spin_up", c.run.spin_up},
+                          {"spin_up_start", c.run.spin_up_start},
+                          {"spin_up_step", c.run.spin_up_step},
+                          {"spin_up_end", c.run.spin_up_end},
+                          {"spin_up_interval", c.run.spin_up_interval},
+                          {"spin_up_ramp", c.run.spin_up_ramp},
+                          {"stop_on_rise", c.run.stop_on_rise},
                           {"duration", c.run.duration},
                           {"centrifugal", c.run.centrifugal},
                           {"coriolis", c.run.coriolis},
@@ -312,6 +348,7 @@ std::string resolved_toml(const LuneConfig& c) {
                           {"contact", run_contact}}},
       {"output",
        toml::table{{"snapshot_interval", c.output.snapshot_interval},
+                   {"profile_interval", c.output.profile_interval},
                    {"energy_every", static_cast<std::int64_t>(c.output.energy_every)},
                    {"checkpoint_interval", c.output.checkpoint_interval},
                    {"checkpoint_wall_interval", c.output.checkpoint_wall_interval},

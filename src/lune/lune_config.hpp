@@ -72,9 +72,20 @@ struct RunConfig {
   bool enabled = true;                 ///< false in a settle-only config
   std::string settled;                 ///< a settle output folder to start from ("" = settle)
   contact::ContactParameters contact;  ///< the regolith's contact law for the run
-  double bond = -1.0;                  ///< B (DEM definition) >= 0 sets tensile_strength; < 0: not
-  double spin = 0.0;                   ///< Omega = omega / spin_unit, held for the run
-  double duration = 100.0;             ///< [s]
+  double bond = 0.0;  ///< B (DEM definition); a file gives it or run.contact.tensile_strength
+  /// [rad] the aggregate's angle of friction for the theory's critical spin (the paper's 35 deg,
+  /// until `regolith calibrate` measures it)
+  double friction_angle = 35.0 * 3.141592653589793 / 180.0;
+  double critical_spin = 0.0;     ///< Omega_c = first_failure(B, theta).spin (derived)
+  double spin = 0.0;              ///< Omega = omega / spin_unit, held (when not spin_up)
+  bool spin_up = false;           ///< raise the spin the paper's way instead
+  double spin_up_start = 0.0;     ///< first level [Omega_c]; default 0.9 cohesionless, 0.1 cohesive
+  double spin_up_step = 0.1;      ///< [Omega_c] per interval
+  double spin_up_end = 1.0;       ///< last level [Omega_c]
+  double spin_up_interval = 0.0;  ///< [s]; default 100 cohesionless, 10 cohesive
+  double spin_up_ramp = 1.0;      ///< [s] each raise is a linear ramp this long
+  bool stop_on_rise = true;       ///< stop raising once an uppermost grain has risen one diameter
+  double duration = 100.0;        ///< [s]
   bool centrifugal = true;
   bool coriolis = true;
   bool euler = true;
@@ -84,6 +95,7 @@ struct RunConfig {
 
 struct OutputConfig {
   double snapshot_interval = 10.0;          ///< [s] simulated, between .vtp snapshots in the run
+  double profile_interval = 5.0;            ///< [s] simulated, between speed profiles in the run
   std::size_t energy_every = 500;           ///< steps between energy.csv rows
   double checkpoint_interval = 100.0;       ///< [s] simulated, between checkpoints in the run
   double checkpoint_wall_interval = 900.0;  ///< [s] wall clock, between checkpoints (any stage)

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,7 @@
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "lune/lune_packing.hpp"
+#include "lune/spin_protocol.hpp"
 #include "scenario/dem_bond_number.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "sim/simulation.hpp"
@@ -137,6 +140,10 @@ struct DriverState {
   std::string events;
   std::string lost_rows;
   std::string pvd;  // "time file" lines
+  std::string profile_rows;
+  std::string top_heights;  // "id z" lines: the uppermost layer at the run's start
+  double frozen_at = -1.0;  // run time at which the spin-up stopped raising; < 0: not
+  double next_profile_time = 0.0;
   json stages_done = json::array();
   json settled;               // the settled bed's measures, once settled
   double wall_seconds = 0.0;  // of the earlier sessions of this run
@@ -154,6 +161,8 @@ struct DriverState {
             {"next_snapshot_time", number(next_snapshot_time)},
             {"next_checkpoint_time", number(next_checkpoint_time)},
             {"snapshot_index", snapshot_index},
+            {"frozen_at", number(frozen_at)},
+            {"next_profile_time", number(next_profile_time)},
             {"lost", lost},
             {"lost_mass", number(lost_mass)},
             {"stages_done", stages_done},
@@ -177,6 +186,10 @@ struct DriverState {
       d.next_snapshot_time = num("next_snapshot_time");
       d.next_checkpoint_time = num("next_checkpoint_time");
       d.snapshot_index = j.at("snapshot_index").get<std::size_t>();
+      d.frozen_at = num("frozen_at");
+      d.next_profile_time = num("next_profile_time");
+      d.profile_rows = a.at("speed_profile.csv");
+      d.top_heights = a.at("top_heights");
       d.lost = j.at("lost").get<std::size_t>();
       d.lost_mass = num("lost_mass");
       d.stages_done = j.at("stages_done");
@@ -280,6 +293,7 @@ class Driver {
       if (!d_.started) {
         begin_stage(st, state);
       } else {
+        load_start_heights();
         sim_ = build(st, state.grains);
         sim_->restore(state);
       }
@@ -303,7 +317,12 @@ class Driver {
         if (!g.fixed[i]) g.velocity[i] = st.random_speed * random.direction();
       }
     }
-    if (st.kind == StageSpec::Kind::run) d_.lid = 0.0;  // nothing holds the grains down
+    if (st.kind == StageSpec::Kind::run) {
+      d_.lid = 0.0;  // nothing holds the grains down
+      d_.frozen_at = -1.0;
+      d_.next_profile_time = state.time;
+      record_start_heights(g);
+    }
     d_.time_step = choose_step(st, g);
     d_.stage_start_time = state.time;
     d_.stage_start_step = state.steps;
@@ -341,7 +360,7 @@ class Driver {
     const auto run_steps = static_cast<std::uint64_t>(std::ceil(st.max_time / d_.time_step - 1e-9));
     std::size_t warnings_seen = sim_->warnings().size();
     stage_wall_start_ = wall();
-    const std::uint64_t steps_at_session = sim_->steps_taken();
+    const std::uint64_t steps_at_stage_start = sim_->steps_taken();
     for (;;) {
       sim_->step();
       const std::uint64_t step = sim_->steps_taken();
@@ -355,7 +374,14 @@ class Driver {
       bool done = false;
       std::string reason;
       if (is_run) {
-        if (step % check_every == 0) remove_lost_grains();
+        if (step % check_every == 0) {
+          remove_lost_grains();
+          check_rise();
+        }
+        if (t >= d_.next_profile_time) {
+          speed_profile();
+          d_.next_profile_time += c_.output.profile_interval;
+        }
         if (t >= d_.next_snapshot_time) {
           snapshot_output();
           d_.next_snapshot_time += c_.output.snapshot_interval;
@@ -397,7 +423,7 @@ class Driver {
           return DriverResult::stopped;
         }
       }
-      if (progress_.due(now)) report(st, stage_time, step - steps_at_session, now);
+      if (progress_.due(now)) report(st, stage_time, step - steps_at_stage_start, now);
     }
   }
 
@@ -438,6 +464,7 @@ class Driver {
     ++d_.stage;
     d_.started = false;
     sim_.reset();
+    spin_.reset();
     write_checkpoint(s);
     return s;
   }
@@ -491,10 +518,94 @@ class Driver {
     if (is_run) {
       scenario::RotatingFrameOptions frame{c_.body.core_radius, c_.run.centrifugal, c_.run.coriolis,
                                            c_.run.euler};
-      setup.fields.push_back(std::make_unique<scenario::RotatingFrameField>(
-          frame, scenario::SpinSchedule::constant(c_.run.spin * c_.body.spin_unit())));
+      spin_.emplace(protocol(), c_.body.spin_unit(), d_.stage_start_time, d_.frozen_at);
+      setup.fields.push_back(
+          std::make_unique<scenario::RotatingFrameField>(frame, spin_->schedule()));
     }
     return std::make_unique<sim::Simulation>(std::move(setup));
+  }
+
+  SpinProtocol protocol() const {
+    SpinProtocol p;
+    p.spin_up = c_.run.spin_up;
+    p.hold = c_.run.spin;
+    p.critical = c_.run.critical_spin;
+    p.start = c_.run.spin_up_start;
+    p.step = c_.run.spin_up_step;
+    p.end = c_.run.spin_up_end;
+    p.interval = c_.run.spin_up_interval;
+    p.ramp = c_.run.spin_up_ramp;
+    return p;
+  }
+
+  double current_spin() const { return spin_ ? spin_->spin(sim_->time()) : 0.0; }
+
+  // The paper stops raising the spin once an uppermost-layer grain has risen one diameter.
+  void check_rise() {
+    if (!c_.run.spin_up || !c_.run.stop_on_rise || d_.frozen_at >= 0.0) return;
+    if (!protocol().raising(sim_->time() - d_.stage_start_time)) return;
+    const sim::ParticleState& g = sim_->state();
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      if (g.tag[i] != uppermost_layer) continue;
+      const auto it = start_height_.find(g.id[i]);
+      if (it == start_height_.end() || g.position[i].z - it->second < 2.0 * g.radius[i]) continue;
+      spin_->freeze(sim_->time());
+      d_.frozen_at = spin_->frozen_at();
+      const double spin = current_spin();
+      event(sim_->steps_taken(), sim_->time(), "spin_up_stopped",
+            {{"grain", g.id[i]},
+             {"latitude_deg", radians_to_degrees(c_.lune().latitude(g.position[i].x))},
+             {"rise_m", g.position[i].z - it->second},
+             {"spin", spin},
+             {"spin_over_critical", spin / c_.run.critical_spin}});
+      progress_.message(fmt::format(
+          "spin-up stopped at Omega = {:.4g} ({:.3f} Omega_c): grain {} at latitude {:.1f} deg "
+          "rose one diameter",
+          spin, spin / c_.run.critical_spin, g.id[i],
+          radians_to_degrees(c_.lune().latitude(g.position[i].x))));
+      return;
+    }
+  }
+
+  void record_start_heights(const sim::ParticleState& g) {
+    d_.top_heights.clear();
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      if (g.tag[i] == uppermost_layer) {
+        d_.top_heights += fmt::format("{} {:.17g}\n", g.id[i], g.position[i].z);
+      }
+    }
+    load_start_heights();
+  }
+
+  void load_start_heights() {
+    start_height_.clear();
+    std::istringstream lines(d_.top_heights);
+    std::uint64_t id = 0;
+    double z = 0.0;
+    while (lines >> id >> z) start_height_[id] = z;
+  }
+
+  // Mean horizontal speed in 60 bins of 3 deg of latitude (the paper's speed profile).
+  void speed_profile() {
+    const sim::ParticleState& g = sim_->state();
+    constexpr std::size_t bins = 60;
+    std::vector<double> sum(bins, 0.0);
+    std::vector<std::size_t> count(bins, 0);
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      if (g.fixed[i]) continue;
+      const double lat = radians_to_degrees(c_.lune().latitude(g.position[i].x));
+      const auto b = static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0));
+      sum[b] += std::hypot(g.velocity[i].x, g.velocity[i].y);
+      ++count[b];
+    }
+    const double spin = current_spin();
+    for (std::size_t b = 0; b < bins; ++b) {
+      d_.profile_rows += fmt::format(
+          "{},{:.9g},{:.9g},{:.9g},{:.6g},{:.0f},{:.0f},{},{:.9g}\n", sim_->steps_taken(),
+          sim_->time(), sim_->time() - d_.stage_start_time, spin, spin / c_.run.critical_spin,
+          -90.0 + 3.0 * static_cast<double>(b), -87.0 + 3.0 * static_cast<double>(b), count[b],
+          count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0);
+    }
   }
 
   // ---- grains leaving ---------------------------------------------------------------------------
@@ -535,17 +646,23 @@ class Driver {
 
   void write_energy_row() {
     const std::string stage = d_.stage < plan_.size() ? plan_[d_.stage].name : "done";
-    d_.energy_rows +=
-        fmt::format("{},{},{}\n", sim_->steps_taken(), stage, io::energy_csv_row(sim_->energy()));
+    const double spin = current_spin();
+    d_.energy_rows += fmt::format("{},{},{:.9g},{:.6g},{}\n", sim_->steps_taken(), stage, spin,
+                                  spin / c_.run.critical_spin, io::energy_csv_row(sim_->energy()));
     if (sim_->steps_taken() % (20 * c_.output.energy_every) == 0) flush_logs();
   }
 
   void flush_logs() {
     io::write_file_atomically(
         out_ / "energy.csv",
-        fmt::format("step,stage,{}\n", io::energy_csv_header) + d_.energy_rows);
+        fmt::format("step,stage,spin,spin_over_critical,{}\n", io::energy_csv_header) +
+            d_.energy_rows);
     io::write_file_atomically(out_ / "lost_grains.csv",
                               std::string(lost_header) + "\n" + d_.lost_rows);
+    io::write_file_atomically(out_ / "speed_profile.csv",
+                              "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,"
+                              "latitude_hi_deg,grains,mean_horizontal_speed_m_s\n" +
+                                  d_.profile_rows);
     std::string pvd =
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  "
         "<Collection>\n";
@@ -585,7 +702,9 @@ class Driver {
                                       {"energy.csv", d_.energy_rows},
                                       {"events.jsonl", d_.events},
                                       {"lost_grains.csv", d_.lost_rows},
-                                      {"grains.pvd", d_.pvd}};
+                                      {"grains.pvd", d_.pvd},
+                                      {"speed_profile.csv", d_.profile_rows},
+                                      {"top_heights", d_.top_heights}};
     const fs::path dir = out_ / "checkpoints";
     fs::create_directories(dir);
     io::write_checkpoint(dir / fmt::format("checkpoint_{:012d}.ckpt", s.steps), s, attachments);
@@ -696,32 +815,40 @@ class Driver {
             ? " (chosen to fill the layer)"
             : ""));
     progress_.message(fmt::format(
-        "surface gravity {:.4g} m/s^2, spin unit sqrt(g/R2) = {:.4g} rad/s; run: spin {:.4g} "
-        "(omega = {:.4g} rad/s), Bond number B = 3 sigma_yy / (4 r rho g) = {:.4g} "
-        "(sigma_yy = {:.4g} Pa)",
-        g, c_.body.spin_unit(), c_.run.spin, c_.run.spin * c_.body.spin_unit(), c_.run.bond,
-        c_.run.contact.tensile_strength));
+        "surface gravity {:.4g} m/s^2, spin unit sqrt(g/R2) = {:.4g} rad/s; Bond number "
+        "B = 3 sigma_yy / (4 r rho g) = {:.4g} (sigma_yy = {:.4g} Pa); critical spin Omega_c = "
+        "{:.4f} (theory: first failure at B = {:.4g}, theta = {:.1f} deg); run: {}",
+        g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin,
+        c_.run.bond, radians_to_degrees(c_.run.friction_angle),
+        c_.run.spin_up
+            ? fmt::format("spin-up from {} to {} Omega_c by {} every {} s", c_.run.spin_up_start,
+                          c_.run.spin_up_end, c_.run.spin_up_step, c_.run.spin_up_interval)
+            : fmt::format("held at Omega = {:.4g} ({:.3f} Omega_c, omega = {:.4g} rad/s)",
+                          c_.run.spin, c_.run.spin / c_.run.critical_spin,
+                          c_.run.spin * c_.body.spin_unit())));
     event(0, 0.0, "start",
           {{"grains", c_.grains.count},
            {"width_angle_deg", radians_to_degrees(c_.width_angle)},
            {"surface_gravity_m_s2", g},
            {"bond_number", c_.run.bond},
+           {"critical_spin", c_.run.critical_spin},
            {"tensile_strength_pa", c_.run.contact.tensile_strength},
            {"stages", plan_.size()}});
   }
 
-  void report(const StageSpec& st, double stage_time, std::uint64_t session_steps, double now) {
-    const double rate = static_cast<double>(session_steps) / std::max(now, 1e-9);
+  void report(const StageSpec& st, double stage_time, std::uint64_t stage_steps, double now) {
+    const double rate = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
     const double left_s = std::max(0.0, st.max_time - stage_time);
     const double eta = rate > 0 ? left_s / d_.time_step / rate : 0.0;
     progress_.line(
         now,
-        fmt::format("[{}/{} {}] t = {:.6g} s (stage {:.4g} / {} {:.4g} s), spin {:.3g}, lost {}, "
-                    "{:.0f} steps/s, ETA {} {:.0f} s",
-                    d_.stage + 1, plan_.size(), st.name, sim_->time(), stage_time,
-                    st.kind == StageSpec::Kind::run ? "" : "at most", st.max_time,
-                    st.kind == StageSpec::Kind::run ? c_.run.spin : 0.0, d_.lost, rate,
-                    st.kind == StageSpec::Kind::run ? "" : "at most", eta));
+        fmt::format(
+            "[{}/{} {}] t = {:.6g} s (stage {:.4g} / {}{:.4g} s), spin {:.3f} Omega_c, lost {}, "
+            "{:.0f} steps/s, ETA {}{:.0f} s",
+            d_.stage + 1, plan_.size(), st.name, sim_->time(), stage_time,
+            st.kind == StageSpec::Kind::run ? "" : "at most ", st.max_time,
+            current_spin() / c_.run.critical_spin, d_.lost, rate,
+            st.kind == StageSpec::Kind::run ? "" : "at most ", eta));
   }
 
   using clock = std::chrono::steady_clock;
@@ -741,7 +868,10 @@ class Driver {
   clock::time_point session_start_ = clock::now();
   double last_checkpoint_wall_ = 0.0;
   double stage_wall_start_ = 0.0;
-  bool settled_start_ = false;  // the run starts from a bed settled by an earlier run
+  bool settled_start_ = false;
+  std::optional<LiveSpin> spin_;
+  std::unordered_map<std::uint64_t, double>
+      start_height_;  // the run starts from a bed settled by an earlier run
 };
 
 void prepare_new_output(const fs::path& out) {

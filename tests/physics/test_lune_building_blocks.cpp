@@ -11,6 +11,7 @@
 #include "dynamics/stokes_drag.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/lune_packing.hpp"
+#include "lune/spin_protocol.hpp"
 #include "scenario/lune_geometry.hpp"
 #include "two_grains.hpp"
 
@@ -186,6 +187,43 @@ TEST(LayerTags, FloorIsFixedAndOnlyUncoveredGrainsAreUppermost) {
   EXPECT_EQ(g.tag[3], uppermost_layer);
   EXPECT_EQ(g.tag[1], bulk);
   EXPECT_EQ(g.tag[0], floor_layer);
+}
+
+}  // namespace
+}  // namespace regolith::lune
+
+namespace regolith::lune {
+namespace {
+
+TEST(SpinProtocol, RaisesByStepsWithRampsAndFreezes) {
+  SpinProtocol p;
+  p.spin_up = true;
+  p.critical = 0.85;
+  p.start = 0.9;
+  p.step = 0.1;
+  p.end = 1.1;
+  p.interval = 10.0;
+  p.ramp = 2.0;
+  EXPECT_DOUBLE_EQ(p.spin(0.0), 0.9 * 0.85);
+  EXPECT_DOUBLE_EQ(p.spin(9.99), 0.9 * 0.85);
+  EXPECT_NEAR(p.spin(11.0), 0.95 * 0.85, 1e-15);  // half way up the first ramp
+  EXPECT_NEAR(p.spin(15.0), 1.0 * 0.85, 1e-15);
+  EXPECT_NEAR(p.spin(25.0), 1.1 * 0.85, 1e-15);
+  EXPECT_NEAR(p.spin(500.0), 1.1 * 0.85, 1e-15);  // stays at the last level
+  EXPECT_TRUE(p.raising(15.0));
+  EXPECT_FALSE(p.raising(25.0));
+  // The rate integrates to the levels (midpoint rule over the ramps is exact: constant rate).
+  double integral = 0.0;
+  const double dt = 1e-3;
+  for (double t = 0.5 * dt; t < 40.0; t += dt) integral += p.spin_rate(t) * dt;
+  EXPECT_NEAR(integral, p.spin(40.0) - p.spin(0.0), 1e-9);
+  // Frozen at t = 11: the spin stays there, its rate is zero.
+  EXPECT_NEAR(p.spin(30.0, 11.0), 0.95 * 0.85, 1e-15);
+  EXPECT_EQ(p.spin_rate(11.5, 11.0), 0.0);
+  SpinProtocol held;
+  held.hold = 0.7;
+  EXPECT_EQ(held.spin(123.0), 0.7);
+  EXPECT_EQ(held.spin_rate(123.0), 0.0);
 }
 
 }  // namespace
