@@ -5,6 +5,8 @@ output."""
 
 import csv
 import json
+import math
+import re
 import pathlib
 import shutil
 import subprocess
@@ -154,3 +156,57 @@ def test_only_corrupt_checkpoints_refuse_the_resume(cli, tmp_path):
     proc = run(cli, "settle", "--resume", str(b))
     assert proc.returncode == 2
     assert "checksum mismatch" in proc.stderr and "no readable checkpoint" in proc.stderr
+
+
+def test_fast_spin_lofts_grains_onto_escape_orbits_and_loses_them(cli, tmp_path, uninterrupted):
+    """At 4 Omega_c (Omega = 3.4) the equatorial band is thrown off: the onset is found, lofted
+    grains are on escape orbits as the theory says ((Omega cos d)^2 > 2), grains leave through the
+    top with their state recorded, and the ledger, with what they carried off, still balances."""
+    a, _ = uninterrupted
+    config = tmp_path / "fast.toml"
+    config.write_text(TINY.read_text()
+                      .replace("spin = 0.9        # omega / sqrt(g(R2) / R2)\n",
+                               "spin_over_critical = 4.0\nescape_height = 0.1\n")
+                      .replace("duration = 2.0    # [s]", "duration = 150.0")
+                      .replace("[run]\n", f"[run]\nsettled = \"{a}\"\n"))
+    out = tmp_path / "fast"
+    proc = run(cli, "simulate", str(config), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    failure = json.loads((out / "summary.json").read_text())["failure"]
+    assert failure["onset"] is not None and failure["lofted"] > 0
+    lofted = list(csv.DictReader(open(out / "lofted_grains.csv")))
+    equatorial = [g for g in lofted if abs(float(g["latitude_deg"])) < 20.0]
+    assert equatorial
+    for g in equatorial:
+        assert g["theory_bound"] == "0" and g["bound"] == "0"
+    lost = list(csv.DictReader(open(out / "lost_grains.csv")))
+    assert lost, "some grains must have left through the top"
+    assert all(float(g["z_m"]) > 0.1 for g in lost)
+    # What the ledger says they carried off is their kinetic energy plus their potential in the
+    # shell gravity (zero at R1) and the centrifugal field at the moment they left. (The total
+    # itself is not compared here: the mapped frame's centrifugal force is conservative only at
+    # r = R1, and these grains rise half a core radius on this tiny body.)
+    resolved = (out / "config.resolved.toml").read_text()
+    def value(key):
+        return float(re.search(rf"^{key} = ([-0-9.e+]+)$", resolved, re.M).group(1))
+    r1, h, rho, phi = (value("core_radius"), value("regolith_thickness"),
+                       value("grain_density"), value("filling_fraction"))
+    G = 6.6743e-11
+    a_coef = 4.0 / 3.0 * math.pi * G * r1 ** 3 * (rho - phi * rho)
+    b_coef = 4.0 / 3.0 * math.pi * G * phi * rho
+    summary = json.loads((out / "summary.json").read_text())
+    omega = 4.0 * summary["critical_spin"] * summary["spin_unit_rad_s"]
+    carried = 0.0
+    for g in lost:
+        m, rad = float(g["mass_kg"]), float(g["radius_m"])
+        v2 = sum(float(g[k]) ** 2 for k in ["vx_m_s", "vy_m_s", "vz_m_s"])
+        w2 = sum(float(g[k]) ** 2 for k in ["wx_rad_s", "wy_rad_s", "wz_rad_s"])
+        r = r1 + float(g["z_m"])
+        lat = math.radians(float(g["latitude_deg"]))
+        potential = a_coef * (1 / r1 - 1 / r) + 0.5 * b_coef * (r * r - r1 * r1)
+        centrifugal = -0.5 * (r * omega * math.cos(lat)) ** 2
+        carried += 0.5 * m * v2 + 0.2 * m * rad * rad * w2 + m * (potential + centrifugal)
+    rows = [r for r in csv.DictReader(open(out / "energy.csv")) if r["stage"] == "run"]
+    assert float(rows[-1]["carried_off_j"]) == pytest.approx(carried, rel=1e-6)
+    grains = list(csv.DictReader(open(out / "final_grains.csv")))
+    assert len(grains) + len(lost) == 150  # nothing vanished unrecorded

@@ -20,8 +20,10 @@ Lattice initial_lattice(const LuneConfig& c) {
   const auto rows = static_cast<std::size_t>(std::floor(y_room / row)) + 1;
   const auto columns = static_cast<std::size_t>(std::floor(2.0 * (half_length - a) / a)) + 1;
 
+  const scenario::LuneGeometry lune = c.lune();
   Lattice out;
   RandomStream sizes(c.grains.seed);
+  RandomStream thinning(c.grains.seed ^ 0x7a11ce5ULL);
   std::size_t placed = 0;
   for (std::size_t k = 0; placed < c.grains.count; ++k) {
     // HCP: layers alternate between the A and B sites of the triangular net.
@@ -44,6 +46,11 @@ Lattice initial_lattice(const LuneConfig& c) {
                      [](const Vec3& p, const Vec3& q) { return std::abs(p.x) < std::abs(q.x); });
     for (const Vec3& site : sites) {
       if (placed == c.grains.count) break;
+      // A site is kept with probability (lune width / box width) at its latitude, so the grains
+      // per unit of lune area come out even once the walls have closed. A lattice filling the
+      // whole box (the paper's) is squeezed into heaps toward the poles (its "valley at the
+      // centre"), and the jammed bed keeps that shape through every later stage.
+      if (thinning.uniform() * 2.0 * half_width > lune.width(site.x, 0.0)) continue;
       const double d = sizes.uniform(c.grains.diameter_min, d_max);
       out.grains.add_grain(placed, site, {}, {}, 0.5 * d, c.body.grain_density, false);
       out.top = std::max(out.top, site.z + 0.5 * d);

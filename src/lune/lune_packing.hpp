@@ -18,9 +18,11 @@ struct Lattice {
 };
 
 /// The paper's start: grains of random diameter (uniform in [d_min, d_max]) on a hexagonal
-/// close-packed lattice spaced lattice_spacing * d_max, filling the box |y| < R1 d_lambda / 2 and
-/// the lune's length layer by layer from the floor up (the last layer from the equator out),
-/// at rest (velocities come with the first stage). Ids 0..count-1; grain sizes from the seed.
+/// close-packed lattice spaced lattice_spacing * d_max, layer by layer from the floor up (the last
+/// layer from the equator out), at rest (velocities come with the first stage). Unlike the paper,
+/// whose lattice fills the whole box, a site is kept with probability w_lune(x) / w_box, so the
+/// closing walls do not pile the grains up toward the poles. Ids 0..count-1; sizes and the
+/// thinning from the seed.
 Lattice initial_lattice(const LuneConfig& config);
 
 /// Fixes the grains whose bottom is within `tolerance` [m] of the floor z = 0 (the rough core)

@@ -25,6 +25,7 @@
 #include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "lune/failure_watch.hpp"
 #include "lune/lune_packing.hpp"
 #include "lune/spin_protocol.hpp"
 #include "scenario/dem_bond_number.hpp"
@@ -144,6 +145,7 @@ struct DriverState {
   std::string top_heights;  // "id z" lines: the uppermost layer at the run's start
   double frozen_at = -1.0;  // run time at which the spin-up stopped raising; < 0: not
   double next_profile_time = 0.0;
+  std::string watch;  // the failure watch's state (run stage)
   json stages_done = json::array();
   json settled;               // the settled bed's measures, once settled
   double wall_seconds = 0.0;  // of the earlier sessions of this run
@@ -190,6 +192,7 @@ struct DriverState {
       d.next_profile_time = num("next_profile_time");
       d.profile_rows = a.at("speed_profile.csv");
       d.top_heights = a.at("top_heights");
+      d.watch = a.at("failure_watch");
       d.lost = j.at("lost").get<std::size_t>();
       d.lost_mass = num("lost_mass");
       d.stages_done = j.at("stages_done");
@@ -272,6 +275,10 @@ class Driver {
 
   DriverResult resume(const io::Checkpoint& checkpoint, const std::string& where) {
     d_ = DriverState::from(checkpoint.attachments, where);
+    if (!d_.watch.empty()) {
+      watch_.emplace(c_);
+      watch_->load(d_.watch);
+    }
     plan_ = plan_stages(c_, d_.with_run);
     if (d_.stage > plan_.size())
       throw InputError(fmt::format("checkpoint {}: no such stage", where));
@@ -322,6 +329,8 @@ class Driver {
       d_.frozen_at = -1.0;
       d_.next_profile_time = state.time;
       record_start_heights(g);
+      watch_.emplace(c_);
+      watch_->start(g);
     }
     d_.time_step = choose_step(st, g);
     d_.stage_start_time = state.time;
@@ -377,6 +386,10 @@ class Driver {
         if (step % check_every == 0) {
           remove_lost_grains();
           check_rise();
+          const double spin = current_spin();
+          const std::size_t lofted = watch_->check_lofting(*sim_, t - d_.stage_start_time,
+                                                           spin * c_.body.spin_unit(), spin);
+          if (lofted > 0) event(step, t, "grains_lofted", {{"count", lofted}});
         }
         if (t >= d_.next_profile_time) {
           speed_profile();
@@ -599,6 +612,20 @@ class Driver {
       ++count[b];
     }
     const double spin = current_spin();
+    std::vector<double> means(bins, 0.0);
+    for (std::size_t b = 0; b < bins; ++b) {
+      means[b] = count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0;
+    }
+    if (watch_ &&
+        watch_->observe_profile(sim_->time(), sim_->time() - d_.stage_start_time, spin, means)) {
+      const auto& onset = watch_->onset();
+      event(sim_->steps_taken(), sim_->time(), "failure_onset", onset);
+      progress_.message(fmt::format(
+          "failure onset at t = {:.6g} s, spin {:.3f} Omega_c: latitude {:.1f} deg moves at "
+          "{:.3g} m/s (pre-spin noise {:.3g} m/s)",
+          sim_->time(), spin / c_.run.critical_spin, onset["latitude_deg"].get<double>(),
+          onset["speed_m_s"].get<double>(), onset["noise_m_s"].get<double>()));
+    }
     for (std::size_t b = 0; b < bins; ++b) {
       d_.profile_rows += fmt::format(
           "{},{:.9g},{:.9g},{:.9g},{:.6g},{:.0f},{:.0f},{},{:.9g}\n", sim_->steps_taken(),
@@ -659,6 +686,11 @@ class Driver {
             d_.energy_rows);
     io::write_file_atomically(out_ / "lost_grains.csv",
                               std::string(lost_header) + "\n" + d_.lost_rows);
+    if (watch_) {
+      io::write_file_atomically(
+          out_ / "lofted_grains.csv",
+          std::string(FailureWatch::lofted_header()) + "\n" + watch_->lofted_rows());
+    }
     io::write_file_atomically(out_ / "speed_profile.csv",
                               "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,"
                               "latitude_hi_deg,grains,mean_horizontal_speed_m_s\n" +
@@ -704,7 +736,8 @@ class Driver {
                                       {"lost_grains.csv", d_.lost_rows},
                                       {"grains.pvd", d_.pvd},
                                       {"speed_profile.csv", d_.profile_rows},
-                                      {"top_heights", d_.top_heights}};
+                                      {"top_heights", d_.top_heights},
+                                      {"failure_watch", watch_ ? watch_->save() : std::string()}};
     const fs::path dir = out_ / "checkpoints";
     fs::create_directories(dir);
     io::write_checkpoint(dir / fmt::format("checkpoint_{:012d}.ckpt", s.steps), s, attachments);
@@ -746,6 +779,9 @@ class Driver {
                     {"stages", d_.stages_done}};
     if (!d_.settled.is_null()) summary["settled"] = d_.settled;
     summary["final"] = bed_json(measure_bed(s.grains, c_));
+    if (watch_) summary["failure"] = watch_->summary(s.grains, c_.output.profile_interval);
+    summary["critical_spin"] = c_.run.critical_spin;
+    summary["spin_up_frozen_at_run_time_s"] = d_.frozen_at;
     for (const auto& stage : d_.stages_done) {
       if (stage["stage"] == "run" && stage["simulated_s"].get<double>() > 0.0) {
         summary["run_wall_s_per_simulated_s"] =
@@ -870,6 +906,7 @@ class Driver {
   double stage_wall_start_ = 0.0;
   bool settled_start_ = false;
   std::optional<LiveSpin> spin_;
+  std::optional<FailureWatch> watch_;
   std::unordered_map<std::uint64_t, double>
       start_height_;  // the run starts from a bed settled by an earlier run
 };

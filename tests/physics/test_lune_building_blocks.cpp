@@ -171,7 +171,14 @@ TEST(InitialLattice, IsTheConfiguredHcpInsideTheBoxWithoutContacts) {
     }
   }
   EXPECT_NEAR(nearest / a, 1.0, 1e-9);  // HCP: every nearest neighbour at the spacing
-  EXPECT_LE(lattice.top, g.position[0].z + 100 * a);
+  // Sites are thinned to the lune's width, so the share of grains beyond 60 deg is the share of
+  // the lune's area there, 1 - sin(60 deg) = 0.134 (binomial spread over 500 grains ~0.015; the
+  // partial top layer, filled from the equator out, takes a little off).
+  std::size_t polar = 0;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    polar += std::abs(g.position[i].x / c.body.core_radius) > pi / 3.0;
+  }
+  EXPECT_NEAR(static_cast<double>(polar) / 500.0, 1.0 - std::sin(pi / 3.0), 0.04);
 }
 
 TEST(LayerTags, FloorIsFixedAndOnlyUncoveredGrainsAreUppermost) {

@@ -1,0 +1,193 @@
+#include "lune/failure_watch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unordered_set>
+
+#include <fmt/format.h>
+
+#include "core/angles.hpp"
+#include "core/input_error.hpp"
+#include "theory/fission_orbit.hpp"
+
+namespace regolith::lune {
+
+using json = nlohmann::json;
+
+namespace {
+
+constexpr double onset_factor = 10.0;
+constexpr double onset_floor = 1e-6;  // [m/s]
+
+}  // namespace
+
+void FailureWatch::start(const sim::ParticleState& g) {
+  start_.clear();
+  for (std::size_t i = 0; i < g.owned; ++i) start_[g.id[i]] = g.position[i];
+}
+
+bool FailureWatch::observe_profile(double time, double run_time, double spin,
+                                   const std::vector<double>& bins) {
+  const auto top = std::max_element(bins.begin(), bins.end());
+  if (noise_ < 0.0) {
+    noise_ = *top;
+    return false;
+  }
+  if (!onset_.is_null() || *top <= std::max(onset_factor * noise_, onset_floor)) return false;
+  const double lat_lo = -90.0 + 3.0 * static_cast<double>(top - bins.begin());
+  onset_ = {{"time_s", time},
+            {"run_time_s", run_time},
+            {"spin", spin},
+            {"spin_over_critical", spin / c_->run.critical_spin},
+            {"latitude_deg", lat_lo + 1.5},
+            {"speed_m_s", *top},
+            {"noise_m_s", noise_}};
+  return true;
+}
+
+std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_time, double omega,
+                                        double spin) {
+  const sim::ParticleState& g = sim.state();
+  const auto& list = sim.neighbors();
+  std::vector<std::uint16_t> contacts(g.size(), 0);
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const std::size_t j = list.neighbor(e);
+      const double range = g.radius[i] + g.radius[j];
+      if (norm2(g.position[j] - g.position[i]) < range * range) {
+        ++contacts[i];
+        ++contacts[j];
+      }
+    }
+  }
+  const scenario::LuneGeometry lune = c_->lune();
+  const double r2 = c_->body.surface_radius();
+  const double mu = c_->body.surface_gravity() * r2 * r2;
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.fixed[i] || contacts[i] > 0) continue;
+    const Vec3& x = g.position[i];
+    const Vec3& v = g.velocity[i];
+    if (x.z < g.radius[i] || 0.5 * lune.width(x.x, x.z) - std::abs(x.y) < g.radius[i]) continue;
+    const auto it = start_.find(g.id[i]);
+    if (it == start_.end() || x.z - it->second.z < 0.5 * g.radius[i] || v.z <= 0.0) continue;
+    if (std::find(lofted_.begin(), lofted_.end(), g.id[i]) != lofted_.end()) continue;
+    lofted_.push_back(g.id[i]);
+    ++found;
+    // Two-body elements from the state: position r z^ in the local frame, inertial velocity
+    // v + omega x r with the spin axis (cos d, 0, sin d).
+    const double lat = lune.latitude(x.x);
+    const double r = lune.radius + x.z;
+    const Vec3 inertial = v + Vec3{0.0, -omega * std::cos(lat) * r, 0.0};
+    const double energy = 0.5 * norm2(inertial) - mu / r;
+    const double h = norm(cross(Vec3{0.0, 0.0, r}, inertial));
+    const double e = std::sqrt(std::max(0.0, 1.0 + 2.0 * energy * h * h / (mu * mu)));
+    const double a_over_r = -mu / (2.0 * energy) / r2;
+    const bool bound = energy < 0.0;
+    (bound ? bound_ : escaping_)++;
+    std::string theory = "nan,nan,";
+    try {
+      const auto orbit = theory::fission_orbit(lat, spin);
+      theory = fmt::format("{:.6g},{:.6g},{}", orbit.eccentricity,
+                           orbit.semi_major_axis_over_radius, orbit.bound ? 1 : 0);
+    } catch (const InputError&) {
+      // At this spin the theory keeps a grain at this latitude on the surface: it was thrown.
+    }
+    lofted_rows_ += fmt::format(
+        "{},{:.9g},{:.9g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{"
+        "}"
+        "\n",
+        sim.steps_taken(), sim.time(), run_time, g.id[i], g.tag[i], radians_to_degrees(lat), x.z,
+        spin, spin / c_->run.critical_spin, v.x, v.y, v.z, e, a_over_r, bound ? 1 : 0, theory);
+    if (first_lofted_.is_null()) {
+      first_lofted_ = {
+          {"time_s", sim.time()}, {"run_time_s", run_time},
+          {"grain", g.id[i]},     {"latitude_deg", radians_to_degrees(lat)},
+          {"spin", spin},         {"spin_over_critical", spin / c_->run.critical_spin}};
+    }
+  }
+  return found;
+}
+
+const char* FailureWatch::lofted_header() {
+  return "step,time_s,run_time_s,id,tag,latitude_deg,z_m,spin,spin_over_critical,vx_m_s,vy_m_s,"
+         "vz_m_s,eccentricity,a_over_r,bound,theory_eccentricity,theory_a_over_r,theory_bound";
+}
+
+json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
+  json out = {
+      {"onset", onset_},        {"first_lofted", first_lofted_}, {"lofted", lofted_.size()},
+      {"lofted_bound", bound_}, {"lofted_escaping", escaping_},  {"pre_spin_noise_m_s", noise_}};
+  std::string mode = "none";
+  if (!onset_.is_null()) {
+    const bool lofted_early =
+        !first_lofted_.is_null() &&
+        first_lofted_["time_s"].get<double>() <= onset_["time_s"].get<double>() + interval;
+    mode = lofted_early ? "fission" : "landslide";
+  } else if (!first_lofted_.is_null()) {
+    mode = "fission";
+  }
+  out["mode"] = mode;
+  // Intact bins: no free grain in them moved a tenth of a mean diameter from its start.
+  const double limit = 0.1 * c_->grains.mean_diameter();
+  std::vector<int> moved(60, 0), present(60, 0);
+  const scenario::LuneGeometry lune = c_->lune();
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.fixed[i]) continue;
+    const auto it = start_.find(g.id[i]);
+    if (it == start_.end()) continue;
+    const double lat = radians_to_degrees(lune.latitude(it->second.x));
+    const auto b = static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0));
+    present[b] = 1;
+    if (norm(g.position[i] - it->second) > limit) moved[b] = 1;
+  }
+  // Grains that left the run moved too.
+  const std::unordered_set<std::uint64_t> here(g.id.begin(),
+                                               g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));
+  for (const auto& [id, x] : start_) {
+    if (!here.count(id)) {
+      const double lat = radians_to_degrees(lune.latitude(x.x));
+      moved[static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0))] = 1;
+    }
+  }
+  json intact = json::array();
+  for (std::size_t b = 0; b < 60; ++b) {
+    if (present[b] && !moved[b]) intact.push_back(-90.0 + 3.0 * static_cast<double>(b) + 1.5);
+  }
+  out["intact_bin_centres_deg"] = intact;
+  return out;
+}
+
+std::string FailureWatch::save() const {
+  json j = {{"noise", fmt::format("{:.17g}", noise_)},
+            {"onset", onset_},
+            {"first_lofted", first_lofted_},
+            {"lofted", lofted_},
+            {"bound", bound_},
+            {"escaping", escaping_},
+            {"rows", lofted_rows_}};
+  std::string starts;
+  for (const auto& [id, x] : start_)
+    starts += fmt::format("{} {:.17g} {:.17g} {:.17g}\n", id, x.x, x.y, x.z);
+  j["starts"] = starts;
+  return j.dump();
+}
+
+void FailureWatch::load(const std::string& text) {
+  const json j = json::parse(text);
+  noise_ = std::stod(j.at("noise").get<std::string>());
+  onset_ = j.at("onset");
+  first_lofted_ = j.at("first_lofted");
+  lofted_ = j.at("lofted").get<std::vector<std::uint64_t>>();
+  bound_ = j.at("bound").get<std::size_t>();
+  escaping_ = j.at("escaping").get<std::size_t>();
+  lofted_rows_ = j.at("rows").get<std::string>();
+  start_.clear();
+  std::istringstream lines(j.at("starts").get<std::string>());
+  std::uint64_t id = 0;
+  Vec3 x;
+  while (lines >> id >> x.x >> x.y >> x.z) start_[id] = x;
+}
+
+}  // namespace regolith::lune

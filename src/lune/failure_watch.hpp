@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "lune/lune_config.hpp"
+#include "sim/simulation.hpp"
+
+// What the run watches for as the spin rises (the paper's diagnostics):
+//   - failure onset: the first speed profile in which a latitude bin's mean horizontal speed
+//     exceeds onset_factor (10) times the pre-spin noise (the largest bin speed of the run's first
+//     profile, the settled bed's residual motion), and at least 1e-6 m/s;
+//   - lofted grains: a free grain with no contact (grain or wall) that has risen half its radius
+//     above its height at the run's start while moving up; each is recorded once, with its orbit
+//     from its state (two-body elements about the body's centre, mu = g(R2) R2^2, the inertial
+//     velocity v + omega x r) beside the theory's fission orbit for its latitude and spin;
+//   - the mode at onset: fission if a grain was lofted before the onset or within one profile
+//     interval after it, landslide otherwise;
+//   - what stayed: the 3-deg latitude bins in which no free grain has moved a tenth of a mean
+//     diameter from its start (the intact caps).
+
+namespace regolith::lune {
+
+class FailureWatch {
+ public:
+  explicit FailureWatch(const LuneConfig& config) : c_(&config) {}
+
+  /// Records the grains' start positions (the run's settled state).
+  void start(const sim::ParticleState& grains);
+
+  /// A speed profile: 60 mean horizontal speeds [m/s], bin b covering -90 + 3b .. -87 + 3b deg.
+  /// Returns true when it marks the onset.
+  bool observe_profile(double time, double run_time, double spin,
+                       const std::vector<double>& bin_speeds);
+
+  /// Looks for newly lofted grains; returns how many it recorded.
+  std::size_t check_lofting(const sim::Simulation& sim, double run_time, double omega, double spin);
+
+  const std::string& lofted_rows() const { return lofted_rows_; }
+  static const char* lofted_header();
+  nlohmann::json summary(const sim::ParticleState& now, double interval) const;
+  const nlohmann::json& onset() const { return onset_; }
+
+  /// The watch's state as text, for checkpoints, and back.
+  std::string save() const;
+  void load(const std::string& text);
+
+ private:
+  const LuneConfig* c_;
+  std::unordered_map<std::uint64_t, Vec3> start_;
+  double noise_ = -1.0;
+  nlohmann::json onset_;         // null until found
+  nlohmann::json first_lofted_;  // null until found
+  std::vector<std::uint64_t> lofted_;
+  std::size_t bound_ = 0;
+  std::size_t escaping_ = 0;
+  std::string lofted_rows_;
+};
+
+}  // namespace regolith::lune
