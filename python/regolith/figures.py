@@ -5,8 +5,10 @@
                   (the paper's "failure type phase diagram")
   failure_spin    failure spin vs latitude for several B, landslide and fission branches,
                   complex line, first-failure points and trace (the paper's "failure spin rate")
-  lcdb_survey     LCDB asteroids on period vs diameter, coloured by what the theory predicts for
+    lcdb_survey     LCDB asteroids on period vs diameter, coloured by what the theory predicts for
                   one grain size and cohesion, with the cohesionless limits and retention lines
+
+With --lune RUN_DIR: the figures of a lune run instead (see regolith.lune_figures).
 """
 
 import argparse
@@ -207,6 +209,9 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="regolith figures", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", required=True, help="output folder (created if missing)")
+    parser.add_argument("--lune", default=None, metavar="RUN_DIR",
+                        help="make the figures of this lune run folder (speed profile, views, "
+                             "spin history) instead of the theory's")
     parser.add_argument("--friction-angle", type=float, default=35.0,
                         help="angle of friction [deg] (default 35, the paper's)")
     parser.add_argument("--catalog", default=None, help="LCDB-layout catalog (default: shipped)")
@@ -225,6 +230,15 @@ def main(argv=None):
         print(f"regolith figures: error: {message}", file=sys.stderr)
         return 2
 
+    if args.lune is not None:
+        from regolith import lune_figures
+        try:
+            made = lune_figures.make_all(args.lune, args.out, _save)
+        except lune_figures.RunError as error:
+            return fail(str(error))
+        for path in made:
+            print(path)
+        return 0
     if not 0.0 < args.friction_angle < 90.0:
         return fail(f"--friction-angle = {args.friction_angle:g}: must be in (0, 90) deg")
     try:

@@ -210,3 +210,15 @@ def test_fast_spin_lofts_grains_onto_escape_orbits_and_loses_them(cli, tmp_path,
     assert float(rows[-1]["carried_off_j"]) == pytest.approx(carried, rel=1e-6)
     grains = list(csv.DictReader(open(out / "final_grains.csv")))
     assert len(grains) + len(lost) == 150  # nothing vanished unrecorded
+
+
+def test_lune_figures_are_made_from_a_run_folder(cli, tmp_path, uninterrupted):
+    a, _ = uninterrupted
+    out = tmp_path / "figures"
+    proc = run(cli, "figures", "--lune", str(a), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    for name in ["speed_profile", "lune_views", "spin_history"]:
+        for ext in ["png", "pdf"]:
+            assert (out / f"{name}.{ext}").stat().st_size > 1000
+    proc = run(cli, "figures", "--lune", str(tmp_path / "nothing"), "--out", str(out))
+    assert proc.returncode == 2 and "speed_profile.csv" in proc.stderr
