@@ -60,6 +60,18 @@ std::size_t count(TomlReader& t, std::string_view key, std::size_t fallback, std
   return static_cast<std::size_t>(v);
 }
 
+// A stage's minimum (>= 0) and maximum (> 0, >= the minimum) duration.
+void time_bounds(TomlReader& t, std::string_view min_key, double& lo, std::string_view max_key,
+                 double& hi, std::string_view unit) {
+  lo = t.number(min_key, lo);
+  require_non_negative(at(t, min_key), lo, unit);
+  hi = positive(t, max_key, hi, unit);
+  if (hi < lo) {
+    throw InputError(fmt::format("{}: must be >= {} = {}", at(t, max_key), t.key_path(min_key),
+                                 format_number(lo)));
+  }
+}
+
 contact::ContactParameters settle_contact_defaults() {
   contact::ContactParameters p;
   p.damping = contact::NormalDamping::constant_restitution;
@@ -175,22 +187,12 @@ LuneConfig read(const toml::table& root, const std::string& source,
   s.closing_time = positive(settle, "closing_time", s.closing_time, "s");
   s.drag_time = positive(settle, "drag_time", s.drag_time, "sqrt(d/g)");
   s.relax_drag_time = positive(settle, "relax_drag_time", s.relax_drag_time, "contact periods");
-  s.relax_min_time = settle.number("relax_min_time", s.relax_min_time);
-  require_non_negative(at(settle, "relax_min_time"), s.relax_min_time, "contact periods");
-  s.relax_max_time = positive(settle, "relax_max_time", s.relax_max_time, "contact periods");
-  if (s.relax_max_time < s.relax_min_time) {
-    throw InputError(fmt::format("{}: must be >= settle.relax_min_time = {}",
-                                 at(settle, "relax_max_time"), format_number(s.relax_min_time)));
-  }
+  time_bounds(settle, "relax_min_time", s.relax_min_time, "relax_max_time", s.relax_max_time,
+              "contact periods");
   s.kinetic_energy_threshold =
       positive(settle, "kinetic_energy_threshold", s.kinetic_energy_threshold, "N m g d");
-  s.min_stage_time = settle.number("min_stage_time", s.min_stage_time);
-  require_non_negative(at(settle, "min_stage_time"), s.min_stage_time, "sqrt(d/g)");
-  s.max_stage_time = positive(settle, "max_stage_time", s.max_stage_time, "sqrt(d/g)");
-  if (s.max_stage_time < s.min_stage_time) {
-    throw InputError(fmt::format("{}: must be >= settle.min_stage_time = {}",
-                                 at(settle, "max_stage_time"), format_number(s.min_stage_time)));
-  }
+  time_bounds(settle, "min_stage_time", s.min_stage_time, "max_stage_time", s.max_stage_time,
+              "sqrt(d/g)");
   s.floor_layer = settle.number("floor_layer", s.floor_layer);
   require_closed_interval(at(settle, "floor_layer"), s.floor_layer, 0.0, 1.0, "d_min");
   s.max_impact_speed_first = settle.number("max_impact_speed_first", 0.0);

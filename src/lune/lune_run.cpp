@@ -254,7 +254,13 @@ class Driver {
   DriverResult start() {
     d_.with_run = o_.with_run;
     plan_ = plan_stages(c_, d_.with_run);
-    if (plan_.empty()) throw InputError("nothing to do: run.enabled = false and no settling");
+    if (plan_.empty()) {
+      throw InputError(fmt::format(
+          "{}: nothing to do: {}", c_.source,
+          c_.run.settled.empty() ? "run.enabled = false"
+                                 : "run.settled names a settled bed, so there is nothing to settle "
+                                   "(use regolith simulate)"));
+    }
     sim::Snapshot first;
     if (c_.run.settled.empty()) {
       Lattice lattice = initial_lattice(c_);
