@@ -21,6 +21,9 @@ class Wall {
   /// Moves a wall that moves (the lune's closing side walls) to its place at `time` [s]; called
   /// by the simulation before each force evaluation.
   virtual void set_time(double /*time*/) {}
+  /// False only when a grain of radius r at x certainly does not touch the wall: a cheap bound
+  /// that lets the force loop skip an expensive signed distance (the lune's trigonometry).
+  virtual bool may_touch(const Vec3& /*x*/, double /*radius*/) const { return true; }
 };
 
 /// The plane through `point` with unit `normal` pointing into the domain.

@@ -48,6 +48,19 @@ double LuneSideWall::signed_distance(const Vec3& x, Vec3& n) const {
   return (w - side_ * x.y) / length;
 }
 
+bool LuneSideWall::may_touch(const Vec3& x, double radius) const {
+  const double half = 0.5 * lune_.width_angle;
+  const double delta = lune_.latitude(x.x);
+  const double cos_lower = 1.0 - 0.5 * delta * delta;
+  const double w_lower = closed_ * (lune_.radius + x.z) * cos_lower * half +
+                         (1.0 - closed_) * closing_.start_half_width;
+  // |grad| <= sqrt(1 + (closed half)^2 ((r / R)^2 + 1)), as |sin|, |cos| <= 1.
+  const double scale = (lune_.radius + x.z) / lune_.radius;
+  const double g2 = 1.0 + closed_ * closed_ * half * half * (scale * scale + 1.0);
+  const double margin = w_lower - side_ * x.y;
+  return !(margin > 0.0 && margin * margin >= radius * radius * g2);
+}
+
 std::string LuneSideWall::describe() const {
   return fmt::format(
       "lune side wall y = {}w(x, z), d_lambda = {} rad{}", side_ > 0 ? "+" : "-", lune_.width_angle,

@@ -41,6 +41,9 @@ class LuneSideWall final : public dynamics::Wall {
   double signed_distance(const Vec3& x, Vec3& normal) const override;
   std::string describe() const override;
   void set_time(double time) override;
+  /// cos(d) >= 1 - d^2/2 bounds the half-width from below and the gradient's length from above
+  /// without trigonometry: far from the wall no contact is possible.
+  bool may_touch(const Vec3& x, double radius) const override;
   /// 0 while the walls are at their start, 1 once they form the lune.
   double closed_fraction() const { return closed_; }
 

@@ -264,6 +264,7 @@ void Simulation::wall_forces() {
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.fixed[i]) continue;
     for (const auto& wall : walls_) {
+      if (!wall->may_touch(s.position[i], s.radius[i])) continue;
       Vec3 n;
       const double distance = wall->signed_distance(s.position[i], n);
       const double xi = s.radius[i] - distance;

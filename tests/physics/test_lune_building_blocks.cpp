@@ -8,6 +8,7 @@
 
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
+#include "core/random.hpp"
 #include "dynamics/stokes_drag.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/lune_packing.hpp"
@@ -95,6 +96,29 @@ TEST(LuneSideWall, ClosesFromFlatPlanesOntoTheLune) {
   Vec3 m;
   EXPECT_DOUBLE_EQ(wall.signed_distance(p, n), fixed->signed_distance(p, m));
   EXPECT_EQ(n, m);
+}
+
+TEST(LuneSideWall, ItsCheapBoundNeverSkipsAContact) {
+  const scenario::LuneGeometry lune{1.6, 0.11};
+  RandomStream random(42);
+  std::size_t skipped = 0;
+  for (double closed_at : {0.0, 0.5, 1.0}) {
+    scenario::LuneSideWall wall(lune, random.uniform() < 0.5 ? 1 : -1, {0.2, 0.0, 1.0});
+    wall.set_time(closed_at);
+    for (int k = 0; k < 200000; ++k) {
+      const Vec3 x{random.uniform(-0.5 * pi * 1.6, 0.5 * pi * 1.6), random.uniform(-0.2, 0.2),
+                   random.uniform(0.0, 0.5)};
+      const double radius = random.uniform(0.005, 0.02);
+      Vec3 n;
+      const bool touches = wall.signed_distance(x, n) < radius;
+      const bool may = wall.may_touch(x, radius);
+      if (touches) {
+        EXPECT_TRUE(may) << x.x << " " << x.y << " " << x.z << " " << radius;
+      }
+      skipped += !may;
+    }
+  }
+  EXPECT_GT(skipped, 300000u);  // and it does skip most of the far ones
 }
 
 LuneConfig small_config() {
