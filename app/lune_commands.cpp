@@ -1,13 +1,19 @@
 #include "lune_commands.hpp"
 
 #include <csignal>
+#include <filesystem>
 #include <memory>
+#include <ranges>
 #include <string>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
+#include "io/atomic_file.hpp"
 #include "lune/lune_run.hpp"
+#include "lune/repose_angle.hpp"
 
 namespace regolith::app {
 
@@ -70,6 +76,76 @@ void run_lune(const LuneOptions& o, bool with_run) {
   if (result == lune::DriverResult::stopped) throw CLI::RuntimeError(3);
 }
 
+struct CalibrateOptions {
+  std::string config;
+  std::string out;
+  std::size_t seeds = 3;
+  double gravity = 9.81;
+  bool quiet = false;
+};
+
+void run_calibrate(const CalibrateOptions& o) {
+  const lune::LuneConfig config = lune::load_lune_config(o.config);
+  lune::ReposeSettings settings;
+  settings.seeds = o.seeds;
+  settings.gravity = o.gravity;
+  auto progress = [&](const std::string& line) {
+    if (!o.quiet) fmt::print(stderr, "{}\n", line);
+  };
+  progress(fmt::format(
+      "calibrate: angle of repose of a column collapse, {} seed(s), g = {} m/s^2, the run's "
+      "contact law (mu = {}, mu_r = {}, sigma_yy = {} Pa) and grains ({}..{} m)",
+      o.seeds, o.gravity, config.run.contact.friction, config.run.contact.rolling_friction,
+      config.run.contact.tensile_strength, config.grains.diameter_min, config.grains.diameter_max));
+  const lune::ReposeResult result =
+      lune::measure_repose_angle(config, config.run.contact, settings, progress);
+  const double deg = 180.0 / 3.141592653589793;
+  fmt::print(
+      "angle of repose: {:.2f} +- {:.2f} deg (seeds: {:.2f} deg)\n", result.angle * deg,
+      result.uncertainty * deg,
+      fmt::join(result.angles | std::views::transform([&](double a) { return a * deg; }), ", "));
+  fmt::print("use it with run.calibration = \"{}\" (or run.friction_angle_deg = {:.2f})\n",
+             o.out.empty() ? "DIR" : o.out, result.angle * deg);
+  if (o.out.empty()) return;
+  nlohmann::json j = {{"method",
+                       "column collapse (dam break), heap slope fitted between 20 and 80 % "
+                       "of its height"},
+                      {"angle_deg", result.angle * deg},
+                      {"uncertainty_deg", result.uncertainty * deg},
+                      {"seeds", result.angles.size()},
+                      {"gravity_m_s2", o.gravity},
+                      {"tangential_stiffness_n_m", result.tangential_stiffness},
+                      {"rolling_stiffness_n_m_rad", result.rolling_stiffness},
+                      {"config", o.config}};
+  for (std::size_t k = 0; k < result.angles.size(); ++k) {
+    j["per_seed"].push_back({{"angle_deg", result.angles[k] * deg},
+                             {"fit_error_deg", result.fit_errors[k] * deg},
+                             {"grains", result.grains[k]}});
+  }
+  std::filesystem::create_directories(o.out);
+  io::write_file_atomically(std::filesystem::path(o.out) / "calibration.json", j.dump(2) + "\n");
+  std::string profile = "x_m,heap_top_m\n";
+  for (const auto& [x, h] : result.profile) profile += fmt::format("{:.6g},{:.6g}\n", x, h);
+  io::write_file_atomically(std::filesystem::path(o.out) / "repose_profile.csv", profile);
+}
+
+void add_calibrate_command(CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate",
+      "Measure the bulk angle of friction of the config's grains and run contact law (angle of "
+      "repose of a column collapse), for the critical spin Omega_c");
+  cmd->add_option("config", o->config, "Lune config (TOML): its [grains] and [run.contact]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Folder for calibration.json and repose_profile.csv");
+  cmd->add_option("--seeds", o->seeds, "Heaps to average (default 3)")->check(CLI::Range(1, 100));
+  cmd->add_option("--gravity", o->gravity, "Gravity of the test [m/s^2] (default 9.81)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  cmd->callback([o] { run_calibrate(*o); });
+}
+
 void add_lune_command(CLI::App& app, const char* name, const char* description, bool with_run) {
   auto o = std::make_shared<LuneOptions>();
   CLI::App* cmd = app.add_subcommand(name, description);
@@ -101,6 +177,7 @@ void add_lune_commands(CLI::App& app) {
                    "Run a lune: settle (or start from run.settled) and hold at the configured spin "
                    "with shell gravity and rotating-frame forces; checkpoints, --resume",
                    true);
+  add_calibrate_command(app);
 }
 
 }  // namespace regolith::app

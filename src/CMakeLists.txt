@@ -63,6 +63,7 @@ add_library(regolith_lune
   lune/lune_config.cpp
   lune/lune_packing.cpp
   lune/lune_run.cpp
+  lune/repose_angle.cpp
   lune/spin_protocol.cpp
 )
 target_link_libraries(regolith_lune PUBLIC regolith_scenario regolith_dem_io regolith_theory PRIVATE regolith_warnings)

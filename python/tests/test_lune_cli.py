@@ -222,3 +222,28 @@ def test_lune_figures_are_made_from_a_run_folder(cli, tmp_path, uninterrupted):
             assert (out / f"{name}.{ext}").stat().st_size > 1000
     proc = run(cli, "figures", "--lune", str(tmp_path / "nothing"), "--out", str(out))
     assert proc.returncode == 2 and "speed_profile.csv" in proc.stderr
+
+
+def test_critical_spin_uses_the_calibrated_friction_angle(cli, tmp_path, uninterrupted):
+    """run.calibration takes theta from a calibration.json; Omega_c is then the theory's
+    cohesionless first-failure spin sqrt(2 sin(theta) / (1 + sin(theta)))."""
+    a, _ = uninterrupted
+    calibration = tmp_path / "cal"
+    calibration.mkdir()
+    (calibration / "calibration.json").write_text(json.dumps({"angle_deg": 28.0}))
+    config = tmp_path / "calibrated.toml"
+    config.write_text(TINY.read_text().replace(
+        "[run]\n", f"[run]\nsettled = \"{a}\"\ncalibration = \"{calibration}\"\n"))
+    out = tmp_path / "e"
+    proc = run(cli, "simulate", str(config), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "measured by regolith calibrate" in proc.stderr
+    theta = math.radians(28.0)
+    expected = math.sqrt(2 * math.sin(theta) / (1 + math.sin(theta)))
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["critical_spin"] == pytest.approx(expected, rel=1e-12)
+    assert "friction_angle_deg = 28.0" in (out / "config.resolved.toml").read_text()
+    both = tmp_path / "both.toml"
+    both.write_text(config.read_text().replace("[run]\n", "[run]\nfriction_angle_deg = 30.0\n"))
+    proc = run(cli, "simulate", str(both), "--out", str(tmp_path / "f"))
+    assert proc.returncode == 2 and "not both" in proc.stderr

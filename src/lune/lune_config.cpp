@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include "core/angles.hpp"
@@ -227,7 +228,30 @@ LuneConfig read(const toml::table& root, const std::string& source,
   r.contact.validate(run_contact.where() + "run.contact.");
   r.bond = scenario::dem_bond_number(r.contact.tensile_strength, mean_radius, c.body.grain_density,
                                      c.body.surface_gravity());
-  const double theta_deg = run.number("friction_angle_deg", radians_to_degrees(r.friction_angle));
+  double theta_deg = run.number("friction_angle_deg", radians_to_degrees(r.friction_angle));
+  r.friction_angle_source = run.string("friction_angle_source", "the paper's 35 deg");
+  if (const std::string dir = run.string("calibration", ""); !dir.empty()) {
+    if (run.has("friction_angle_deg")) {
+      throw InputError(fmt::format("{}: give run.calibration or run.friction_angle_deg, not both",
+                                   at(run, "calibration")));
+    }
+    std::filesystem::path file = std::filesystem::path(dir) / "calibration.json";
+    if (file.is_relative()) file = base / file;
+    std::ifstream in(file);
+    if (!in) {
+      throw InputError(fmt::format("{}: cannot open {} (made by regolith calibrate --out DIR)",
+                                   at(run, "calibration"), file.string()));
+    }
+    try {
+      theta_deg = nlohmann::json::parse(in).at("angle_deg").get<double>();
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("{}: {} has no readable angle_deg ({})",
+                                   at(run, "calibration"), file.string(), e.what()));
+    }
+    r.friction_angle_source = fmt::format("measured by regolith calibrate ({})", file.string());
+  } else if (run.has("friction_angle_deg") && !run.has("friction_angle_source")) {
+    r.friction_angle_source = "given in run.friction_angle_deg";
+  }
   require_open_interval(at(run, "friction_angle_deg"), theta_deg, 0.0, 90.0, "deg");
   r.friction_angle = degrees_to_radians(theta_deg);
   r.critical_spin = theory::first_failure(r.bond, r.friction_angle).spin;
@@ -333,6 +357,7 @@ std::string resolved_toml(const LuneConfig& c) {
                           {"settled", c.run.settled},
                           {"bond", c.run.bond},
                           {"friction_angle_deg", radians_to_degrees(c.run.friction_angle)},
+                          {"friction_angle_source", c.run.friction_angle_source},
                           {"spin", c.run.spin},
                           {"spin_up", c.run.spin_up},
                           {"spin_up_start", c.run.spin_up_start},

@@ -859,9 +859,9 @@ class Driver {
     progress_.message(fmt::format(
         "surface gravity {:.4g} m/s^2, spin unit sqrt(g/R2) = {:.4g} rad/s; Bond number "
         "B = 3 sigma_yy / (4 r rho g) = {:.4g} (sigma_yy = {:.4g} Pa); critical spin Omega_c = "
-        "{:.4f} (theory: first failure at B = {:.4g}, theta = {:.1f} deg); run: {}",
-        g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin,
-        c_.run.bond, radians_to_degrees(c_.run.friction_angle),
+        "{:.4f} (theory: first failure at B = {:.4g}, theta = {:.2f} deg, {}); run: {}",
+        g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin, c_.run.bond, radians_to_degrees(c_.run.friction_angle),
+        c_.run.friction_angle_source,
         c_.run.spin_up
             ? fmt::format("spin-up from {} to {} Omega_c by {} every {} s", c_.run.spin_up_start,
                           c_.run.spin_up_end, c_.run.spin_up_step, c_.run.spin_up_interval)

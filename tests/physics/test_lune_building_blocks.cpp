@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/constants.hpp"
@@ -12,6 +13,7 @@
 #include "dynamics/stokes_drag.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/lune_packing.hpp"
+#include "lune/repose_angle.hpp"
 #include "lune/spin_protocol.hpp"
 #include "scenario/lune_geometry.hpp"
 #include "two_grains.hpp"
@@ -255,6 +257,32 @@ TEST(SpinProtocol, RaisesByStepsWithRampsAndFreezes) {
   held.hold = 0.7;
   EXPECT_EQ(held.spin(123.0), 0.7);
   EXPECT_EQ(held.spin_rate(123.0), 0.0);
+}
+
+}  // namespace
+}  // namespace regolith::lune
+
+namespace regolith::lune {
+namespace {
+
+TEST(HeapFit, RecoversTheSlopeOfAPlateauRampFloorProfile) {
+  // A crest plateau at 0.2 m, a 30 deg ramp, the floor at 0.02 m, sampled every 1 cm, with a
+  // +-2 mm saw-tooth roughness: the fit over 20..80 % of the height sees only the ramp.
+  const double slope = std::tan(pi / 6.0);
+  std::vector<std::pair<double, double>> profile;
+  for (int k = 0; k < 100; ++k) {
+    const double x = 0.005 + 0.01 * k;
+    const double ramp = 0.2 - slope * (x - 0.1);
+    const double h = std::clamp(ramp, 0.02, 0.2) + (k % 2 == 0 ? 0.002 : -0.002);
+    profile.push_back({x, h});
+  }
+  double error = 0.0;
+  const double angle = fit_heap_angle(profile, error);
+  EXPECT_NEAR(angle, pi / 6.0, 2.0 * error + 1e-3);
+  EXPECT_GT(error, 0.0);
+  EXPECT_LT(error, 0.01);  // rad
+  std::vector<std::pair<double, double>> flat{{0.0, 0.1}, {0.1, 0.1}};
+  EXPECT_THROW(fit_heap_angle(flat, error), std::invalid_argument);
 }
 
 }  // namespace
