@@ -94,9 +94,9 @@ void run_calibrate(const CalibrateOptions& o) {
   };
   progress(fmt::format(
       "calibrate: angle of repose of a column collapse, {} seed(s), g = {} m/s^2, the run's "
-      "contact law (mu = {}, mu_r = {}, sigma_yy = {} Pa) and grains ({}..{} m)",
+      "contact law without cohesion (mu = {}, mu_r = {}) and grains ({}..{} m)",
       o.seeds, o.gravity, config.run.contact.friction, config.run.contact.rolling_friction,
-      config.run.contact.tensile_strength, config.grains.diameter_min, config.grains.diameter_max));
+      config.grains.diameter_min, config.grains.diameter_max));
   const lune::ReposeResult result =
       lune::measure_repose_angle(config, config.run.contact, settings, progress);
   const double deg = 180.0 / 3.141592653589793;

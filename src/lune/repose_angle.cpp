@@ -172,6 +172,9 @@ contact::ContactParameters rigid_limit_springs(const LuneConfig& c,
   const double load = c.body.grain_density * c.grains.mean_volume() * s.gravity *
                       std::max(1.0, s.column_height / d);
   contact::ContactParameters p = run;
+  // The friction angle is a cohesionless property; at 9.81 m/s^2 the run's sigma_yy would in any
+  // case act at 1e-7 of its Bond number.
+  p.tensile_strength = 0.0;
   p.tangential_stiffness = std::max(p.tangential_stiffness, p.friction * load / (0.01 * d));
   p.rolling_stiffness = std::max(p.rolling_stiffness, p.rolling_friction * 0.25 * d * load / 0.01);
   return p;

@@ -46,10 +46,10 @@ struct ReposeResult {
 /// of the angle [rad]. Throws std::invalid_argument with fewer than 3 such points.
 double fit_heap_angle(const std::vector<std::pair<double, double>>& profile, double& error);
 
-/// The run's contact law with its springs raised, where needed, so that at the test's load
-/// (a column's weight) sliding and rolling reach their Coulomb limits within 1 % of a mean
-/// diameter and 0.01 rad: the rigid limit the run's springs are in at asteroid gravity, where the
-/// loads are 1e-7 of Earth's. (Keeping the absolute stiffnesses at 9.81 m/s^2 would measure
+/// The run's contact law without cohesion and with its springs raised, where needed, so that at the
+/// test's load (a column's weight) sliding and rolling reach their Coulomb limits within 1 % of a
+/// mean diameter and 0.01 rad: the rigid limit the run's springs are in at asteroid gravity, where
+/// the loads are 1e-7 of Earth's. (Keeping the absolute stiffnesses at 9.81 m/s^2 would measure
 /// softer, weaker grains than the run has.)
 contact::ContactParameters rigid_limit_springs(const LuneConfig& config,
                                                const contact::ContactParameters& run,
