@@ -54,7 +54,8 @@ std::vector<std::unique_ptr<dynamics::Wall>> walls(double length = box_x) {
   return w;
 }
 
-std::unique_ptr<sim::Simulation> make(sim::ParticleState grains, double length = box_x) {
+std::unique_ptr<sim::Simulation> make(sim::ParticleState grains, double length = box_x,
+                                      bool time_phases = false) {
   sim::SimulationSetup setup;
   setup.grains = std::move(grains);
   setup.contact = bed_contact();
@@ -65,6 +66,7 @@ std::unique_ptr<sim::Simulation> make(sim::ParticleState grains, double length =
   setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
   setup.options.time_step = time_step;
   setup.options.skin = skin;
+  setup.options.time_phases = time_phases;
   return std::make_unique<sim::Simulation>(std::move(setup));
 }
 
@@ -203,6 +205,26 @@ int main(int argc, char** argv) {
              1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(grains),
              rss_after);
   fmt::print("bed: {}\n", bed_file.string());
+  {
+    // Where a step's time goes: the same steps again with a clock read around each phase.
+    auto timed = make(bed, box_x, true);
+    timed->run(10);
+    const sim::PhaseTimes before = timed->phase_times();
+    const auto t0 = std::chrono::steady_clock::now();
+    timed->run(steps);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const sim::PhaseTimes& after = timed->phase_times();
+    const auto share = [wall](double a, double b) { return 100.0 * (a - b) / wall; };
+    const double phases = after.total() - before.total();
+    fmt::print(
+        "step breakdown ({} steps, {:.3g} s): pair forces {:.1f} %, walls and fields {:.1f} %, "
+        "neighbour list {:.1f} %, integration {:.1f} %, other {:.1f} % (no output in the loop)\n",
+        steps, wall, share(after.pair_forces, before.pair_forces),
+        share(after.walls_and_fields, before.walls_and_fields),
+        share(after.neighbors, before.neighbors), share(after.integration, before.integration),
+        100.0 * (wall - phases) / wall);
+  }
   if (scaling) {
     fmt::print("scaling (grain-steps/s per core, median of {}; ratio to the {}-grain bed):\n",
                repeats, grains);

@@ -1,6 +1,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_set>
@@ -284,7 +285,30 @@ void Simulation::wall_forces() {
   }
 }
 
+namespace {
+
+// Adds the seconds since `mark` to `bucket` and moves `mark` on, when timing is on.
+class PhaseClock {
+ public:
+  explicit PhaseClock(bool on) : on_(on) {
+    if (on_) mark_ = std::chrono::steady_clock::now();
+  }
+  void lap(double& bucket) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    bucket += std::chrono::duration<double>(now - mark_).count();
+    mark_ = now;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point mark_;
+};
+
+}  // namespace
+
 void Simulation::compute_forces() {
+  PhaseClock clock(options_.time_phases);
   for (std::size_t i = 0; i < state_.size(); ++i) {
     state_.force[i] = {};
     state_.torque[i] = {};
@@ -292,9 +316,11 @@ void Simulation::compute_forces() {
   tally_ = {};
   std::visit([&](const auto& law) { pair_forces(law); }, law_);
   fold_ghost_forces();
+  clock.lap(phase_times_.pair_forces);
   for (const auto& wall : walls_) wall->set_time(time_);
   wall_forces();
   for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
+  clock.lap(phase_times_.walls_and_fields);
   max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
   if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
     overlap_warned_ = true;
@@ -311,6 +337,7 @@ void Simulation::step() {
   const double half = 0.5 * dt;
   std::vector<Vec3>& accel_old = accel_old_;
   std::vector<Vec3>& alpha_old = alpha_old_;
+  PhaseClock clock(options_.time_phases);
   accel_old.resize(s.owned);
   alpha_old.resize(s.owned);
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
@@ -330,14 +357,18 @@ void Simulation::step() {
     s.angular_velocity[i] += half * alpha_old[i];
   }
   time_ += dt;
+  clock.lap(phase_times_.integration);
   update_neighbors(false);
+  clock.lap(phase_times_.neighbors);
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
-  compute_forces();
+  compute_forces();  // times its own phases
+  clock = PhaseClock(options_.time_phases);
   for (std::size_t i = 0; i < s.owned; ++i) {
     // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
     s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
     s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
   }
+  clock.lap(phase_times_.integration);
   dissipated_.dissipated_normal_damping += tally_.normal_damping;
   dissipated_.dissipated_tangential_damping += tally_.tangential_damping;
   dissipated_.dissipated_sliding += tally_.sliding;

@@ -35,6 +35,17 @@ struct SimulationOptions {
   std::array<bool, 3> periodic{false, false, false};
   Vec3 box_lo;
   Vec3 box_hi;
+  /// Time the phases of each step (for the benchmark's breakdown; a clock read per phase).
+  bool time_phases = false;
+};
+
+/// Wall-clock seconds spent in each phase of the steps taken with time_phases on.
+struct PhaseTimes {
+  double integration = 0.0;  ///< the two kicks and the drift
+  double neighbors = 0.0;    ///< wrapping, ghosts, list checks and rebuilds
+  double pair_forces = 0.0;  ///< the contact law over the list, ghost forces folded
+  double walls_and_fields = 0.0;
+  double total() const { return integration + neighbors + pair_forces + walls_and_fields; }
 };
 
 /// Fixed grains are kinematically prescribed: contacts and fields do not move them; they keep
@@ -85,6 +96,7 @@ class Simulation {
   const neighbor::NeighborList& neighbors() const { return neighbors_; }
   /// Largest overlap / radius seen so far in the run.
   double max_overlap_ratio() const { return max_overlap_ratio_; }
+  const PhaseTimes& phase_times() const { return phase_times_; }
   /// Warnings raised during the run (e.g. overlaps beyond the threshold), each once.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -163,6 +175,7 @@ class Simulation {
   std::vector<Vec3> accel_old_;  // scratch of step(), kept to avoid an allocation per step
   std::vector<Vec3> alpha_old_;
   bool periodic_ = false;
+  PhaseTimes phase_times_;
   std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
   std::vector<Vec3> drift_angular_velocity_;
 };
