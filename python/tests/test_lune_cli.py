@@ -210,6 +210,15 @@ def test_fast_spin_lofts_grains_onto_escape_orbits_and_loses_them(cli, tmp_path,
     assert float(rows[-1]["carried_off_j"]) == pytest.approx(carried, rel=1e-6)
     grains = list(csv.DictReader(open(out / "final_grains.csv")))
     assert len(grains) + len(lost) == 150  # nothing vanished unrecorded
+    # Per hemisphere: lofted grains split by launch latitude, lost mass by latitude at exit.
+    assert failure["lofted_north"] + failure["lofted_south"] == failure["lofted"]
+    landed = list(csv.DictReader(open(out / "landed_grains.csv")))
+    assert failure["landed_north"] + failure["landed_south"] == len(landed)
+    assert len(landed) + failure["in_flight"] == failure["lofted"]
+    north = sum(float(g["mass_kg"]) for g in lost if float(g["latitude_deg"]) >= 0)
+    assert summary["mass_lost_north_kg"] == pytest.approx(north, rel=1e-12)
+    assert summary["mass_lost_north_kg"] + summary["mass_lost_south_kg"] == pytest.approx(
+        summary["mass_lost_kg"], rel=1e-12)
 
 
 def test_lune_figures_are_made_from_a_run_folder(cli, tmp_path, uninterrupted):

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -64,6 +65,15 @@ std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_t
   const scenario::LuneGeometry lune = c_->lune();
   const double r2 = c_->body.surface_radius();
   const double mu = c_->body.surface_gravity() * r2 * r2;
+  // Lofted grains that touch something again have come down (re-impacted).
+  for (std::size_t i = 0; i < g.owned && !in_flight_.empty(); ++i) {
+    if (contacts[i] == 0 && g.position[i].z >= g.radius[i]) continue;
+    if (in_flight_.erase(g.id[i]) == 0) continue;
+    const double lat = radians_to_degrees(lune.latitude(g.position[i].x));
+    ++(lat >= 0.0 ? landed_north_ : landed_south_);
+    landed_rows_ += fmt::format("{},{:.9g},{:.9g},{},{:.6g}\n", sim.steps_taken(), sim.time(),
+                                run_time, g.id[i], lat);
+  }
   std::size_t found = 0;
   for (std::size_t i = 0; i < g.owned; ++i) {
     if (g.fixed[i] || contacts[i] > 0) continue;
@@ -74,6 +84,8 @@ std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_t
     if (it == start_.end() || x.z - it->second.z < 0.5 * g.radius[i] || v.z <= 0.0) continue;
     if (std::find(lofted_.begin(), lofted_.end(), g.id[i]) != lofted_.end()) continue;
     lofted_.push_back(g.id[i]);
+    in_flight_.insert(g.id[i]);
+    ++(x.x >= 0.0 ? lofted_north_ : lofted_south_);
     ++found;
     // Two-body elements from the state: position r z^ in the local frame, inertial velocity
     // v + omega x r with the spin axis (cos d, 0, sin d).
@@ -116,9 +128,17 @@ const char* FailureWatch::lofted_header() {
 }
 
 json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
-  json out = {
-      {"onset", onset_},        {"first_lofted", first_lofted_}, {"lofted", lofted_.size()},
-      {"lofted_bound", bound_}, {"lofted_escaping", escaping_},  {"pre_spin_noise_m_s", noise_}};
+  json out = {{"onset", onset_},
+              {"first_lofted", first_lofted_},
+              {"lofted", lofted_.size()},
+              {"lofted_bound", bound_},
+              {"lofted_escaping", escaping_},
+              {"pre_spin_noise_m_s", noise_},
+              {"lofted_north", lofted_north_},
+              {"lofted_south", lofted_south_},
+              {"landed_north", landed_north_},
+              {"landed_south", landed_south_},
+              {"in_flight", in_flight_.size()}};
   std::string mode = "none";
   if (!onset_.is_null()) {
     const bool lofted_early =
@@ -166,6 +186,9 @@ std::string FailureWatch::save() const {
             {"lofted", lofted_},
             {"bound", bound_},
             {"escaping", escaping_},
+            {"in_flight", std::vector<std::uint64_t>(in_flight_.begin(), in_flight_.end())},
+            {"hemispheres", {lofted_north_, lofted_south_, landed_north_, landed_south_}},
+            {"landed_rows", landed_rows_},
             {"rows", lofted_rows_}};
   std::string starts;
   for (const auto& [id, x] : start_)
@@ -182,6 +205,12 @@ void FailureWatch::load(const std::string& text) {
   lofted_ = j.at("lofted").get<std::vector<std::uint64_t>>();
   bound_ = j.at("bound").get<std::size_t>();
   escaping_ = j.at("escaping").get<std::size_t>();
+  const auto flying = j.at("in_flight").get<std::vector<std::uint64_t>>();
+  in_flight_ = std::set<std::uint64_t>(flying.begin(), flying.end());
+  const auto h = j.at("hemispheres").get<std::vector<std::size_t>>();
+  lofted_north_ = h.at(0), lofted_south_ = h.at(1), landed_north_ = h.at(2),
+  landed_south_ = h.at(3);
+  landed_rows_ = j.at("landed_rows").get<std::string>();
   lofted_rows_ = j.at("rows").get<std::string>();
   start_.clear();
   std::istringstream lines(j.at("starts").get<std::string>());

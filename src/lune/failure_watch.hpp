@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -14,6 +15,7 @@
 //   - failure onset: the first speed profile in which a latitude bin's mean horizontal speed
 //     exceeds onset_factor (10) times the pre-spin noise (the largest bin speed of the run's first
 //     profile, the settled bed's residual motion), and at least 1e-6 m/s;
+//   - lofted grains and where they come down (their first contact again), per hemisphere;
 //   - lofted grains: a free grain with no contact (grain or wall) that has risen half its radius
 //     above its height at the run's start while moving up; each is recorded once, with its orbit
 //     from its state (two-body elements about the body's centre, mu = g(R2) R2^2, the inertial
@@ -41,6 +43,8 @@ class FailureWatch {
   std::size_t check_lofting(const sim::Simulation& sim, double run_time, double omega, double spin);
 
   const std::string& lofted_rows() const { return lofted_rows_; }
+  /// step, time_s, run_time_s, id, latitude_deg of each lofted grain's first contact after.
+  const std::string& landed_rows() const { return landed_rows_; }
   static const char* lofted_header();
   nlohmann::json summary(const sim::ParticleState& now, double interval) const;
   const nlohmann::json& onset() const { return onset_; }
@@ -59,6 +63,9 @@ class FailureWatch {
   std::size_t bound_ = 0;
   std::size_t escaping_ = 0;
   std::string lofted_rows_;
+  std::set<std::uint64_t> in_flight_;  // lofted, not yet down (ordered: saved the same way)
+  std::size_t lofted_north_ = 0, lofted_south_ = 0, landed_north_ = 0, landed_south_ = 0;
+  std::string landed_rows_;
 };
 
 }  // namespace regolith::lune

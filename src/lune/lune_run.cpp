@@ -696,6 +696,8 @@ class Driver {
       io::write_file_atomically(
           out_ / "lofted_grains.csv",
           std::string(FailureWatch::lofted_header()) + "\n" + watch_->lofted_rows());
+      io::write_file_atomically(out_ / "landed_grains.csv",
+                                "step,time_s,run_time_s,id,latitude_deg\n" + watch_->landed_rows());
     }
     io::write_file_atomically(out_ / "speed_profile.csv",
                               "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,"
@@ -786,6 +788,18 @@ class Driver {
     if (!d_.settled.is_null()) summary["settled"] = d_.settled;
     summary["final"] = bed_json(measure_bed(s.grains, c_));
     if (watch_) summary["failure"] = watch_->summary(s.grains, c_.output.profile_interval);
+    double lost_north = 0.0, lost_south = 0.0;
+    std::istringstream lost(d_.lost_rows);
+    for (std::string row; std::getline(lost, row);) {
+      // step,time,id,x,... ,mass_kg (14th), latitude_deg (15th)
+      std::vector<std::string> cells;
+      std::istringstream fields(row);
+      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+      if (cells.size() < 15) continue;
+      (std::stod(cells[14]) >= 0.0 ? lost_north : lost_south) += std::stod(cells[13]);
+    }
+    summary["mass_lost_north_kg"] = lost_north;
+    summary["mass_lost_south_kg"] = lost_south;
     summary["critical_spin"] = c_.run.critical_spin;
     summary["spin_up_frozen_at_run_time_s"] = d_.frozen_at;
     for (const auto& stage : d_.stages_done) {
@@ -860,8 +874,8 @@ class Driver {
         "surface gravity {:.4g} m/s^2, spin unit sqrt(g/R2) = {:.4g} rad/s; Bond number "
         "B = 3 sigma_yy / (4 r rho g) = {:.4g} (sigma_yy = {:.4g} Pa); critical spin Omega_c = "
         "{:.4f} (theory: first failure at B = {:.4g}, theta = {:.2f} deg, {}); run: {}",
-        g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin, c_.run.bond, radians_to_degrees(c_.run.friction_angle),
-        c_.run.friction_angle_source,
+        g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin,
+        c_.run.bond, radians_to_degrees(c_.run.friction_angle), c_.run.friction_angle_source,
         c_.run.spin_up
             ? fmt::format("spin-up from {} to {} Omega_c by {} every {} s", c_.run.spin_up_start,
                           c_.run.spin_up_end, c_.run.spin_up_step, c_.run.spin_up_interval)
