@@ -3,6 +3,7 @@ add_executable(regolith
   command_output.cpp
   figures_command.cpp
   lune_commands.cpp
+  reproduce_command.cpp
   run_command.cpp
   theory_commands.cpp
 )

@@ -12,9 +12,8 @@
 
 namespace regolith::app {
 
-namespace {
-
-[[noreturn]] void exec_python(const std::vector<std::string>& forwarded) {
+[[noreturn]] void exec_python_module(const std::string& module,
+                                     const std::vector<std::string>& forwarded) {
   const std::string python = REGOLITH_PYTHON_EXECUTABLE;
   if (python.empty()) {
     fmt::print(stderr, "regolith: error: this build has no Python module (REGOLITH_PYTHON=OFF)\n");
@@ -26,7 +25,7 @@ namespace {
   ::setenv("PYTHONPATH", path.c_str(), 1);
   ::setenv("MPLBACKEND", "Agg", 0);
 
-  std::vector<std::string> args{python, "-m", "regolith.figures"};
+  std::vector<std::string> args{python, "-m", module};
   args.insert(args.end(), forwarded.begin(), forwarded.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -36,8 +35,6 @@ namespace {
   std::exit(2);
 }
 
-}  // namespace
-
 void add_figures_command(CLI::App& app) {
   CLI::App* figures = app.add_subcommand(
       "figures",
@@ -46,7 +43,7 @@ void add_figures_command(CLI::App& app) {
   figures->allow_extras();
   figures->prefix_command();
   figures->set_help_flag();
-  figures->callback([figures] { exec_python(figures->remaining()); });
+  figures->callback([figures] { exec_python_module("regolith.figures", figures->remaining()); });
 }
 
 }  // namespace regolith::app

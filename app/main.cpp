@@ -10,6 +10,7 @@
 #include "core/input_error.hpp"
 #include "figures_command.hpp"
 #include "lune_commands.hpp"
+#include "reproduce_command.hpp"
 #include "run_command.hpp"
 #include "theory_commands.hpp"
 
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   regolith::app::add_figures_command(app);
   regolith::app::add_run_command(app);
   regolith::app::add_lune_commands(app);
+  regolith::app::add_reproduce_command(app);
 
   try {
     app.parse(argc, argv);

@@ -256,3 +256,27 @@ def test_critical_spin_uses_the_calibrated_friction_angle(cli, tmp_path, uninter
     both.write_text(config.read_text().replace("[run]\n", "[run]\nfriction_angle_deg = 30.0\n"))
     proc = run(cli, "simulate", str(both), "--out", str(tmp_path / "f"))
     assert proc.returncode == 2 and "not both" in proc.stderr
+
+
+def test_reproduce_writes_a_report_against_the_theory(cli, tmp_path):
+    """A short reproduce on the tiny lune: one settled bed, one case (B = 2), the report's theory
+    column is the theory's first failure for B = 2 (the equator, Omega_c = sqrt(1 + B)), and a
+    second call finds the case done and only rewrites the report."""
+    out = tmp_path / "repro"
+    args = ["reproduce", "--config", str(TINY), "--bonds", "2", "--duration", "20", "--out",
+            str(out), "--quiet"]
+    proc = run(cli, *args)
+    assert proc.returncode == 0, proc.stderr
+    report = (out / "report.md").read_text()
+    row = [line for line in report.splitlines() if line.startswith("| B_2 |")]
+    assert row, report
+    assert f"0.0 deg, {math.sqrt(3.0):.3f}, fission" in row[0]
+    assert "first failure at the equator" in row[0]  # the paper's finding for B >= 1
+    assert (out / "figures" / "theory_vs_simulation.png").stat().st_size > 1000
+    assert (out / "figures" / "B_2" / "speed_profile.png").is_file()
+    summary = json.loads((out / "B_2" / "summary.json").read_text())
+    assert summary["bond_number"] == pytest.approx(2.0, rel=1e-9)
+    before = (out / "B_2" / "final_grains.csv").read_bytes()
+    proc = run(cli, *args)
+    assert proc.returncode == 0, proc.stderr
+    assert (out / "B_2" / "final_grains.csv").read_bytes() == before

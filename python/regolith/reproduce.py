@@ -1,0 +1,195 @@
+"""The report of `regolith reproduce`: `python -m regolith.reproduce OUT CASE...` reads each case's
+run folder (OUT/CASE: summary.json, config.resolved.toml, speed_profile.csv), puts the measured
+failure onset (latitude, spin, mode), the first lofted grain and the latitudes that stayed beside
+the theory's first failure for the case's Bond number, draws each case's figures and a
+theory-vs-simulation figure, and writes OUT/report.md."""
+
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import regolith  # noqa: E402
+from regolith import figures, lune_figures  # noqa: E402
+
+PAPER = {
+    "cohesionless": "speed peaks between 24 and 33 deg in both hemispheres (theory 27.5 deg); "
+                    "grains beyond about 50 deg stay at omega_c",
+    "small": "fails near 27.5 deg, by landslide, as the cohesionless case",
+    "transition": "grains start to flow and are lofted at once: landslide turning into fission",
+    "strong": "first failure at the equator (|latitude| < 10 deg); a high-latitude rind stays",
+}
+
+
+def regime(bond, friction_angle):
+    if bond == 0.0:
+        return "cohesionless"
+    if bond < math.tan(math.pi / 4 - friction_angle / 2):
+        return "small"
+    if bond <= 1.0:
+        return "transition"
+    return "strong"
+
+
+def resolved_value(text, section, key):
+    current = None
+    for line in text.splitlines():
+        line = line.strip()
+        if line.startswith("["):
+            current = line.strip("[]")
+        elif current == section and line.split("=")[0].strip() == key:
+            value = line.split("=", 1)[1].strip()
+            return float(value) if value[0] in "-0123456789" else value.strip('"')
+    raise KeyError(f"{section}.{key}")
+
+
+def intact_ranges(centres):
+    """Contiguous 3-deg bins as (lo, hi) latitude ranges."""
+    ranges = []
+    for c in sorted(centres):
+        if ranges and abs(c - 1.5 - ranges[-1][1]) < 1e-6:
+            ranges[-1][1] = c + 1.5
+        else:
+            ranges.append([c - 1.5, c + 1.5])
+    return ranges
+
+
+def case_row(out_dir, name):
+    run_dir = os.path.join(out_dir, name)
+    summary = json.load(open(os.path.join(run_dir, "summary.json")))
+    text = open(os.path.join(run_dir, "config.resolved.toml")).read()
+    bond = resolved_value(text, "run", "bond")
+    theta = math.radians(resolved_value(text, "run", "friction_angle_deg"))
+    theory = regolith.first_failure(bond, theta)
+    failure = summary.get("failure") or {}
+    stage = [s for s in summary["stages"] if s["stage"] == "run"]
+    return {
+        "name": name,
+        "bond": bond,
+        "theta": theta,
+        "regime": regime(bond, theta),
+        "theory": theory,
+        "onset": failure.get("onset"),
+        "first_lofted": failure.get("first_lofted"),
+        "mode": failure.get("mode", "none"),
+        "lofted": failure.get("lofted", 0),
+        "intact": intact_ranges(failure.get("intact_bin_centres_deg", [])),
+        "wall_s": stage[0]["wall_s"] if stage else float("nan"),
+        "simulated_s": stage[0]["simulated_s"] if stage else float("nan"),
+        "grains": summary["grains"],
+        "lost": summary["grains_lost"],
+        "critical_spin": summary["critical_spin"],
+    }
+
+
+def verdict(row):
+    """What the measurement says against the theory, plainly."""
+    onset = row["onset"]
+    theory = row["theory"]
+    if not onset:
+        return "no onset within the run: the bed did not move tenfold above its noise"
+    lat = abs(onset["latitude_deg"])
+    lo, hi = math.degrees(theory["latitude_lo"]), math.degrees(theory["latitude_hi"])
+    band = 6.0  # two bins: the onset bin is 3 deg wide and noisy at this scale
+    agrees = lo - band <= lat <= hi + band
+    words = "agrees with" if agrees else "differs from"
+    return (f"onset at {onset['latitude_deg']:.1f} deg {words} the theory's {lo:.1f}"
+            + (f"-{hi:.1f}" if hi > lo else "") + " deg")
+
+
+def theory_vs_simulation(rows, out_dir):
+    theta = rows[0]["theta"]
+    bonds = np.logspace(-4, 1, 400)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.semilogx(bonds, np.degrees(regolith.first_failure_latitude(bonds, theta)), color="black",
+                label="theory: first-failure latitude")
+    for row in rows:
+        b = max(row["bond"], 1e-4)  # B = 0 drawn at the left edge
+        if row["onset"]:
+            ax.plot(b, abs(row["onset"]["latitude_deg"]), "o", color="#d7191c")
+        if row["first_lofted"]:
+            ax.plot(b, abs(row["first_lofted"]["latitude_deg"]), "^", color="#2c7bb6")
+    ax.plot([], [], "o", color="#d7191c", label="simulation: onset |latitude|")
+    ax.plot([], [], "^", color="#2c7bb6", label="simulation: first lofted |latitude|")
+    ax.set_xlabel("Bond number B (B = 0 at 1e-4)")
+    ax.set_ylabel("latitude [deg]")
+    ax.set_ylim(0, 90)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    return figures._save(fig, out_dir, "theory_vs_simulation")
+
+
+def report(out_dir, names):
+    rows = [case_row(out_dir, n) for n in names]
+    fig_dir = os.path.join(out_dir, "figures")
+    os.makedirs(fig_dir, exist_ok=True)
+    made = theory_vs_simulation(rows, fig_dir)
+    for row in rows:
+        made += lune_figures.make_all(os.path.join(out_dir, row["name"]),
+                                      os.path.join(fig_dir, row["name"]), figures._save)
+    lines = ["# regolith reproduce: the paper's regimes against the theory", ""]
+    first = rows[0]
+    lines += [f"Scale: {first['grains']} grains, each run {first['simulated_s']:.0f} s simulated "
+              "after the shared settled bed (settled/). The paper's scale: "
+              "`regolith reproduce --config examples/lune/paper_lune.toml --out DIR` (5000 grains; "
+              "about 6.4 s of wall clock per simulated second on one core here).", "",
+              "| case | B | theory: first failure (latitude, Omega_c, mode) | onset: latitude, spin | "
+              "mode | first lofted | intact latitudes | against the theory | the paper found | wall |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for row in rows:
+        t = row["theory"]
+        lo, hi = math.degrees(t["latitude_lo"]), math.degrees(t["latitude_hi"])
+        theory = (f"{lo:.1f}" + (f"-{hi:.1f}" if hi > lo else "") +
+                  f" deg, {t['spin']:.3f}, {t['mode']}")
+        onset = row["onset"]
+        onset_text = (f"{onset['latitude_deg']:.1f} deg, {onset['spin_over_critical']:.2f} Omega_c "
+                      f"at t = {onset['run_time_s']:.0f} s" if onset else "none")
+        lofted = row["first_lofted"]
+        lofted_text = (f"{lofted['latitude_deg']:.1f} deg at {lofted['spin_over_critical']:.2f} "
+                       f"Omega_c ({row['lofted']} in all)" if lofted else "none")
+        intact = ", ".join(f"{a:.0f}..{b:.0f}" for a, b in row["intact"]) or "none"
+        lines.append(f"| {row['name']} | {row['bond']:g} | {theory} | {onset_text} | {row['mode']} | "
+                     f"{lofted_text} | {intact} | {verdict(row)} | {PAPER[row['regime']]} | "
+                     f"{row['wall_s']:.0f} s |")
+    lines += ["", "Onset: the first 3-deg bin whose mean horizontal speed exceeds ten times the "
+              "pre-spin noise (docs/lune.md). Mode: fission when a grain was lofted by one profile "
+              "interval after the onset, landslide otherwise. Intact: bins where no free grain moved "
+              "a tenth of a diameter. At this reduced scale a bin holds a few grains, so single "
+              "bins are noisy; where the simulation and the theory disagree this table says so "
+              "rather than tuning it away.", "", "## Figures", "",
+              "![theory vs simulation](figures/theory_vs_simulation.png)", ""]
+    for row in rows:
+        lines += [f"### {row['name']}", "",
+                  f"![speed profile](figures/{row['name']}/speed_profile.png)",
+                  f"![views](figures/{row['name']}/lune_views.png)",
+                  f"![spin](figures/{row['name']}/spin_history.png)", ""]
+    path = os.path.join(out_dir, "report.md")
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, path)
+    return path, made
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) < 2:
+        print("usage: python -m regolith.reproduce OUT CASE...", file=sys.stderr)
+        return 2
+    try:
+        path, _ = report(argv[0], argv[1:])
+    except (OSError, KeyError, ValueError) as error:
+        print(f"regolith reproduce: error: {error}", file=sys.stderr)
+        return 2
+    print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
