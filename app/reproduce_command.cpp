@@ -60,6 +60,9 @@ std::string case_config(const std::string& base, const std::string& source, cons
   run->insert_or_assign("settled", bed.string());
   run->insert_or_assign("bond", bond);
   run->insert_or_assign("spin_up", true);
+  // The paper's spin-up is far faster than any real one; its frame has no Euler force, whose
+  // ramps would here exceed gravity a hundredfold (the run warns when it is on).
+  run->insert_or_assign("euler", false);
   run->insert_or_assign("duration", duration);
   std::ostringstream text;
   text << root << '\n';

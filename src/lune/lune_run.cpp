@@ -861,6 +861,23 @@ class Driver {
 
   void announce() {
     const double g = c_.body.surface_gravity();
+    if (c_.run.enabled && c_.run.spin_up && c_.run.euler) {
+      // The paper's protocol raises the spin far faster than YORP ever would; the Euler force of
+      // its ramps can exceed gravity by orders of magnitude.
+      const double rate =
+          c_.run.spin_up_step * c_.run.critical_spin * c_.body.spin_unit() / c_.run.spin_up_ramp;
+      const double euler = c_.body.surface_radius() * rate;
+      if (euler > 0.1 * g) {
+        const std::string text = fmt::format(
+            "the Euler force of this spin-up (R2 domega/dt = {:.3g} m/s^2 during each {} s ramp) "
+            "is "
+            "{:.3g} times the surface gravity: it shakes the bed at every raise (the paper has no "
+            "Euler force; run.euler = false reproduces its physics)",
+            euler, c_.run.spin_up_ramp, euler / g);
+        progress_.message("warning: " + text);
+        warnings_at_start_.push_back(text);
+      }
+    }
     progress_.message(fmt::format(
         "lune: {} grains, d = {}..{} m, core R1 = {:.4g} m (floor {:.4g} m pole to pole), "
         "regolith {:.4g} m, d_lambda = {:.4f} deg{}",
@@ -882,6 +899,7 @@ class Driver {
             : fmt::format("held at Omega = {:.4g} ({:.3f} Omega_c, omega = {:.4g} rad/s)",
                           c_.run.spin, c_.run.spin / c_.run.critical_spin,
                           c_.run.spin * c_.body.spin_unit())));
+    for (const auto& text : warnings_at_start_) event(0, 0.0, "warning", {{"message", text}});
     event(0, 0.0, "start",
           {{"grains", c_.grains.count},
            {"width_angle_deg", radians_to_degrees(c_.width_angle)},
@@ -925,6 +943,7 @@ class Driver {
   double last_checkpoint_wall_ = 0.0;
   double stage_wall_start_ = 0.0;
   bool settled_start_ = false;
+  std::vector<std::string> warnings_at_start_;
   std::optional<LiveSpin> spin_;
   std::optional<FailureWatch> watch_;
   std::unordered_map<std::uint64_t, double>
