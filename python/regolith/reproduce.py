@@ -162,7 +162,17 @@ def report(out_dir, names):
               "interval after the onset, landslide otherwise. Intact: bins where no free grain moved "
               "a tenth of a diameter. At this reduced scale a bin holds a few grains, so single "
               "bins are noisy; where the simulation and the theory disagree this table says so "
-              "rather than tuning it away.", "", "## Figures", "",
+              "rather than tuning it away.", "",
+              "## Why they can differ", "",
+              "- The theory's theta is the aggregate's friction angle; Omega_c above uses "
+              f"{math.degrees(first['theta']):.1f} deg. `regolith calibrate` measures the grains' "
+              "own (about 22 deg for the shipped contact law, mu 0.5 and mu_r 0.1): a weaker bed "
+              "fails below this Omega_c and, without cohesion, nearer 45 - theta/2 deg.",
+              "- A thin continuum layer in the theory; here a few grains deep, with a rough fixed "
+              "floor, so the first bin to move can be a single grain.",
+              "- The mapped box: the centrifugal force is exact only at r = R1, the lune's walls "
+              "are frictionless, and the spin rises the paper's way, far faster than YORP.",
+              "", "## Figures", "",
               "![theory vs simulation](figures/theory_vs_simulation.png)", ""]
     for row in rows:
         lines += [f"### {row['name']}", "",

@@ -31,8 +31,11 @@ void FailureWatch::start(const sim::ParticleState& g) {
 bool FailureWatch::observe_profile(double time, double run_time, double spin,
                                    const std::vector<double>& bins) {
   const auto top = std::max_element(bins.begin(), bins.end());
-  if (noise_ < 0.0) {
-    noise_ = *top;
+  // The noise window: the bed's own motion before anything can fail (its settling residual and
+  // its elastic answer to the first spin), the first spin-up interval or a tenth of a hold.
+  const double window = c_->run.spin_up ? c_->run.spin_up_interval : 0.1 * c_->run.duration;
+  if (noise_ < 0.0 || run_time < window) {
+    noise_ = std::max(noise_, *top);
     return false;
   }
   if (!onset_.is_null() || *top <= std::max(onset_factor * noise_, onset_floor)) return false;

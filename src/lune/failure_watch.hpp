@@ -13,8 +13,9 @@
 
 // What the run watches for as the spin rises (the paper's diagnostics):
 //   - failure onset: the first speed profile in which a latitude bin's mean horizontal speed
-//     exceeds onset_factor (10) times the pre-spin noise (the largest bin speed of the run's first
-//     profile, the settled bed's residual motion), and at least 1e-6 m/s;
+//     exceeds onset_factor (10) times the pre-spin noise (the largest bin speed over the noise
+//     window: the first spin-up interval, or the first tenth of a hold, in which the bed shows its
+//     settling residual and its elastic answer to the first spin), and at least 1e-6 m/s;
 //   - lofted grains and where they come down (their first contact again), per hemisphere;
 //   - lofted grains: a free grain with no contact (grain or wall) that has risen half its radius
 //     above its height at the run's start while moving up; each is recorded once, with its orbit
