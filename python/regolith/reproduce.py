@@ -70,6 +70,7 @@ def case_row(out_dir, name):
     failure = summary.get("failure") or {}
     stage = [s for s in summary["stages"] if s["stage"] == "run"]
     return {
+        "peaks": speed_peaks(run_dir),
         "name": name,
         "bond": bond,
         "theta": theta,
@@ -86,6 +87,22 @@ def case_row(out_dir, name):
         "lost": summary["grains_lost"],
         "critical_spin": summary["critical_spin"],
     }
+
+
+def speed_peaks(run_dir):
+    """The fastest 3-deg bin in each hemisphere in the run's last speed profile:
+    (latitude_deg, speed) south, then north (the paper's 'speed peaks')."""
+    rows = lune_figures._rows(os.path.join(run_dir, "speed_profile.csv"))
+    if not rows:
+        return None
+    last = max(float(r["run_time_s"]) for r in rows)
+    sel = [r for r in rows if float(r["run_time_s"]) == last and int(r["grains"]) > 0]
+    peaks = []
+    for hemisphere in (lambda lat: lat < 0, lambda lat: lat >= 0):
+        bins = [r for r in sel if hemisphere(float(r["latitude_lo_deg"]) + 1.5)]
+        best = max(bins, key=lambda r: float(r["mean_horizontal_speed_m_s"]))
+        peaks.append((float(best["latitude_lo_deg"]) + 1.5, float(best["mean_horizontal_speed_m_s"])))
+    return peaks
 
 
 def verdict(row):
@@ -140,8 +157,9 @@ def report(out_dir, names):
               "`regolith reproduce --config examples/lune/paper_lune.toml --out DIR` (5000 grains; "
               "about 6.4 s of wall clock per simulated second on one core here).", "",
               "| case | B | theory: first failure (latitude, Omega_c, mode) | onset: latitude, spin | "
-              "mode | first lofted | intact latitudes | against the theory | the paper found | wall |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+              "mode | speed peaks at the end (S, N) | first lofted | intact latitudes | "
+              "against the theory | the paper found | wall |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for row in rows:
         t = row["theory"]
         lo, hi = math.degrees(t["latitude_lo"]), math.degrees(t["latitude_hi"])
@@ -154,8 +172,10 @@ def report(out_dir, names):
         lofted_text = (f"{lofted['latitude_deg']:.1f} deg at {lofted['spin_over_critical']:.2f} "
                        f"Omega_c ({row['lofted']} in all)" if lofted else "none")
         intact = ", ".join(f"{a:.0f}..{b:.0f}" for a, b in row["intact"]) or "none"
+        peaks = row["peaks"]
+        peaks_text = ", ".join(f"{lat:.1f} deg ({v:.2g} m/s)" for lat, v in peaks) if peaks else "-"
         lines.append(f"| {row['name']} | {row['bond']:g} | {theory} | {onset_text} | {row['mode']} | "
-                     f"{lofted_text} | {intact} | {verdict(row)} | {PAPER[row['regime']]} | "
+                     f"{peaks_text} | {lofted_text} | {intact} | {verdict(row)} | {PAPER[row['regime']]} | "
                      f"{row['wall_s']:.0f} s |")
     lines += ["", "Onset: the first 3-deg bin whose mean horizontal speed exceeds ten times the "
               "pre-spin noise (docs/lune.md). Mode: fission when a grain was lofted by one profile "
