@@ -49,10 +49,7 @@ double rest_contact_period(const LuneConfig& c, double gravity) {
                                                                 p.youngs_modulus, p.poisson_ratio),
                                      0.25 * d);
   const double layers = std::max(1.0, c.body.regolith_thickness / d);
-  const double load = m * gravity * layers;
-  const double overlap = std::cbrt(load * load / (k_n * k_n));  // k_n xi^(3/2) = load
-  const double stiffness = 1.5 * k_n * std::sqrt(overlap);
-  return 2.0 * pi * std::sqrt(0.5 * m / stiffness);
+  return contact::loaded_contact_period(k_n, m * gravity * layers, 0.5 * m);
 }
 
 std::vector<StageSpec> plan_stages(const LuneConfig& c, bool with_run) {

@@ -56,10 +56,9 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
        fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
   const double f_c = contact::cohesive_force(r, r, p.tensile_strength);
   if (f_c > 0.0) {
-    const double xi0 = std::pow(f_c / kn, 2.0 / 3.0);
-    const double k_tangent = 1.5 * kn * std::sqrt(xi0);
-    limits.push_back({2.0 * pi * std::sqrt(m_eff / k_tangent),
-                      fmt::format("cohesive contact at rest (overlap {:.3g} m)", xi0)});
+    limits.push_back({contact::loaded_contact_period(kn, f_c, m_eff),
+                      fmt::format("cohesive contact at rest (overlap {:.3g} m)",
+                                  std::pow(f_c / kn, 2.0 / 3.0))});
   }
   if (p.tangential_stiffness > 0.0) {
     // The contact point moves with translation and spin: for solid spheres its effective mass
