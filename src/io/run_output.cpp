@@ -1,11 +1,13 @@
 #include "io/run_output.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
 
+#include "io/atomic_file.hpp"
 #include "io/scene.hpp"
 
 namespace regolith::io {
@@ -18,15 +20,10 @@ std::ofstream open_or_throw(const std::filesystem::path& path) {
   return out;
 }
 
-void close_or_throw(std::ofstream& out, const std::filesystem::path& path) {
-  out.close();
-  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
-}
-
 }  // namespace
 
 void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& s) {
-  auto out = open_or_throw(path);
+  std::ostringstream out;  // written whole, then renamed into place
   out << grain_csv_header << '\n';
   for (std::size_t i = 0; i < s.owned; ++i) {
     const Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angular_velocity[i];
@@ -37,12 +34,12 @@ void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState
         s.mass[i] / (4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i]),
         static_cast<int>(s.fixed[i]), s.material[i], s.tag[i]);
   }
-  close_or_throw(out, path);
+  write_file_atomically(path, out.str());
 }
 
 void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& s,
                      const std::vector<GrainScalar>& extra) {
-  auto out = open_or_throw(path);
+  std::ostringstream out;  // written whole, then renamed into place
   const std::size_t n = s.owned;
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -87,18 +84,18 @@ void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState
          "format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
   out << "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  close_or_throw(out, path);
+  write_file_atomically(path, out.str());
 }
 
 void PvdSeries::write(const std::filesystem::path& path) const {
-  auto out = open_or_throw(path);
+  std::ostringstream out;  // written whole, then renamed into place
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& e : entries_) {
     out << fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", e.time,
                        e.file);
   }
   out << "  </Collection>\n</VTKFile>\n";
-  close_or_throw(out, path);
+  write_file_atomically(path, out.str());
 }
 
 EnergyCsv::EnergyCsv(const std::filesystem::path& path) : out_(open_or_throw(path)) {

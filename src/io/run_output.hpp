@@ -11,6 +11,8 @@
 
 // Writers for a run's outputs: grain states as CSV and VTK PolyData (.vtp, with a .pvd series
 // for ParaView), the energy ledger and contact statistics as CSV. Every column names its unit.
+// Grain files and series are written whole to a temporary name and renamed, so a reader never
+// sees half of one and a crash never replaces a good one.
 
 namespace regolith::io {
 

@@ -700,17 +700,12 @@ class Driver {
                               "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,"
                               "latitude_hi_deg,grains,mean_horizontal_speed_m_s\n" +
                                   d_.profile_rows);
-    std::string pvd =
-        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  "
-        "<Collection>\n";
+    io::PvdSeries series;
     std::istringstream lines(d_.pvd);
     double time = 0.0;
     std::string file;
-    while (lines >> time >> file) {
-      pvd += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", time, file);
-    }
-    pvd += "  </Collection>\n</VTKFile>\n";
-    io::write_file_atomically(out_ / "grains.pvd", pvd);
+    while (lines >> time >> file) series.add(time, file);
+    series.write(out_ / "grains.pvd");
   }
 
   void snapshot_output(const sim::ParticleState* grains = nullptr, double time = -1.0) {
@@ -722,10 +717,7 @@ class Driver {
     }
     const std::string name = fmt::format("snapshots/grains_{:06d}.vtp", d_.snapshot_index++);
     fs::create_directories(out_ / "snapshots");
-    const fs::path target = out_ / name;
-    const fs::path temporary = out_ / (name + ".partial");
-    io::write_grain_vtp(temporary, g, {latitude});
-    fs::rename(temporary, target);
+    io::write_grain_vtp(out_ / name, g, {latitude});
     d_.pvd += fmt::format("{:.17g} {}\n", time, name);
     flush_logs();
   }
