@@ -365,6 +365,7 @@ class Driver {
                           st.kinetic_threshold, st.min_time, st.max_time)));
     write_energy_row();
     if (d_.stage == 0) snapshot_output();
+    flush_logs();
   }
 
   DriverResult run_stage(const StageSpec& st) {
@@ -670,8 +671,7 @@ class Driver {
               {"stage", d_.stage < plan_.size() ? plan_[d_.stage].name : "done"},
               {"event", what}};
     for (auto& [key, value] : details.items()) e[key] = value;
-    d_.events += e.dump() + "\n";
-    io::write_file_atomically(out_ / "events.jsonl", d_.events);
+    d_.events += e.dump() + "\n";  // on disk with the other logs (flush_logs)
   }
 
   void write_energy_row() {
@@ -682,7 +682,11 @@ class Driver {
     if (sim_->steps_taken() % (20 * c_.output.energy_every) == 0) flush_logs();
   }
 
+  // The logs are rewritten whole (atomically) at stage starts and ends, snapshots, checkpoints
+  // and every 20 energy rows; rewriting them at every event would be quadratic in a run that
+  // loses thousands of grains.
   void flush_logs() {
+    io::write_file_atomically(out_ / "events.jsonl", d_.events);
     io::write_file_atomically(
         out_ / "energy.csv",
         fmt::format("step,stage,spin,spin_over_critical,{}\n", io::energy_csv_header) +
