@@ -85,8 +85,7 @@ std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_t
     if (x.z < g.radius[i] || 0.5 * lune.width(x.x, x.z) - std::abs(x.y) < g.radius[i]) continue;
     const auto it = start_.find(g.id[i]);
     if (it == start_.end() || x.z - it->second.z < 0.5 * g.radius[i] || v.z <= 0.0) continue;
-    if (std::find(lofted_.begin(), lofted_.end(), g.id[i]) != lofted_.end()) continue;
-    lofted_.push_back(g.id[i]);
+    if (!lofted_.insert(g.id[i]).second) continue;  // recorded once
     in_flight_.insert(g.id[i]);
     ++(x.x >= 0.0 ? lofted_north_ : lofted_south_);
     ++found;
@@ -183,13 +182,13 @@ json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
 }
 
 std::string FailureWatch::save() const {
-  json j = {{"noise", fmt::format("{:.17g}", noise_)},
+  json j = {{"noise", noise_},
             {"onset", onset_},
             {"first_lofted", first_lofted_},
             {"lofted", lofted_},
             {"bound", bound_},
             {"escaping", escaping_},
-            {"in_flight", std::vector<std::uint64_t>(in_flight_.begin(), in_flight_.end())},
+            {"in_flight", in_flight_},
             {"hemispheres", {lofted_north_, lofted_south_, landed_north_, landed_south_}},
             {"landed_rows", landed_rows_},
             {"rows", lofted_rows_}};
@@ -202,14 +201,13 @@ std::string FailureWatch::save() const {
 
 void FailureWatch::load(const std::string& text) {
   const json j = json::parse(text);
-  noise_ = std::stod(j.at("noise").get<std::string>());
+  noise_ = j.at("noise").get<double>();
   onset_ = j.at("onset");
   first_lofted_ = j.at("first_lofted");
-  lofted_ = j.at("lofted").get<std::vector<std::uint64_t>>();
+  lofted_ = j.at("lofted").get<std::set<std::uint64_t>>();
   bound_ = j.at("bound").get<std::size_t>();
   escaping_ = j.at("escaping").get<std::size_t>();
-  const auto flying = j.at("in_flight").get<std::vector<std::uint64_t>>();
-  in_flight_ = std::set<std::uint64_t>(flying.begin(), flying.end());
+  in_flight_ = j.at("in_flight").get<std::set<std::uint64_t>>();
   const auto h = j.at("hemispheres").get<std::vector<std::size_t>>();
   lofted_north_ = h.at(0), lofted_south_ = h.at(1), landed_north_ = h.at(2),
   landed_south_ = h.at(3);

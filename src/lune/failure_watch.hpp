@@ -49,6 +49,11 @@ class FailureWatch {
   static const char* lofted_header();
   nlohmann::json summary(const sim::ParticleState& now, double interval) const;
   const nlohmann::json& onset() const { return onset_; }
+  /// The grain's position at the run's start (nullptr for an unknown id).
+  const Vec3* start_position(std::uint64_t id) const {
+    const auto it = start_.find(id);
+    return it == start_.end() ? nullptr : &it->second;
+  }
 
   /// The watch's state as text, for checkpoints, and back.
   std::string save() const;
@@ -60,7 +65,7 @@ class FailureWatch {
   double noise_ = -1.0;
   nlohmann::json onset_;         // null until found
   nlohmann::json first_lofted_;  // null until found
-  std::vector<std::uint64_t> lofted_;
+  std::set<std::uint64_t> lofted_;
   std::size_t bound_ = 0;
   std::size_t escaping_ = 0;
   std::string lofted_rows_;

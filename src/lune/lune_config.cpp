@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
+#include <nlohmann/json.hpp>
 
 #include "core/angles.hpp"
 #include "core/constants.hpp"
@@ -245,8 +245,8 @@ LuneConfig read(const toml::table& root, const std::string& source,
     try {
       theta_deg = nlohmann::json::parse(in).at("angle_deg").get<double>();
     } catch (const std::exception& e) {
-      throw InputError(fmt::format("{}: {} has no readable angle_deg ({})",
-                                   at(run, "calibration"), file.string(), e.what()));
+      throw InputError(fmt::format("{}: {} has no readable angle_deg ({})", at(run, "calibration"),
+                                   file.string(), e.what()));
     }
     r.friction_angle_source = fmt::format("measured by regolith calibrate ({})", file.string());
   } else if (run.has("friction_angle_deg") && !run.has("friction_angle_source")) {

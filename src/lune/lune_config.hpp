@@ -77,9 +77,9 @@ struct RunConfig {
   /// until `regolith calibrate` measures it)
   double friction_angle = 35.0 * 3.141592653589793 / 180.0;
   std::string friction_angle_source;  ///< where theta came from (printed with Omega_c)
-  double critical_spin = 0.0;  ///< Omega_c = first_failure(B, theta).spin (derived)
-  double spin = 0.0;              ///< Omega = omega / spin_unit, held (when not spin_up)
-  bool spin_up = false;           ///< raise the spin the paper's way instead
+  double critical_spin = 0.0;         ///< Omega_c = first_failure(B, theta).spin (derived)
+  double spin = 0.0;                  ///< Omega = omega / spin_unit, held (when not spin_up)
+  bool spin_up = false;               ///< raise the spin the paper's way instead
   double spin_up_start = 0.0;     ///< first level [Omega_c]; default 0.9 cohesionless, 0.1 cohesive
   double spin_up_step = 0.1;      ///< [Omega_c] per interval
   double spin_up_end = 1.0;       ///< last level [Omega_c]

@@ -112,13 +112,12 @@ namespace {
 
 constexpr std::size_t check_every = 50;  // steps between stage-end and lost-grain checks
 
-std::string number(double v) { return fmt::format("{:.17g}", v); }
-
 std::string stage_kind_name(StageSpec::Kind k) {
   return k == StageSpec::Kind::run ? "run" : "settle";
 }
 
-// Everything the driver must carry through a checkpoint besides the grains.
+// Everything the driver must carry through a checkpoint besides the grains (stored as one JSON
+// attachment; nlohmann writes doubles so that they read back exactly).
 struct DriverState {
   std::size_t stage = 0;
   bool started = false;  // false: the stage has not begun (grains are the last end)
@@ -133,13 +132,13 @@ struct DriverState {
   double next_checkpoint_time = 0.0;
   std::size_t snapshot_index = 0;
   std::size_t lost = 0;
-  double lost_mass = 0.0;
+  double lost_mass_north = 0.0;  // [kg] by the latitude where they left
+  double lost_mass_south = 0.0;
   std::string energy_rows;
   std::string events;
   std::string lost_rows;
   std::string pvd;  // "time file" lines
   std::string profile_rows;
-  std::string top_heights;  // "id z" lines: the uppermost layer at the run's start
   double frozen_at = -1.0;  // run time at which the spin-up stopped raising; < 0: not
   double next_profile_time = 0.0;
   std::string watch;  // the failure watch's state (run stage)
@@ -147,63 +146,20 @@ struct DriverState {
   json settled;               // the settled bed's measures, once settled
   double wall_seconds = 0.0;  // of the earlier sessions of this run
 
-  json to_json() const {
-    return {{"stage", stage},
-            {"started", started},
-            {"with_run", with_run},
-            {"stage_start_time", number(stage_start_time)},
-            {"stage_start_step", stage_start_step},
-            {"time_step", number(time_step)},
-            {"lid", number(lid)},
-            {"start_half_width", number(start_half_width)},
-            {"mechanical_before", number(mechanical_before)},
-            {"next_snapshot_time", number(next_snapshot_time)},
-            {"next_checkpoint_time", number(next_checkpoint_time)},
-            {"snapshot_index", snapshot_index},
-            {"frozen_at", number(frozen_at)},
-            {"next_profile_time", number(next_profile_time)},
-            {"lost", lost},
-            {"lost_mass", number(lost_mass)},
-            {"stages_done", stages_done},
-            {"settled", settled},
-            {"wall_seconds", number(wall_seconds)}};
-  }
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(DriverState, stage, started, with_run, stage_start_time,
+                                 stage_start_step, time_step, lid, start_half_width,
+                                 mechanical_before, next_snapshot_time, next_checkpoint_time,
+                                 snapshot_index, lost, lost_mass_north, lost_mass_south,
+                                 energy_rows, events, lost_rows, pvd, profile_rows, frozen_at,
+                                 next_profile_time, watch, stages_done, settled, wall_seconds)
+
   static DriverState from(const io::Attachments& a, const std::string& where) {
-    DriverState d;
     try {
-      const json j = json::parse(a.at("driver"));
-      auto num = [&](const char* key) { return std::stod(j.at(key).get<std::string>()); };
-      d.stage = j.at("stage").get<std::size_t>();
-      d.started = j.at("started").get<bool>();
-      d.with_run = j.at("with_run").get<bool>();
-      d.stage_start_time = num("stage_start_time");
-      d.stage_start_step = j.at("stage_start_step").get<std::uint64_t>();
-      d.time_step = num("time_step");
-      d.lid = num("lid");
-      d.start_half_width = num("start_half_width");
-      d.mechanical_before = num("mechanical_before");
-      d.next_snapshot_time = num("next_snapshot_time");
-      d.next_checkpoint_time = num("next_checkpoint_time");
-      d.snapshot_index = j.at("snapshot_index").get<std::size_t>();
-      d.frozen_at = num("frozen_at");
-      d.next_profile_time = num("next_profile_time");
-      d.profile_rows = a.at("speed_profile.csv");
-      d.top_heights = a.at("top_heights");
-      d.watch = a.at("failure_watch");
-      d.lost = j.at("lost").get<std::size_t>();
-      d.lost_mass = num("lost_mass");
-      d.stages_done = j.at("stages_done");
-      d.settled = j.at("settled");
-      d.wall_seconds = num("wall_seconds");
-      d.energy_rows = a.at("energy.csv");
-      d.events = a.at("events.jsonl");
-      d.lost_rows = a.at("lost_grains.csv");
-      d.pvd = a.at("grains.pvd");
+      return json::parse(a.at("driver")).get<DriverState>();
     } catch (const std::exception& e) {
       throw InputError(
           fmt::format("checkpoint {}: its run state is unreadable ({})", where, e.what()));
     }
-    return d;
   }
 };
 
@@ -303,7 +259,6 @@ class Driver {
       if (!d_.started) {
         begin_stage(st, state);
       } else {
-        load_start_heights();
         sim_ = build(st, state.grains);
         sim_->restore(state);
       }
@@ -331,7 +286,7 @@ class Driver {
       d_.lid = 0.0;  // nothing holds the grains down
       d_.frozen_at = -1.0;
       d_.next_profile_time = state.time;
-      record_start_heights(g);
+
       watch_.emplace(c_);
       watch_->start(g);
     }
@@ -564,15 +519,15 @@ class Driver {
     const sim::ParticleState& g = sim_->state();
     for (std::size_t i = 0; i < g.owned; ++i) {
       if (g.tag[i] != uppermost_layer) continue;
-      const auto it = start_height_.find(g.id[i]);
-      if (it == start_height_.end() || g.position[i].z - it->second < 2.0 * g.radius[i]) continue;
+      const Vec3* start = watch_->start_position(g.id[i]);
+      if (!start || g.position[i].z - start->z < 2.0 * g.radius[i]) continue;
       spin_->freeze(sim_->time());
       d_.frozen_at = spin_->frozen_at();
       const double spin = current_spin();
       event(sim_->steps_taken(), sim_->time(), "spin_up_stopped",
             {{"grain", g.id[i]},
              {"latitude_deg", radians_to_degrees(c_.lune().latitude(g.position[i].x))},
-             {"rise_m", g.position[i].z - it->second},
+             {"rise_m", g.position[i].z - start->z},
              {"spin", spin},
              {"spin_over_critical", spin / c_.run.critical_spin}});
       progress_.message(fmt::format(
@@ -582,24 +537,6 @@ class Driver {
           radians_to_degrees(c_.lune().latitude(g.position[i].x))));
       return;
     }
-  }
-
-  void record_start_heights(const sim::ParticleState& g) {
-    d_.top_heights.clear();
-    for (std::size_t i = 0; i < g.owned; ++i) {
-      if (g.tag[i] == uppermost_layer) {
-        d_.top_heights += fmt::format("{} {:.17g}\n", g.id[i], g.position[i].z);
-      }
-    }
-    load_start_heights();
-  }
-
-  void load_start_heights() {
-    start_height_.clear();
-    std::istringstream lines(d_.top_heights);
-    std::uint64_t id = 0;
-    double z = 0.0;
-    while (lines >> id >> z) start_height_[id] = z;
   }
 
   // Mean horizontal speed in 60 bins of 3 deg of latitude (the paper's speed profile).
@@ -658,7 +595,7 @@ class Driver {
           sim_->steps_taken(), sim_->time(), gone.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y,
           w.z, gone.radius[i], gone.mass[i], lat, gone.tag[i]);
       ++d_.lost;
-      d_.lost_mass += gone.mass[i];
+      (lat >= 0.0 ? d_.lost_mass_north : d_.lost_mass_south) += gone.mass[i];
       event(sim_->steps_taken(), sim_->time(), "grain_lost",
             {{"id", gone.id[i]}, {"latitude_deg", lat}, {"speed_m_s", norm(v)}});
     }
@@ -731,14 +668,8 @@ class Driver {
     const double now = wall();
     DriverState saved = d_;
     saved.wall_seconds = d_.wall_seconds + now;
-    const io::Attachments attachments{{"driver", saved.to_json().dump()},
-                                      {"energy.csv", d_.energy_rows},
-                                      {"events.jsonl", d_.events},
-                                      {"lost_grains.csv", d_.lost_rows},
-                                      {"grains.pvd", d_.pvd},
-                                      {"speed_profile.csv", d_.profile_rows},
-                                      {"top_heights", d_.top_heights},
-                                      {"failure_watch", watch_ ? watch_->save() : std::string()}};
+    saved.watch = watch_ ? watch_->save() : std::string();
+    const io::Attachments attachments{{"driver", json(saved).dump()}};
     const fs::path dir = out_ / "checkpoints";
     fs::create_directories(dir);
     io::write_checkpoint(dir / fmt::format("checkpoint_{:012d}.ckpt", s.steps), s, attachments);
@@ -776,23 +707,14 @@ class Driver {
                     {"steps", s.steps},
                     {"wall_s", total_wall},
                     {"grains_lost", d_.lost},
-                    {"mass_lost_kg", d_.lost_mass},
+                    {"mass_lost_kg", d_.lost_mass_north + d_.lost_mass_south},
+                    {"mass_lost_north_kg", d_.lost_mass_north},
+                    {"mass_lost_south_kg", d_.lost_mass_south},
                     {"stages", d_.stages_done}};
     if (!d_.settled.is_null()) summary["settled"] = d_.settled;
     summary["final"] = bed_json(measure_bed(s.grains, c_));
     if (watch_) summary["failure"] = watch_->summary(s.grains, c_.output.profile_interval);
-    double lost_north = 0.0, lost_south = 0.0;
-    std::istringstream lost(d_.lost_rows);
-    for (std::string row; std::getline(lost, row);) {
-      // step,time,id,x,... ,mass_kg (14th), latitude_deg (15th)
-      std::vector<std::string> cells;
-      std::istringstream fields(row);
-      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-      if (cells.size() < 15) continue;
-      (std::stod(cells[14]) >= 0.0 ? lost_north : lost_south) += std::stod(cells[13]);
-    }
-    summary["mass_lost_north_kg"] = lost_north;
-    summary["mass_lost_south_kg"] = lost_south;
+
     summary["critical_spin"] = c_.run.critical_spin;
     summary["spin_up_frozen_at_run_time_s"] = d_.frozen_at;
     for (const auto& stage : d_.stages_done) {
@@ -939,8 +861,6 @@ class Driver {
   std::vector<std::string> warnings_at_start_;
   std::optional<LiveSpin> spin_;
   std::optional<FailureWatch> watch_;
-  std::unordered_map<std::uint64_t, double>
-      start_height_;  // the run starts from a bed settled by an earlier run
 };
 
 void prepare_new_output(const fs::path& out) {
