@@ -66,6 +66,9 @@ def test_ledger_of_the_run_balances(uninterrupted):
     total = [float(r["total_j"]) for r in rows]
     kinetic = max(float(r["kinetic_translational_j"]) for r in rows)
     scale = max(abs(float(r["field_potential_j"])) for r in rows)
+    # Held spin, no drag: only Verlet's error and the mapped frame's O(height / R1) remainder of
+    # the centrifugal potential move the total; the bed barely moves, so both stay far below
+    # 1e-6 of the field energy (measured: no change in the 12 digits energy.csv prints).
     assert max(total) - min(total) < 1e-6 * scale, (min(total), max(total), kinetic)
 
 
@@ -103,10 +106,17 @@ def test_settled_bed_is_reused_by_a_later_run(cli, tmp_path, uninterrupted):
     assert proc.returncode == 0, proc.stderr
     stages = list(csv.DictReader(open(out / "stages.csv")))
     assert [s["stage"] for s in stages] == ["run"]
-    # The bed it started from is the settled one.
-    settled = list(csv.DictReader(open(a / "settled_grains.csv")))
-    first = sorted((out / "snapshots").glob("*.vtp"))
-    assert len(settled) == 150 and first
+    # It started from the settled bed: held below Omega_c for 2 s, no grain moves a millimetre
+    # (a fresh lattice would sit tens of centimetres away), and the floor layer stays fixed.
+    settled = {g["id"]: g for g in csv.DictReader(open(a / "settled_grains.csv"))}
+    final = list(csv.DictReader(open(out / "final_grains.csv")))
+    assert len(final) == len(settled) == 150
+    for g in final:
+        s = settled[g["id"]]
+        moved = math.dist([float(g[k]) for k in "x_m y_m z_m".split()],
+                          [float(s[k]) for k in "x_m y_m z_m".split()])
+        assert moved < 1e-3, g["id"]
+        assert g["fixed"] == s["fixed"] and g["tag"] == s["tag"]
 
 
 def test_a_bed_of_another_body_is_refused(cli, tmp_path, uninterrupted):

@@ -78,6 +78,9 @@ TEST(ProtocolChange, IsBookedAsSuppliedSoTheTotalStaysContinuous) {
   EXPECT_NE(next.energy().supplied, 0.0);
   const double after_change = next.energy().total();
   next.run(2000);
+  // After the change only Verlet's error moves the total: second order, with dt = 1e-5 s about
+  // 1/1000 of this loaded contact's period (~0.01 s), so far below 1e-4 of it. (The booking itself
+  // is checked to 1e-12 above: unbooked, the 0.05 m/s kick would be a 0.4 % jump.)
   EXPECT_NEAR(next.energy().total() / after_change, 1.0, 1e-4);
 }
 
@@ -142,6 +145,7 @@ TEST(LuneConfig, WidthAngleFillsTheLayerOfTheMappedLune) {
     }
   }
   const double grains = 500 * pi / 6.0 * (std::pow(0.03, 4) - std::pow(0.02, 4)) / (4 * 0.01);
+  // Midpoint rule on 400 x 400 cells: relative error ~ (pi/400)^2 / 24 ~ 3e-6 in x, exact in z.
   EXPECT_NEAR(grains / (volume * c.body.filling_fraction), 1.0, 1e-4);
 }
 
