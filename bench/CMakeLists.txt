@@ -1,2 +1,13 @@
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# The workload of issue 4 and the bare contact kernel, shared by both benchmarks.
+add_library(regolith_bench_workload STATIC bed_workload.cpp bare_kernel.cpp)
+target_include_directories(regolith_bench_workload PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(regolith_bench_workload PUBLIC regolith_dem_io PRIVATE regolith_warnings)
+
 add_executable(regolith_bed_benchmark bed_benchmark.cpp)
-target_link_libraries(regolith_bed_benchmark PRIVATE regolith_dem_io CLI11::CLI11 regolith_warnings)
+target_link_libraries(regolith_bed_benchmark PRIVATE regolith_bench_workload CLI11::CLI11 OpenMP::OpenMP_CXX regolith_warnings)
+
+find_package(benchmark REQUIRED)
+add_executable(regolith_kernel_benchmark kernel_benchmark.cpp)
+target_link_libraries(regolith_kernel_benchmark PRIVATE regolith_bench_workload benchmark::benchmark regolith_warnings)

@@ -1,247 +1,224 @@
-// Benchmark of the DEM engine on a settled granular bed (the workload of bench/README.md):
-// grains with diameters uniform in [2, 3] cm, density 3200 kg/m^3, poured onto the floor of a
-// 5.3 m x 0.3 m box (plane walls) and settled, then timed for a number of steps with the full
-// contact model. Prints grain-steps per second (median of the repeats, with the spread) and the
-// memory the engine added per grain. Writes the settled bed as CSV for bench/compare_lammps.py.
+// The engine's benchmark on the workload of bench/bed_workload.hpp (issue 4): a settled bed of
+// 5000 grains, periodic in x and y, 0.3 m and 0.1 m wide. For each width it prints
+//   - grain-steps per second on each thread count (median of the repeats, min and max),
+//   - contacts per grain and neighbour-list rebuilds,
+//   - where a step's time goes (pair forces, walls and fields, neighbour list, integration),
+//   - the bare contact kernel's cost per step and the whole step's ratio to it,
+// and with --scaling the rate per core of the same bed made 10, 100 and 200 times longer
+// (5e4, 5e5, 1e6 grains) with the memory per grain. Settled beds are written as CSV for
+// bench/compare_lammps.py, which bench/run_bed_benchmark.sh runs in the same invocation.
+
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
-#include "dynamics/external_field.hpp"
-#include "dynamics/wall.hpp"
-#include "io/run_output.hpp"
-#include "sim/simulation.hpp"
+#include "bare_kernel.hpp"
+#include "bed_workload.hpp"
 
 namespace {
 
 using namespace regolith;
 
-constexpr double box_x = 5.3;       // [m]
-constexpr double box_y = 0.3;       // [m]
-constexpr double time_step = 5e-5;  // [s]
-constexpr double skin = 0.002;      // [m], as LAMMPS' 'neighbor 0.002 bin'
-
-contact::ContactParameters bed_contact() {
-  contact::ContactParameters p;
-  p.youngs_modulus = 1e7;
-  p.poisson_ratio = 0.25;
-  p.normal_damping = 0.5;        // [kg/s]
-  p.tangential_stiffness = 5e3;  // [N/m]
-  p.friction = 0.5;
-  p.rolling_stiffness = 0.195;  // [N m/rad] = LAMMPS k_roll 5e3 N/m times R*^2 of 2.5 cm grains
-  p.rolling_friction = 0.1;
-  p.no_attraction = false;  // as LAMMPS
-  p.slip_lever = contact::SlipLever::radius;
-  return p;
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::vector<std::unique_ptr<dynamics::Wall>> walls(double length = box_x) {
-  std::vector<std::unique_ptr<dynamics::Wall>> w;
-  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{1, 0, 0}));
-  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{length, 0, 0}, Vec3{-1, 0, 0}));
-  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 1, 0}));
-  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, box_y, 0}, Vec3{0, -1, 0}));
-  w.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
-  return w;
-}
+struct Spread {
+  double median, min, max;
+};
 
-std::unique_ptr<sim::Simulation> make(sim::ParticleState grains, double length = box_x,
-                                      bool time_phases = false) {
-  sim::SimulationSetup setup;
-  setup.grains = std::move(grains);
-  setup.contact = bed_contact();
-  setup.wall.youngs_modulus = 1e7;
-  setup.wall.poisson_ratio = 0.25;
-  setup.wall.normal_damping = 0.5;
-  setup.walls = walls(length);
-  setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
-  setup.options.time_step = time_step;
-  setup.options.skin = skin;
-  setup.options.time_phases = time_phases;
-  return std::make_unique<sim::Simulation>(std::move(setup));
-}
-
-sim::ParticleState poured(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> diameter(0.02, 0.03), jitter(-0.1, 0.1);
-  const double spacing = 0.0315;
-  const auto nx = static_cast<std::size_t>(box_x / spacing);
-  const auto ny = static_cast<std::size_t>(box_y / spacing);
-  sim::ParticleState s;
-  for (std::size_t k = 0; s.owned < n; ++k) {
-    for (std::size_t j = 0; j < ny && s.owned < n; ++j) {
-      for (std::size_t i = 0; i < nx && s.owned < n; ++i) {
-        const Vec3 x{(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing};
-        s.add_grain(s.owned, x, {jitter(rng), jitter(rng), jitter(rng)}, {}, 0.5 * diameter(rng),
-                    3200.0, false);
-      }
-    }
-  }
-  return s;
-}
-
-sim::ParticleState settled_bed(std::size_t n, const std::filesystem::path& cache) {
-  auto sim = make(poured(n, 12345));
-  std::fprintf(stderr, "settling %zu grains for 1 s of simulated time...\n", n);
-  while (sim->time() < 1.0) sim->run(1000);
-  sim::ParticleState s = sim->state();
-  for (auto& v : s.velocity) v = {};
-  for (auto& w : s.angular_velocity) w = {};
-  io::write_grain_csv(cache, s);
-  return s;
-}
-
-// A bed of about `n` grains from the settled 5000-grain one: a slice of it (fewer grains) or
-// copies of it side by side along x (more), in a box of the matching length.
-std::pair<sim::ParticleState, double> resized_bed(const sim::ParticleState& bed, std::size_t n) {
-  sim::ParticleState s;
-  const double per_metre = static_cast<double>(bed.owned) / box_x;
-  if (n <= bed.owned) {
-    const double length = static_cast<double>(n) / per_metre;
-    for (std::size_t i = 0; i < bed.owned; ++i) {
-      if (bed.position[i].x + bed.radius[i] < length) {
-        s.add_grain(s.owned, bed.position[i], {}, {}, bed.radius[i], 3200.0, false);
-      }
-    }
-    return {std::move(s), length};
-  }
-  const std::size_t copies = (n + bed.owned - 1) / bed.owned;
-  for (std::size_t c = 0; c < copies; ++c) {
-    for (std::size_t i = 0; i < bed.owned; ++i) {
-      const Vec3 x = bed.position[i] + Vec3{static_cast<double>(c) * box_x, 0.0, 0.0};
-      s.add_grain(s.owned, x, {}, {}, bed.radius[i], 3200.0, false);
-    }
-  }
-  return {std::move(s), static_cast<double>(copies) * box_x};
+Spread spread(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v.front(), v.back()};
 }
 
 struct Timing {
-  double rate;           // grain-steps/s
-  std::size_t rebuilds;  // neighbour-list builds during the timed steps
+  double rate;  // grain-steps/s
+  std::size_t rebuilds;
+  double contacts_per_grain;
 };
 
-Timing time_rate(const sim::ParticleState& grains, double length, std::size_t steps) {
-  auto sim = make(grains, length);
-  sim->run(10);
+Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, std::size_t steps,
+                  int threads) {
+  auto sim = bench::make_bed_simulation(grains, box, false, threads);
+  sim->run(10);  // the first list and warm caches
   const std::size_t builds = sim->neighbors().builds();
   const auto t0 = std::chrono::steady_clock::now();
   sim->run(steps);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {static_cast<double>(grains.owned) * static_cast<double>(steps) / seconds,
-          sim->neighbors().builds() - builds};
+  const double wall = seconds_since(t0);
+  return {
+      static_cast<double>(grains.owned) * static_cast<double>(steps) / wall,
+      sim->neighbors().builds() - builds,
+      2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains.owned)};
 }
 
-long peak_rss_kb() {
+// Resident memory now [bytes] (VmRSS).
+double resident_bytes() {
   std::ifstream status("/proc/self/status");
   std::string key;
   while (status >> key) {
-    if (key == "VmHWM:") {
-      long kb = 0;
+    if (key == "VmRSS:") {
+      double kb = 0;
       status >> kb;
-      return kb;
+      return 1024.0 * kb;
     }
     status.ignore(1 << 12, '\n');
   }
-  return -1;
+  return -1.0;
+}
+
+void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
+               int threads) {
+  auto timed = bench::make_bed_simulation(bed, box, true, threads);
+  timed->run(10);
+  const sim::PhaseTimes before = timed->phase_times();
+  const auto t0 = std::chrono::steady_clock::now();
+  timed->run(steps);
+  const double wall = seconds_since(t0);
+  const sim::PhaseTimes& after = timed->phase_times();
+  const auto share = [wall](double a, double b) { return 100.0 * (a - b) / wall; };
+  fmt::print(
+      "  step breakdown ({} thread{}, {} steps, {:.3g} s): pair forces {:.1f} %, walls and fields "
+      "{:.1f} %, neighbour list {:.1f} %, integration {:.1f} %, other {:.1f} % (no output)\n",
+      threads, threads > 1 ? "s" : "", steps, wall, share(after.pair_forces, before.pair_forces),
+      share(after.walls_and_fields, before.walls_and_fields),
+      share(after.neighbors, before.neighbors), share(after.integration, before.integration),
+      100.0 * (wall - (after.total() - before.total())) / wall);
+}
+
+// The bare kernel over the bed's contacts, as seconds per step of the whole bed.
+double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box,
+                               int repeats) {
+  auto sim = bench::make_bed_simulation(bed, box, false, 1);
+  sim->run(10);
+  const contact::ContactParameters p = bench::bed_contact();
+  bench::ContactList contacts = bench::touching_pairs(*sim, p);
+  const bench::BedLaw law{&p, p.normal_damping};
+  contact::ContactTally tally;
+  std::vector<double> per_pass;
+  double checksum = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    const int passes = 2000;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < passes; ++k) checksum += bench::kernel_pass(law, contacts, 5e-5, tally);
+    per_pass.push_back(seconds_since(t0) / passes);
+  }
+  if (checksum == 42.0) fmt::print(" ");  // keeps the work observable
+  return spread(per_pass).median;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"DEM engine benchmark on a settled bed"};
+  CLI::App app{"DEM engine benchmark on the settled periodic bed of bench/bed_workload.hpp"};
   std::size_t grains = 5000;
-  std::size_t steps = 2000;
+  std::size_t steps = 20000;
   int repeats = 3;
+  std::vector<double> widths{0.3, 0.1};
+  std::vector<int> threads{1, 2};
   std::string out = "bench-out";
-  app.add_option("--grains", grains, "Number of grains")->capture_default_str();
-  app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
-  app.add_option("--repeats", repeats, "Repeats (the median is reported)")->capture_default_str();
-  app.add_option("--out", out, "Folder for the settled bed (bed.csv)")->capture_default_str();
+  std::string json_path;
   bool scaling = false;
+  app.add_option("--grains", grains, "Grains in the bed")->capture_default_str();
+  app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
+  app.add_option("--repeats", repeats, "Repeats (median, min and max reported)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--widths", widths, "Bed widths [m] (periodic along y)")->capture_default_str();
+  app.add_option("--threads", threads, "Thread counts to time")->capture_default_str();
+  app.add_option("--out", out, "Folder for the settled beds (bed_<width>.csv)")
+      ->capture_default_str();
+  app.add_option("--json", json_path,
+                 "Also write the medians here (for bench/compare_lammps.py --ours)");
   app.add_flag("--scaling", scaling,
-               "Also time beds of 1e3, 1e4 and 1e5 grains (slices and copies of the settled bed)");
+               "Also time the 0.3 m bed made 10, 100 and 200 times longer (5e4, 5e5, 1e6 "
+               "grains) and report memory per grain");
   CLI11_PARSE(app, argc, argv);
 
   std::filesystem::create_directories(out);
-  const auto bed_file = std::filesystem::path(out) / fmt::format("bed_{}.csv", grains);
-  const long rss_before = peak_rss_kb();
-  const sim::ParticleState bed = settled_bed(grains, bed_file);
-
-  std::vector<double> rates;
-  double contacts_per_grain = 0.0;
-  long rss_after = 0;
-  for (int r = 0; r < repeats; ++r) {
-    auto sim = make(bed);
-    sim->run(10);  // warm up the list and caches
-    const auto t0 = std::chrono::steady_clock::now();
-    sim->run(steps);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rates.push_back(static_cast<double>(grains) * static_cast<double>(steps) / seconds);
-    contacts_per_grain =
-        2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains);
-    rss_after = std::max(rss_after, peak_rss_kb());
-  }
-  std::sort(rates.begin(), rates.end());
-  const double median = rates[rates.size() / 2];
   fmt::print(
-      "workload: {} grains, d = 2-3 cm, settled bed in a {} x {} m box, dt = {} s, {} steps x {} "
-      "repeats\n",
-      grains, box_x, box_y, time_step, steps, repeats);
-  fmt::print("contacts per grain: {:.2f}\n", contacts_per_grain);
-  fmt::print("regolith grain-steps/s: median {:.4g} (min {:.4g}, max {:.4g})\n", median,
-             rates.front(), rates.back());
-  fmt::print("regolith peak memory added per grain: {:.0f} bytes (peak RSS {} kB)\n",
-             1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(grains),
-             rss_after);
-  fmt::print("bed: {}\n", bed_file.string());
-  {
-    // Where a step's time goes: the same steps again with a clock read around each phase.
-    auto timed = make(bed, box_x, true);
-    timed->run(10);
-    const sim::PhaseTimes before = timed->phase_times();
-    const auto t0 = std::chrono::steady_clock::now();
-    timed->run(steps);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const sim::PhaseTimes& after = timed->phase_times();
-    const auto share = [wall](double a, double b) { return 100.0 * (a - b) / wall; };
-    const double phases = after.total() - before.total();
-    fmt::print(
-        "step breakdown ({} steps, {:.3g} s): pair forces {:.1f} %, walls and fields {:.1f} %, "
-        "neighbour list {:.1f} %, integration {:.1f} %, other {:.1f} % (no output in the loop)\n",
-        steps, wall, share(after.pair_forces, before.pair_forces),
-        share(after.walls_and_fields, before.walls_and_fields),
-        share(after.neighbors, before.neighbors), share(after.integration, before.integration),
-        100.0 * (wall - phases) / wall);
-  }
-  if (scaling) {
-    fmt::print("scaling (grain-steps/s per core, median of {}; ratio to the {}-grain bed):\n",
-               repeats, grains);
-    for (std::size_t n : {std::size_t{1000}, grains, std::size_t{10000}, std::size_t{100000}}) {
-      const auto [beds, length] = resized_bed(bed, n);
-      const std::size_t scaled_steps = std::max<std::size_t>(50, 10000000 / beds.owned);
-      std::vector<double> r;
-      std::size_t rebuilds = 0;
-      for (int k = 0; k < repeats; ++k) {
-        const Timing t = time_rate(beds, length, scaled_steps);
-        r.push_back(t.rate);
-        rebuilds = t.rebuilds;
+      "workload: {} grains, d 2-3 cm, periodic x and y, {} m long, dt {} s, {} steps x {} "
+      "repeats, up to {} OpenMP threads available\n",
+      grains, bench::bed_length, bench::time_step, steps, repeats, omp_get_max_threads());
+  sim::ParticleState first_bed;
+  double one_thread_rate = 0.0;
+  nlohmann::json summary = nlohmann::json::object();
+  for (const double width : widths) {
+    const bench::BedBox box{bench::bed_length, width};
+    const auto csv = std::filesystem::path(out) / fmt::format("bed_{}.csv", width);
+    const sim::ParticleState bed = bench::settled_bed(grains, box, csv);
+    if (first_bed.owned == 0) first_bed = bed;
+    fmt::print("bed {} m wide ({}):\n", width, csv.string());
+    double rate_1 = 0.0;
+    for (const int t : threads) {
+      std::vector<double> rates;
+      Timing last{};
+      for (int r = 0; r < repeats; ++r) {
+        last = time_steps(bed, box, steps, t);
+        rates.push_back(last.rate);
       }
-      std::sort(r.begin(), r.end());
-      fmt::print("  {:>7} grains: {:.4g} ({:.2f}), {} list rebuilds in {} steps\n", beds.owned,
-                 r[r.size() / 2], r[r.size() / 2] / median, rebuilds, scaled_steps);
+      const Spread s = spread(rates);
+      if (t == 1) rate_1 = s.median;
+      summary[fmt::format("{}", width)][std::to_string(t)] = s.median;
+      fmt::print(
+          "  regolith {} thread{}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
+          "{:.2f} contacts per grain, {} list rebuilds{}\n",
+          t, t > 1 ? "s" : "", s.median, s.min, s.max, last.contacts_per_grain, last.rebuilds,
+          t > 1 && rate_1 > 0.0 ? fmt::format("; {:.2f} x one thread", s.median / rate_1)
+                                : std::string());
+    }
+    if (width == widths.front()) one_thread_rate = rate_1;
+    for (const int t : threads) breakdown(bed, box, std::min<std::size_t>(steps, 5000), t);
+    const double kernel = kernel_seconds_per_step(bed, box, repeats);
+    if (rate_1 > 0.0) {
+      const double step = static_cast<double>(bed.owned) / rate_1;
+      fmt::print(
+          "  bare contact kernel: {:.3g} s per step of the bed ({:.4g} grain-steps/s); "
+          "whole step / kernel = {:.2f}\n",
+          kernel, static_cast<double>(bed.owned) / kernel, step / kernel);
     }
   }
+  if (scaling && first_bed.owned > 0) {
+    const bench::BedBox box{bench::bed_length, widths.front()};
+    fmt::print(
+        "scaling ({} m bed made longer; per core, ratio to the {}-grain 1-thread rate "
+        "{:.4g}):\n",
+        widths.front(), grains, one_thread_rate);
+    for (const std::size_t copies : {std::size_t{10}, std::size_t{100}, std::size_t{200}}) {
+      const double rss_before = resident_bytes();
+      auto [big, big_box] = bench::repeated_bed(first_bed, box, copies);
+      const std::size_t n = big.owned;
+      const std::size_t big_steps = std::max<std::size_t>(100, 100000000 / n);
+      for (const int t : threads) {
+        std::vector<double> rates;
+        double memory = 0.0;
+        for (int r = 0; r < repeats; ++r) {
+          auto sim = bench::make_bed_simulation(big, big_box, false, t);
+          sim->run(10);
+          const auto t0 = std::chrono::steady_clock::now();
+          sim->run(big_steps);
+          rates.push_back(static_cast<double>(n) * static_cast<double>(big_steps) /
+                          seconds_since(t0) / t);
+          memory = std::max(memory, (resident_bytes() - rss_before) / static_cast<double>(n));
+        }
+        const Spread s = spread(rates);
+        fmt::print(
+            "  {:>8} grains, {} thread{}: {:.4g} per core (min {:.4g}, max {:.4g}), "
+            "ratio {:.2f}; {:.0f} bytes per grain resident; {} steps\n",
+            n, t, t > 1 ? "s" : "", s.median, s.min, s.max, s.median / one_thread_rate, memory,
+            big_steps);
+      }
+    }
+  }
+  if (!json_path.empty()) std::ofstream(json_path) << summary.dump(2) << "\n";
   return 0;
 }

@@ -4,15 +4,17 @@ grain-steps per second (median of the repeats).
 
 Mapping as in python/tests/test_lammps_comparison.py: hertz/material E = 1e7 Pa, nu = 0.25,
 damping velocity eta = 0.5 kg/s, tangential linear_history k_t = 5e3 N/m (no tangential
-damping), mu = 0.5, rolling sds k_roll = 5e3 N/m, mu_roll = 0.1. Walls: fix wall/gran with the
-same normal model, frictionless (LAMMPS' wall stiffness differs from ours by its own mixing; the
-walls carry a few per cent of the contacts, so the timing is not affected).
+damping), mu = 0.5, rolling sds k_roll = 5e3 N/m, mu_roll = 0.1. The box is periodic in x and y
+(5.3 m x WIDTH, as bench/bed_workload.hpp) with a floor: fix wall/gran zplane with the same normal
+model, frictionless as ours (LAMMPS' wall stiffness differs from ours by its own mixing; a floor
+contact is a small part of a step's work in both codes).
 
-Usage: python3 bench/compare_lammps.py BED.csv --steps N --repeats R
+Usage: python3 bench/compare_lammps.py BED.csv --width W --steps N --repeats R [--ranks K]
 """
 
 import argparse
 import csv
+import json
 import os
 import re
 import shutil
@@ -22,19 +24,19 @@ import sys
 import tempfile
 
 
-def write_inputs(bed, workdir, steps):
+def write_inputs(bed, workdir, steps, width):
     rows = list(csv.DictReader(open(bed)))
     with open(os.path.join(workdir, "bed.data"), "w") as f:
         f.write("regolith settled bed\n\n")
         f.write(f"{len(rows)} atoms\n1 atom types\n\n")
-        f.write("-0.01 5.31 xlo xhi\n-0.01 0.31 ylo yhi\n-0.01 1.0 zlo zhi\n\nAtoms # sphere\n\n")
+        f.write(f"0.0 5.3 xlo xhi\n0.0 {width!r} ylo yhi\n-0.01 1.0 zlo zhi\n\nAtoms # sphere\n\n")
         for k, r in enumerate(rows, start=1):
             f.write(f"{k} 1 {2 * float(r['radius_m'])!r} {float(r['density_kg_m3'])!r} "
                     f"{r['x_m']} {r['y_m']} {r['z_m']}\n")
     model = "hertz/material 1e7 0.5 0.25 damping velocity"
     script = f"""units si
 atom_style sphere
-boundary f f f
+boundary p p f
 read_data bed.data
 pair_style granular
 pair_coeff * * {model} tangential linear_history 5e3 0.0 0.5 rolling sds 5e3 0.0 0.1
@@ -43,8 +45,6 @@ neighbor 0.002 bin
 neigh_modify every 1 delay 0 check yes
 fix 1 all nve/sphere
 fix g all gravity 9.81 vector 0 0 -1
-fix wx all wall/gran granular {model} tangential linear_nohistory 0.0 0.0 xplane 0.0 5.3
-fix wy all wall/gran granular {model} tangential linear_nohistory 0.0 0.0 yplane 0.0 0.3
 fix wz all wall/gran granular {model} tangential linear_nohistory 0.0 0.0 zplane 0.0 NULL
 timestep 5e-5
 thermo 0
@@ -70,20 +70,29 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("bed")
-    parser.add_argument("--steps", type=int, default=2000)
+    parser.add_argument("--width", type=float, default=0.3, help="periodic width along y [m]")
+    parser.add_argument("--steps", type=int, default=20000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--ranks", type=int, default=1)
+    parser.add_argument("--ours", help="regolith_bed_benchmark --json output: print the ratio of "
+                        "its median on as many threads as ranks, for this width")
     args = parser.parse_args()
     lmp = shutil.which("lmp")
     if lmp is None:
         print("lammps: not installed (apt-get install lammps); skipped")
         return 0
     with tempfile.TemporaryDirectory() as workdir:
-        n = write_inputs(args.bed, workdir, args.steps)
+        n = write_inputs(args.bed, workdir, args.steps, args.width)
         rates = sorted(n * args.steps / run_once(lmp, workdir, args.ranks)
                        for _ in range(args.repeats))
-    print(f"lammps grain-steps/s ({args.ranks} rank{'s' if args.ranks > 1 else ''}): median "
+    print(f"lammps {args.ranks} rank{'s' if args.ranks > 1 else ''}: grain-steps/s median "
           f"{statistics.median(rates):.4g} (min {rates[0]:.4g}, max {rates[-1]:.4g})")
+    if args.ours:
+        ours = json.load(open(args.ours)).get(f"{args.width:g}", {}).get(str(args.ranks))
+        if ours is not None:
+            print(f"ratio regolith {args.ranks} thread{'s' if args.ranks > 1 else ''} / lammps "
+                  f"{args.ranks} rank{'s' if args.ranks > 1 else ''} ({args.width:g} m bed): "
+                  f"{ours / statistics.median(rates):.2f}")
     return 0
 
 

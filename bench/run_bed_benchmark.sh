@@ -1,20 +1,29 @@
 #!/usr/bin/env bash
-# The bed benchmark: regolith and, where installed, LAMMPS on the same settled bed, model and
-# step count, in one invocation; prints both rates and their ratio (medians of the repeats).
-# Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]   (default 2000 steps, 3 repeats)
+# Issue 4's four measurements in one invocation, regolith and (where installed) LAMMPS on the same
+# settled beds, model and step count:
+#   1-2. grain-steps/s on 1 and 2 threads (regolith) and 1 and 2 MPI ranks (LAMMPS), both beds,
+#        with the ratios;
+#   3.   the 0.3 m bed made 10, 100 and 200 times longer (5e4, 5e5, 1e6 grains): rate per core
+#        and memory per grain;
+#   4.   the step's breakdown and its ratio to the bare contact kernel, and the kernel alone
+#        under Google Benchmark.
+# Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]  (default 20000 steps, 3 repeats; about
+# 25 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 5)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-steps="${1:-2000}"
+steps="${1:-20000}"
 repeats="${2:-3}"
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
 out="$root/build/bench-out"
-ours=$("$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" --scaling)
-echo "$ours"
-theirs=$(/usr/bin/python3 "$root/bench/compare_lammps.py" "$out/bed_5000.csv" --steps "$steps" --repeats "$repeats")
-echo "$theirs"
-ours_rate=$(echo "$ours" | sed -n 's/^regolith grain-steps\/s: median \([^ ]*\).*/\1/p')
-lammps_rate=$(echo "$theirs" | sed -n 's/^lammps grain-steps\/s.*median \([^ ]*\).*/\1/p')
-if [ -n "$lammps_rate" ]; then
-  /usr/bin/python3 -c "print(f'ratio regolith / lammps (1 thread vs 1 rank): {float(\"$ours_rate\") / float(\"$lammps_rate\"):.2f}')"
-fi
+mkdir -p "$out"
+"$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" \
+  --threads 1 2 --widths 0.3 0.1 --scaling --json "$out/regolith.json"
+for width in 0.3 0.1; do
+  for ranks in 1 2; do
+    /usr/bin/python3 "$root/bench/compare_lammps.py" "$out/bed_$width.csv" --width "$width" \
+      --steps "$steps" --repeats "$repeats" --ranks "$ranks" --ours "$out/regolith.json"
+  done
+done
+"$root/build/bench/regolith_kernel_benchmark" --benchmark_repetitions="$repeats" \
+  --benchmark_report_aggregates_only=true

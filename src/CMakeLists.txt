@@ -36,7 +36,8 @@ add_library(regolith_dem
   sim/simulation.cpp
   sim/time_step.cpp
 )
-target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE regolith_warnings)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE OpenMP::OpenMP_CXX regolith_warnings)
 
 # Scene files and run outputs of the DEM engine.
 add_library(regolith_dem_io

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "contact/hertz.hpp"
 #include "core/input_error.hpp"
@@ -64,6 +65,16 @@ Simulation::Simulation(SimulationSetup setup)
       law_(make_law(contact_)),
       neighbors_(options_.skin > 0.0 ? options_.skin : default_skin(state_)) {
   require_positive("time_step", options_.time_step, "s");
+  if (options_.threads < 0) {
+    throw InputError(
+        fmt::format("threads = {}: must be 0 (the OpenMP default) or positive", options_.threads));
+  }
+  // By default a thread per 2000 grains, up to the OpenMP default: a small scene gains nothing
+  // from a second thread and loses much when the cores are shared (its threads wait on each
+  // other at every step).
+  threads_ = options_.threads > 0
+                 ? options_.threads
+                 : std::clamp(static_cast<int>(state_.owned / 2000), 1, omp_get_max_threads());
   options_.skin = neighbors_.skin();
   std::vector<contact::GrainMaterial> materials = setup.materials;
   if (materials.empty()) materials.push_back({contact_.youngs_modulus, contact_.poisson_ratio});
@@ -210,79 +221,146 @@ void Simulation::update_neighbors(bool force_rebuild) {
   neighbors_.update(state_, true);
 }
 
+void Simulation::index_cross_entries() {
+  // Which list entries reach outside their row's block (a grain of another block, or a ghost):
+  // each gets a slot, in entry order (so a block writes its slots one after another, apart
+  // from other threads'), and each target grain lists its slots in entry order, so it adds
+  // them in one fixed order.
+  const ParticleState& s = state_;
+  const std::size_t entries = neighbors_.entries();
+  cross_slot_.assign(entries, no_slot);
+  cross_offsets_.assign(s.size() + 1, 0);
+  std::uint32_t slots = 0;
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
+      const std::size_t j = neighbors_.neighbor(e);
+      if (j < s.owned && j / block_rows == i / block_rows) continue;
+      cross_slot_[e] = slots++;
+      ++cross_offsets_[j + 1];
+    }
+  }
+  for (std::size_t g = 0; g < s.size(); ++g) cross_offsets_[g + 1] += cross_offsets_[g];
+  cross_by_target_.resize(slots);
+  std::vector<std::uint32_t> fill(cross_offsets_.begin(), cross_offsets_.end() - 1);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
+      if (cross_slot_[e] != no_slot)
+        cross_by_target_[fill[neighbors_.neighbor(e)]++] = cross_slot_[e];
+    }
+  }
+  cross_force_.resize(slots);
+  cross_torque_.resize(slots);
+  indexed_build_ = neighbors_.builds();
+}
+
 template <class Law>
 void Simulation::pair_forces(const Law& law) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const bool given_kn = contact_.normal_stiffness > 0.0;
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
-      const std::size_t j = neighbors_.neighbor(e);
-      const Vec3 d = s.position[j] - s.position[i];
-      const double range = s.radius[i] + s.radius[j];
-      const double dist2 = norm2(d);
-      contact::ContactHistory& history = neighbors_.history(e);
-      if (dist2 >= range * range) {
-        // The contact, if there was one, has ended: what its springs still held is lost.
-        tally_.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
-        tally_.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
-        history = {};
-        continue;
+  if (indexed_build_ != neighbors_.builds()) index_cross_entries();
+  const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
+  block_tallies_.assign(blocks, contact::ContactTally{});
+  // Each block of rows writes only its own grains' forces; what a pair does to a grain outside
+  // the block is kept in that pair's slot and added below. Blocks do not depend on the thread
+  // count, so neither does any sum: the same bits on one thread or many.
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
+    const std::size_t row_end = std::min(s.owned, (b + 1) * block_rows);
+    for (std::size_t i = b * block_rows; i < row_end; ++i) {
+      for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
+        const std::size_t j = neighbors_.neighbor(e);
+        const std::uint32_t slot = cross_slot_[e];
+        const Vec3 d = s.position[j] - s.position[i];
+        const double range = s.radius[i] + s.radius[j];
+        const double dist2 = norm2(d);
+        contact::ContactHistory& history = neighbors_.history(e);
+        if (dist2 >= range * range || s.inverse_mass[i] + s.inverse_mass[j] == 0.0) {
+          // The contact, if there was one, has ended: what its springs still held is lost.
+          tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
+          tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
+          history = {};
+          if (slot != no_slot) cross_force_[slot] = cross_torque_[slot] = Vec3{};
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const double r_eff = s.radius[i] * s.radius[j] / range;
+        contact::PairKinematics k;
+        k.normal = d / dist;
+        k.overlap = range - dist;
+        k.radius_i = s.radius[i];
+        k.radius_j = s.radius[j];
+        k.inverse_mass_i = s.inverse_mass[i];
+        k.inverse_mass_j = s.inverse_mass[j];
+        k.velocity_i = s.velocity[i];
+        k.velocity_j = s.velocity[j];
+        k.angular_velocity_i = s.angular_velocity[i];
+        k.angular_velocity_j = s.angular_velocity[j];
+        k.drift_velocity_i = drift_velocity_[i];
+        k.drift_velocity_j = drift_velocity_[j];
+        k.drift_angular_velocity_i = drift_angular_velocity_[i];
+        k.drift_angular_velocity_j = drift_angular_velocity_[j];
+        const double e_star = e_star_[s.material[i] * material_count_ + s.material[j]];
+        k.normal_stiffness =
+            given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
+        const auto f = law.evaluate(k, history, dt, tally);
+        s.force[i] += f.force_on_i;
+        s.torque[i] += f.torque_on_i;
+        if (slot == no_slot) {
+          s.force[j] -= f.force_on_i;
+          s.torque[j] += f.torque_on_j;
+        } else {
+          cross_force_[slot] = -f.force_on_i;
+          cross_torque_[slot] = f.torque_on_j;
+        }
       }
-      const double dist = std::sqrt(dist2);
-      const double r_eff = s.radius[i] * s.radius[j] / range;
-      contact::PairKinematics k;
-      k.normal = d / dist;
-      k.overlap = range - dist;
-      k.radius_i = s.radius[i];
-      k.radius_j = s.radius[j];
-      k.inverse_mass_i = s.inverse_mass[i];
-      k.inverse_mass_j = s.inverse_mass[j];
-      k.velocity_i = s.velocity[i];
-      k.velocity_j = s.velocity[j];
-      k.angular_velocity_i = s.angular_velocity[i];
-      k.angular_velocity_j = s.angular_velocity[j];
-      k.drift_velocity_i = drift_velocity_[i];
-      k.drift_velocity_j = drift_velocity_[j];
-      k.drift_angular_velocity_i = drift_angular_velocity_[i];
-      k.drift_angular_velocity_j = drift_angular_velocity_[j];
-      const double e_star = e_star_[s.material[i] * material_count_ + s.material[j]];
-      k.normal_stiffness =
-          given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
-      if (k.inverse_mass_i + k.inverse_mass_j == 0.0) continue;  // two fixed grains
-      const auto f = law.evaluate(k, history, dt, tally_);
-      s.force[i] += f.force_on_i;
-      s.force[j] -= f.force_on_i;
-      s.torque[i] += f.torque_on_i;
-      s.torque[j] += f.torque_on_j;
+    }
+    block_tallies_[b] = tally;
+  }
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t g = 0; g < s.size(); ++g) {
+    for (std::uint32_t m = cross_offsets_[g]; m < cross_offsets_[g + 1]; ++m) {
+      s.force[g] += cross_force_[cross_by_target_[m]];
+      s.torque[g] += cross_torque_[cross_by_target_[m]];
     }
   }
+  for (const auto& t : block_tallies_) tally_ += t;
 }
 
 void Simulation::wall_forces() {
   ParticleState& s = state_;
   const double dt = options_.time_step;
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    if (s.fixed[i]) continue;
-    for (const auto& wall : walls_) {
-      if (!wall->may_touch(s.position[i], s.radius[i])) continue;
-      Vec3 n;
-      const double distance = wall->signed_distance(s.position[i], n);
-      const double xi = s.radius[i] - distance;
-      if (xi <= 0.0) continue;
-      const double kn = wall_.normal_stiffness > 0.0
-                            ? wall_.normal_stiffness
-                            : contact::hertz_stiffness(e_star_wall_[s.material[i]], s.radius[i]);
-      const double rate = -dot(s.velocity[i], n);
-      const double f_hertz = contact::hertz_force(xi, kn);
-      const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
-      s.force[i] += f * n;
-      tally_.wall_energy += contact::hertz_energy(xi, kn);
-      tally_.wall_damping += (f - f_hertz) * rate * dt;
-      tally_.max_overlap_ratio = std::max(tally_.max_overlap_ratio, xi / s.radius[i]);
-      ++tally_.wall_contacts;
+  const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
+  block_tallies_.assign(blocks, contact::ContactTally{});
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    contact::ContactTally tally;
+    const std::size_t end = std::min(s.owned, (b + 1) * block_rows);
+    for (std::size_t i = b * block_rows; i < end; ++i) {
+      if (s.fixed[i]) continue;
+      for (const auto& wall : walls_) {
+        if (!wall->may_touch(s.position[i], s.radius[i])) continue;
+        Vec3 n;
+        const double distance = wall->signed_distance(s.position[i], n);
+        const double xi = s.radius[i] - distance;
+        if (xi <= 0.0) continue;
+        const double kn = wall_.normal_stiffness > 0.0
+                              ? wall_.normal_stiffness
+                              : contact::hertz_stiffness(e_star_wall_[s.material[i]], s.radius[i]);
+        const double rate = -dot(s.velocity[i], n);
+        const double f_hertz = contact::hertz_force(xi, kn);
+        const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
+        s.force[i] += f * n;
+        tally.wall_energy += contact::hertz_energy(xi, kn);
+        tally.wall_damping += (f - f_hertz) * rate * dt;
+        tally.max_overlap_ratio = std::max(tally.max_overlap_ratio, xi / s.radius[i]);
+        ++tally.wall_contacts;
+      }
     }
+    block_tallies_[b] = tally;
   }
+  for (const auto& t : block_tallies_) tally_ += t;
 }
 
 namespace {
@@ -309,6 +387,7 @@ class PhaseClock {
 
 void Simulation::compute_forces() {
   PhaseClock clock(options_.time_phases);
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < state_.size(); ++i) {
     state_.force[i] = {};
     state_.torque[i] = {};
@@ -344,6 +423,7 @@ void Simulation::step() {
   // trajectory is.
   double field_power = 0.0;
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < s.owned; ++i) {
     accel_old[i] = s.force[i] * s.inverse_mass[i];
     alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
@@ -363,6 +443,7 @@ void Simulation::step() {
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
   compute_forces();  // times its own phases
   clock = PhaseClock(options_.time_phases);
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < s.owned; ++i) {
     // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
     s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);

@@ -37,6 +37,10 @@ struct SimulationOptions {
   Vec3 box_hi;
   /// Time the phases of each step (for the benchmark's breakdown; a clock read per phase).
   bool time_phases = false;
+  /// OpenMP threads for the step (0: one per 2000 grains, at most the runtime's default,
+  /// OMP_NUM_THREADS or the cores). The result does not depend on it: a run gives the same bits
+  /// on any number of threads.
+  int threads = 0;
 };
 
 /// Wall-clock seconds spent in each phase of the steps taken with time_phases on.
@@ -152,6 +156,8 @@ class Simulation {
   void update_neighbors(bool force_rebuild);
   template <class Law>
   void pair_forces(const Law& law);
+  /// After a list rebuild: the slots of the entries that reach outside their row's block.
+  void index_cross_entries();
   void wall_forces();
 
   ParticleState state_;
@@ -178,6 +184,17 @@ class Simulation {
   PhaseTimes phase_times_;
   std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
   std::vector<Vec3> drift_angular_velocity_;
+  // Threads: rows are cut into fixed blocks (independent of the thread count) that each write
+  // only their own grains; see pair_forces().
+  static constexpr std::size_t block_rows = 256;
+  static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
+  int threads_ = 1;
+  std::size_t indexed_build_ = 0;                 ///< the list build the slots were made for
+  std::vector<std::uint32_t> cross_slot_;         ///< per list entry: its slot, or no_slot
+  std::vector<std::uint32_t> cross_offsets_;      ///< per grain: where its slots are listed
+  std::vector<std::uint32_t> cross_by_target_;    ///< slots grouped by target grain
+  std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target
+  std::vector<contact::ContactTally> block_tallies_;
 };
 
 }  // namespace regolith::sim

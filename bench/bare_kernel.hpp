@@ -1,0 +1,30 @@
+#pragma once
+
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "sim/simulation.hpp"
+
+// The bare contact-force kernel: the workload's contact law evaluated over a bed's own contacts,
+// with the inputs already gathered, no neighbour traversal and no force scattering. What a step
+// costs beyond this is the price of the engine around the law.
+
+namespace regolith::bench {
+
+using BedLaw = contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::total, false>;
+
+struct ContactList {
+  std::vector<contact::PairKinematics> pairs;
+  std::vector<contact::ContactHistory> histories;
+};
+
+/// The touching pairs of the simulation's current state with their histories (grains of one
+/// material, that of `p`).
+ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p);
+
+/// One pass of `law` over every pair (histories updated as in a step); returns a checksum of the
+/// forces so the compiler cannot drop the work.
+double kernel_pass(const BedLaw& law, ContactList& contacts, double dt,
+                   contact::ContactTally& tally);
+
+}  // namespace regolith::bench

@@ -1,0 +1,90 @@
+#include "bed_workload.hpp"
+
+#include <cstdio>
+#include <random>
+
+#include "dynamics/external_field.hpp"
+#include "dynamics/wall.hpp"
+#include "io/run_output.hpp"
+
+namespace regolith::bench {
+
+contact::ContactParameters bed_contact() {
+  contact::ContactParameters p;
+  p.youngs_modulus = 1e7;
+  p.poisson_ratio = 0.25;
+  p.normal_damping = 0.5;        // [kg/s]
+  p.tangential_stiffness = 5e3;  // [N/m]
+  p.friction = 0.5;
+  p.rolling_stiffness = 0.195;  // [N m/rad] = LAMMPS' k_roll 5e3 N/m x R*^2, R* = 6.25 mm
+  p.rolling_friction = 0.1;
+  p.no_attraction = false;  // as LAMMPS
+  p.slip_lever = contact::SlipLever::radius;
+  return p;
+}
+
+std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, const BedBox& box,
+                                                     bool time_phases, int threads) {
+  sim::SimulationSetup setup;
+  setup.grains = std::move(grains);
+  setup.contact = bed_contact();
+  setup.wall.youngs_modulus = 1e7;
+  setup.wall.poisson_ratio = 0.25;
+  setup.wall.normal_damping = 0.5;
+  setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
+  setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -9.81}));
+  setup.options.time_step = time_step;
+  setup.options.skin = skin;
+  setup.options.time_phases = time_phases;
+  setup.options.threads = threads;
+  setup.options.periodic = {true, true, false};
+  setup.options.box_lo = {0.0, 0.0, 0.0};
+  setup.options.box_hi = {box.length, box.width, 0.0};
+  return std::make_unique<sim::Simulation>(std::move(setup));
+}
+
+sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> diameter(0.02, 0.03), jitter(-0.1, 0.1);
+  const double spacing = 0.0315;  // [m] > the largest diameter: no initial overlap
+  const auto nx = static_cast<std::size_t>(box.length / spacing);
+  const auto ny = static_cast<std::size_t>(box.width / spacing);
+  sim::ParticleState s;
+  for (std::size_t k = 0; s.owned < n; ++k) {
+    for (std::size_t j = 0; j < ny && s.owned < n; ++j) {
+      for (std::size_t i = 0; i < nx && s.owned < n; ++i) {
+        const Vec3 x{(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing};
+        s.add_grain(s.owned, x, {jitter(rng), jitter(rng), jitter(rng)}, {}, 0.5 * diameter(rng),
+                    3200.0, false);
+      }
+    }
+  }
+  return s;
+}
+
+sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv) {
+  auto sim = make_bed_simulation(poured_grains(n, box, 12345), box);
+  std::fprintf(stderr, "settling %zu grains in a %g x %g m periodic box for 1 s...\n", n,
+               box.length, box.width);
+  while (sim->time() < 1.0) sim->run(1000);
+  sim::ParticleState s = sim->state();
+  s.clear_ghosts();
+  for (auto& v : s.velocity) v = {};
+  for (auto& w : s.angular_velocity) w = {};
+  io::write_grain_csv(csv, s);
+  return s;
+}
+
+std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed, const BedBox& box,
+                                                   std::size_t copies) {
+  sim::ParticleState s;
+  for (std::size_t c = 0; c < copies; ++c) {
+    const Vec3 shift{static_cast<double>(c) * box.length, 0.0, 0.0};
+    for (std::size_t i = 0; i < bed.owned; ++i) {
+      s.add_grain(s.owned, bed.position[i] + shift, {}, {}, bed.radius[i], 3200.0, false);
+    }
+  }
+  return {std::move(s), BedBox{static_cast<double>(copies) * box.length, box.width}};
+}
+
+}  // namespace regolith::bench

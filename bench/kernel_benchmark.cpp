@@ -1,0 +1,41 @@
+// Google Benchmark of the bare contact-force kernel on the settled 5000-grain bed's own contact
+// list (bench/bare_kernel.hpp), 0.3 m and 0.1 m wide. Reports time per contact and per step of
+// the whole bed; compare with the whole step in regolith_bed_benchmark.
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "bare_kernel.hpp"
+#include "bed_workload.hpp"
+
+namespace {
+
+using namespace regolith;
+
+void contact_kernel(benchmark::State& state) {
+  const bench::BedBox box{bench::bed_length, static_cast<double>(state.range(0)) / 1000.0};
+  const auto csv = std::filesystem::temp_directory_path() / "regolith_kernel_bench_bed.csv";
+  const sim::ParticleState bed = bench::settled_bed(5000, box, csv);
+  auto sim = bench::make_bed_simulation(bed, box, false, 1);
+  sim->run(10);
+  const contact::ContactParameters p = bench::bed_contact();
+  bench::ContactList contacts = bench::touching_pairs(*sim, p);
+  const bench::BedLaw law{&p, p.normal_damping};
+  contact::ContactTally tally;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(bench::kernel_pass(law, contacts, bench::time_step, tally));
+  }
+  const auto n = static_cast<double>(contacts.pairs.size());
+  state.counters["contacts"] = n;
+  state.counters["ns_per_contact"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["grain_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(bed.owned), benchmark::Counter::kIsIterationInvariantRate);
+  std::filesystem::remove(csv);
+}
+
+}  // namespace
+
+BENCHMARK(contact_kernel)->Arg(300)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

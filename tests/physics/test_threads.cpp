@@ -1,0 +1,65 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "box_scene.hpp"
+#include "core/input_error.hpp"
+
+// The step's threads cut the grains into fixed blocks, each writing only its own grains, and
+// add the rest in a fixed order: a run must give the same bits on any number of threads.
+
+namespace regolith::testing {
+namespace {
+
+constexpr double length = 0.4;  // [m] periodic in x and y, floor at z = 0
+
+std::unique_ptr<sim::Simulation> falling_bed(int threads) {
+  // 1350 grains, close and shaken: several blocks of rows, contacts across blocks and through the
+  // periodic faces.
+  const auto grains = lattice_grains(15, 15, 6, 0.0255, 0.0115, 0.0125, 0.5, 7);
+  auto p = frictional_rolling(1e7);
+  p.normal_damping = 0.5;
+  sim::SimulationSetup setup = make_setup(grains, p, 5e-5);
+  setup.wall.normal_damping = 0.5;
+  setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
+  setup.fields = earth_gravity();
+  setup.options.periodic = {true, true, false};
+  setup.options.box_lo = {0.0, 0.0, 0.0};
+  setup.options.box_hi = {length, length, 0.0};
+  setup.options.threads = threads;
+  return std::make_unique<sim::Simulation>(std::move(setup));
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+TEST(Threads, ARunGivesTheSameBitsOnOneTwoAndThreeThreads) {
+  auto one = falling_bed(1);
+  one->run(2000);  // neighbours collide at once and the lattice falls: contacts made and broken
+  ASSERT_GT(one->last_tally().contacts, 500u);
+  ASSERT_GT(one->neighbors().builds(), 3u);
+  for (const int threads : {2, 3}) {
+    auto many = falling_bed(threads);
+    many->run(2000);
+    EXPECT_TRUE(same_bits(one->state().position, many->state().position)) << threads;
+    EXPECT_TRUE(same_bits(one->state().velocity, many->state().velocity)) << threads;
+    EXPECT_TRUE(same_bits(one->state().angular_velocity, many->state().angular_velocity))
+        << threads;
+    EXPECT_TRUE(same_bits(one->state().force, many->state().force)) << threads;
+    const auto a = one->energy();
+    const auto b = many->energy();
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof(a)), 0) << threads << ": the energy ledger differs";
+    EXPECT_EQ(one->last_tally().contacts, many->last_tally().contacts);
+  }
+}
+
+TEST(Threads, ANegativeThreadCountIsRefused) {
+  const auto grains = lattice_grains(2, 2, 2, 0.03, 0.01, 0.01, 0.0, 1);
+  sim::SimulationSetup setup = make_setup(grains, elastic_hertz(), 1e-5);
+  setup.options.threads = -1;
+  EXPECT_THROW(sim::Simulation{std::move(setup)}, regolith::InputError);
+}
+
+}  // namespace
+}  // namespace regolith::testing
