@@ -14,8 +14,10 @@ namespace regolith::contact {
 
 /// Rotates `spring` into the plane normal to the unit vector n, keeping its length.
 inline Vec3 project_keep_length(const Vec3& spring, const Vec3& n) {
+  const double along = dot(spring, n);
+  if (along == 0.0) return spring;  // already in the plane (a spring not yet stretched, too)
   const double before = norm2(spring);
-  Vec3 p = spring - dot(spring, n) * n;
+  Vec3 p = spring - along * n;
   const double after = norm2(p);
   if (after > 0.0) p *= std::sqrt(before / after);
   return p;
@@ -32,8 +34,11 @@ inline SpringResult limited_spring(Vec3& spring, const Vec3& increment, double s
                                    const Vec3& damping, double limit) {
   spring += increment;
   Vec3 force = -stiffness * spring + damping;
-  const double magnitude = norm(force);
-  if (magnitude <= limit || magnitude == 0.0) return {force, false};
+  // Squared magnitudes first: a stuck contact, the common case, needs no square root.
+  const double magnitude2 = norm2(force);
+  if (magnitude2 <= limit * limit || magnitude2 == 0.0) return {force, false};
+  const double magnitude = std::sqrt(magnitude2);
+  if (magnitude <= limit) return {force, false};
   force *= limit / magnitude;
   // Spring length consistent with the limited force; stiffness 0 means no spring at all.
   if (stiffness > 0.0) spring = -(force - damping) / stiffness;
