@@ -22,6 +22,7 @@ ContactList touching_pairs(const sim::Simulation& simulation, const contact::Con
       k.overlap = range - dist;
       k.radius_i = s.radius[i];
       k.radius_j = s.radius[j];
+      k.effective_radius = s.radius[i] * s.radius[j] / range;
       k.inverse_mass_i = s.inverse_mass[i];
       k.inverse_mass_j = s.inverse_mass[j];
       k.velocity_i = k.drift_velocity_i = s.velocity[i];
@@ -31,7 +32,7 @@ ContactList touching_pairs(const sim::Simulation& simulation, const contact::Con
       k.normal_stiffness =
           contact::hertz_stiffness(contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
                                                               p.youngs_modulus, p.poisson_ratio),
-                                   s.radius[i] * s.radius[j] / range);
+                                   k.effective_radius);
       out.pairs.push_back(k);
       out.histories.push_back(list.history(e));
     }

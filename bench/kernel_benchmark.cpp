@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <map>
 
 #include "bare_kernel.hpp"
 #include "bed_workload.hpp"
@@ -13,10 +14,22 @@ namespace {
 
 using namespace regolith;
 
+// Google Benchmark calls a benchmark several times (to size it, and per repetition): each bed
+// is settled once.
+const sim::ParticleState& bed_of_width(const bench::BedBox& box) {
+  static std::map<double, sim::ParticleState> beds;
+  auto it = beds.find(box.width);
+  if (it == beds.end()) {
+    const auto csv = std::filesystem::temp_directory_path() / "regolith_kernel_bench_bed.csv";
+    it = beds.emplace(box.width, bench::settled_bed(5000, box, csv)).first;
+    std::filesystem::remove(csv);
+  }
+  return it->second;
+}
+
 void contact_kernel(benchmark::State& state) {
   const bench::BedBox box{bench::bed_length, static_cast<double>(state.range(0)) / 1000.0};
-  const auto csv = std::filesystem::temp_directory_path() / "regolith_kernel_bench_bed.csv";
-  const sim::ParticleState bed = bench::settled_bed(5000, box, csv);
+  const sim::ParticleState& bed = bed_of_width(box);
   auto sim = bench::make_bed_simulation(bed, box, false, 1);
   sim->run(10);
   const contact::ContactParameters p = bench::bed_contact();
@@ -32,7 +45,6 @@ void contact_kernel(benchmark::State& state) {
       n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["grain_steps_per_s"] = benchmark::Counter(
       static_cast<double>(bed.owned), benchmark::Counter::kIsIterationInvariantRate);
-  std::filesystem::remove(csv);
 }
 
 }  // namespace

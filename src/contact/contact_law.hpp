@@ -26,6 +26,7 @@ struct PairKinematics {
   Vec3 normal;     ///< unit vector from i to j
   double overlap;  ///< xi = r_i + r_j - distance > 0 [m]
   double radius_i, radius_j;
+  double effective_radius;                ///< R* = r_i r_j / (r_i + r_j) [m]
   double inverse_mass_i, inverse_mass_j;  ///< 0 for a fixed grain
   Vec3 velocity_i, velocity_j;            ///< predicted end-of-step velocities (for the dashpots)
   Vec3 angular_velocity_i, angular_velocity_j;
@@ -55,7 +56,7 @@ struct ContactLaw {
     const double lever_i = k.radius_i - 0.5 * xi;  // centre to contact point
     const double lever_j = k.radius_j - 0.5 * xi;
     const double m_eff = 1.0 / (k.inverse_mass_i + k.inverse_mass_j);
-    const double r_eff = k.radius_i * k.radius_j / (k.radius_i + k.radius_j);
+    const double r_eff = k.effective_radius;
 
     // Lever of the spins in the slip velocity: the torque's lever, or the radius (LAMMPS).
     const double slip_shift = p.slip_lever == SlipLever::contact_point ? 0.5 * xi : 0.0;
@@ -76,7 +77,10 @@ struct ContactLaw {
     const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
     double f_elastic_damped = f_hertz + gamma * overlap_rate;
     if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
-    const double f_c = cohesive_force(k.radius_i, k.radius_j, p.tensile_strength);
+    // Without cohesion the pull is zero: skip its division (most runs have none).
+    const double f_c = p.tensile_strength != 0.0
+                           ? cohesive_force(k.radius_i, k.radius_j, p.tensile_strength)
+                           : 0.0;
     const double f_n = f_elastic_damped - f_c;
     const double f_limit = Limit == LimitForce::total ? std::abs(f_n) : f_hertz;
 

@@ -20,6 +20,8 @@ namespace {
 
 constexpr double onset_factor = 10.0;
 constexpr double onset_floor = 1e-6;  // [m/s]
+// A failing bin holds a grain that has moved this many mean diameters from its start.
+constexpr double onset_displacement = 0.05;
 
 }  // namespace
 
@@ -28,8 +30,23 @@ void FailureWatch::start(const sim::ParticleState& g) {
   for (std::size_t i = 0; i < g.owned; ++i) start_[g.id[i]] = g.position[i];
 }
 
+std::vector<double> FailureWatch::bin_displacements(const sim::ParticleState& g) const {
+  std::vector<double> largest(60, 0.0);
+  const scenario::LuneGeometry lune = c_->lune();
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.fixed[i]) continue;
+    const auto it = start_.find(g.id[i]);
+    if (it == start_.end()) continue;
+    const double lat = radians_to_degrees(lune.latitude(it->second.x));
+    const auto b = static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0));
+    largest[b] = std::max(largest[b], norm(g.position[i] - it->second));
+  }
+  return largest;
+}
+
 bool FailureWatch::observe_profile(double time, double run_time, double spin,
-                                   const std::vector<double>& bins) {
+                                   const std::vector<double>& bins,
+                                   const sim::ParticleState& grains) {
   const auto top = std::max_element(bins.begin(), bins.end());
   // The noise window: the bed's own motion before anything can fail (its settling residual and
   // its elastic answer to the first spin), the first spin-up interval or a tenth of a hold.
@@ -38,14 +55,28 @@ bool FailureWatch::observe_profile(double time, double run_time, double spin,
     noise_ = std::max(noise_, *top);
     return false;
   }
-  if (!onset_.is_null() || *top <= std::max(onset_factor * noise_, onset_floor)) return false;
-  const double lat_lo = -90.0 + 3.0 * static_cast<double>(top - bins.begin());
+  if (!onset_.is_null()) return false;
+  // A bin fails when it moves fast against the noise and has really left its settled place: an
+  // elastic answer to a spin raise is fast but moves grains by microns, and it fades.
+  const double speed_limit = std::max(onset_factor * noise_, onset_floor);
+  const double moved_limit = onset_displacement * c_->grains.mean_diameter();
+  const std::vector<double> moved = bin_displacements(grains);
+  std::size_t failed = bins.size();
+  for (std::size_t b = 0; b < bins.size(); ++b) {
+    if (bins[b] > speed_limit && moved[b] > moved_limit &&
+        (failed == bins.size() || bins[b] > bins[failed])) {
+      failed = b;
+    }
+  }
+  if (failed == bins.size()) return false;
+  const double lat_lo = -90.0 + 3.0 * static_cast<double>(failed);
   onset_ = {{"time_s", time},
             {"run_time_s", run_time},
             {"spin", spin},
             {"spin_over_critical", spin / c_->run.critical_spin},
             {"latitude_deg", lat_lo + 1.5},
-            {"speed_m_s", *top},
+            {"speed_m_s", bins[failed]},
+            {"largest_displacement_m", moved[failed]},
             {"noise_m_s", noise_}};
   return true;
 }

@@ -15,7 +15,10 @@
 //   - failure onset: the first speed profile in which a latitude bin's mean horizontal speed
 //     exceeds onset_factor (10) times the pre-spin noise (the largest bin speed over the noise
 //     window: the first spin-up interval, or the first tenth of a hold, in which the bed shows its
-//     settling residual and its elastic answer to the first spin), and at least 1e-6 m/s;
+//     settling residual and its elastic answer to the first spin), and at least 1e-6 m/s, while
+//     a free grain of that bin has moved 5 % of a mean diameter from its start (the elastic
+//     answer to a spin raise is as fast, but moves grains by microns and fades); the onset's bin
+//     is the fastest of those;
 //   - lofted grains and where they come down (their first contact again), per hemisphere;
 //   - lofted grains: a free grain with no contact (grain or wall) that has risen half its radius
 //     above its height at the run's start while moving up; each is recorded once, with its orbit
@@ -38,7 +41,7 @@ class FailureWatch {
   /// A speed profile: 60 mean horizontal speeds [m/s], bin b covering -90 + 3b .. -87 + 3b deg.
   /// Returns true when it marks the onset.
   bool observe_profile(double time, double run_time, double spin,
-                       const std::vector<double>& bin_speeds);
+                       const std::vector<double>& bin_speeds, const sim::ParticleState& grains);
 
   /// Looks for newly lofted grains; returns how many it recorded.
   std::size_t check_lofting(const sim::Simulation& sim, double run_time, double omega, double spin);
@@ -60,6 +63,9 @@ class FailureWatch {
   void load(const std::string& text);
 
  private:
+  /// The largest displacement [m] of a free grain from its start, in each latitude bin.
+  std::vector<double> bin_displacements(const sim::ParticleState& grains) const;
+
   const LuneConfig* c_;
   std::unordered_map<std::uint64_t, Vec3> start_;
   double noise_ = -1.0;

@@ -558,14 +558,15 @@ class Driver {
       means[b] = count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0;
     }
     if (watch_ &&
-        watch_->observe_profile(sim_->time(), sim_->time() - d_.stage_start_time, spin, means)) {
+        watch_->observe_profile(sim_->time(), sim_->time() - d_.stage_start_time, spin, means, g)) {
       const auto& onset = watch_->onset();
       event(sim_->steps_taken(), sim_->time(), "failure_onset", onset);
       progress_.message(fmt::format(
           "failure onset at t = {:.6g} s, spin {:.3f} Omega_c: latitude {:.1f} deg moves at "
-          "{:.3g} m/s (pre-spin noise {:.3g} m/s)",
+          "{:.3g} m/s (pre-spin noise {:.3g} m/s), a grain {:.3g} mm from its start",
           sim_->time(), spin / c_.run.critical_spin, onset["latitude_deg"].get<double>(),
-          onset["speed_m_s"].get<double>(), onset["noise_m_s"].get<double>()));
+          onset["speed_m_s"].get<double>(), onset["noise_m_s"].get<double>(),
+          1e3 * onset["largest_displacement_m"].get<double>()));
     }
     for (std::size_t b = 0; b < bins; ++b) {
       d_.profile_rows += fmt::format(

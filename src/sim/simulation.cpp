@@ -291,6 +291,7 @@ void Simulation::pair_forces(const Law& law) {
         k.overlap = range - dist;
         k.radius_i = s.radius[i];
         k.radius_j = s.radius[j];
+        k.effective_radius = r_eff;
         k.inverse_mass_i = s.inverse_mass[i];
         k.inverse_mass_j = s.inverse_mass[j];
         k.velocity_i = s.velocity[i];
