@@ -67,7 +67,7 @@ Simulation::Simulation(SimulationSetup setup)
   require_positive("time_step", options_.time_step, "s");
   if (options_.threads < 0) {
     throw InputError(
-        fmt::format("threads = {}: must be 0 (the OpenMP default) or positive", options_.threads));
+        fmt::format("threads = {}: must be 0 (one per 2000 grains) or positive", options_.threads));
   }
   // By default a thread per 2000 grains, up to the OpenMP default: a small scene gains nothing
   // from a second thread and loses much when the cores are shared (its threads wait on each
