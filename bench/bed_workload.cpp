@@ -1,5 +1,6 @@
 #include "bed_workload.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -67,10 +68,19 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
   std::fprintf(stderr, "settling %zu grains in a %g x %g m periodic box for 1 s...\n", n,
                box.length, box.width);
   while (sim->time() < 1.0) sim->run(1000);
-  sim::ParticleState s = sim->state();
-  s.clear_ghosts();
-  for (auto& v : s.velocity) v = {};
-  for (auto& w : s.angular_velocity) w = {};
+  sim::ParticleState settled = sim->state();
+  settled.clear_ghosts();
+  // Grains in order along the bed, so each thread's share of the index range is a stretch of
+  // the bed and few contacts join grains of two threads.
+  std::vector<std::size_t> order(settled.owned);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return settled.position[a].x < settled.position[b].x;
+  });
+  sim::ParticleState s;
+  for (const std::size_t i : order) {
+    s.add_grain(settled.id[i], settled.position[i], {}, {}, settled.radius[i], 3200.0, false);
+  }
   io::write_grain_csv(csv, s);
   return s;
 }

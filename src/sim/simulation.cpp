@@ -264,7 +264,7 @@ void Simulation::pair_forces(const Law& law) {
   // Each block of rows writes only its own grains' forces; what a pair does to a grain outside
   // the block is kept in that pair's slot and added below. Blocks do not depend on the thread
   // count, so neither does any sum: the same bits on one thread or many.
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
     const std::size_t row_end = std::min(s.owned, (b + 1) * block_rows);
@@ -334,7 +334,7 @@ void Simulation::wall_forces() {
   const double dt = options_.time_step;
   const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
   block_tallies_.assign(blocks, contact::ContactTally{});
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;
     const std::size_t end = std::min(s.owned, (b + 1) * block_rows);

@@ -185,7 +185,9 @@ class Simulation {
   std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
   std::vector<Vec3> drift_angular_velocity_;
   // Threads: rows are cut into fixed blocks (independent of the thread count) that each write
-  // only their own grains; see pair_forces().
+  // only their own grains; see pair_forces(). Every loop over grains gives each thread the same
+  // contiguous share of the index range at every step, so a grain's data stays in one core's
+  // cache; the threads then scale as far as a share of indices is a region of space.
   static constexpr std::size_t block_rows = 256;
   static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
   int threads_ = 1;
