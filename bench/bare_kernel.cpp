@@ -40,6 +40,12 @@ ContactList touching_pairs(const sim::Simulation& simulation, const contact::Con
   return out;
 }
 
+ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box) {
+  auto sim = make_bed_simulation(bed, box, false, 1);
+  sim->run(10);
+  return touching_pairs(*sim, bed_contact());
+}
+
 double kernel_pass(const BedLaw& law, ContactList& contacts, double dt,
                    contact::ContactTally& tally) {
   double checksum = 0.0;

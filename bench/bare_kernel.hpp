@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "bed_workload.hpp"
 #include "contact/contact_law.hpp"
 #include "sim/simulation.hpp"
 
@@ -21,6 +22,9 @@ struct ContactList {
 /// The touching pairs of the simulation's current state with their histories (grains of one
 /// material, that of `p`).
 ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p);
+
+/// The settled bed's touching pairs after 10 steps of the workload (bench/bed_workload.hpp).
+ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box);
 
 /// One pass of `law` over every pair (histories updated as in a step); returns a checksum of the
 /// forces so the compiler cannot drop the work.

@@ -98,10 +98,8 @@ void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::siz
 // The bare kernel over the bed's contacts, as seconds per step of the whole bed.
 double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box,
                                int repeats) {
-  auto sim = bench::make_bed_simulation(bed, box, false, 1);
-  sim->run(10);
+  bench::ContactList contacts = bench::bed_contacts(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
-  bench::ContactList contacts = bench::touching_pairs(*sim, p);
   const bench::BedLaw law{&p, p.normal_damping};
   contact::ContactTally tally;
   std::vector<double> per_pass;

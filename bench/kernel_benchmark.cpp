@@ -30,10 +30,8 @@ const sim::ParticleState& bed_of_width(const bench::BedBox& box) {
 void contact_kernel(benchmark::State& state) {
   const bench::BedBox box{bench::bed_length, static_cast<double>(state.range(0)) / 1000.0};
   const sim::ParticleState& bed = bed_of_width(box);
-  auto sim = bench::make_bed_simulation(bed, box, false, 1);
-  sim->run(10);
+  bench::ContactList contacts = bench::bed_contacts(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
-  bench::ContactList contacts = bench::touching_pairs(*sim, p);
   const bench::BedLaw law{&p, p.normal_damping};
   contact::ContactTally tally;
   for (auto _ : state) {

@@ -31,7 +31,7 @@ void FailureWatch::start(const sim::ParticleState& g) {
 }
 
 std::vector<double> FailureWatch::bin_displacements(const sim::ParticleState& g) const {
-  std::vector<double> largest(60, 0.0);
+  std::vector<double> largest(60, -1.0);
   const scenario::LuneGeometry lune = c_->lune();
   for (std::size_t i = 0; i < g.owned; ++i) {
     if (g.fixed[i]) continue;
@@ -184,17 +184,13 @@ json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
   out["mode"] = mode;
   // Intact bins: no free grain in them moved a tenth of a mean diameter from its start.
   const double limit = 0.1 * c_->grains.mean_diameter();
+  const std::vector<double> largest = bin_displacements(g);
   std::vector<int> moved(60, 0), present(60, 0);
-  const scenario::LuneGeometry lune = c_->lune();
-  for (std::size_t i = 0; i < g.owned; ++i) {
-    if (g.fixed[i]) continue;
-    const auto it = start_.find(g.id[i]);
-    if (it == start_.end()) continue;
-    const double lat = radians_to_degrees(lune.latitude(it->second.x));
-    const auto b = static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0));
-    present[b] = 1;
-    if (norm(g.position[i] - it->second) > limit) moved[b] = 1;
+  for (std::size_t b = 0; b < 60; ++b) {
+    present[b] = largest[b] >= 0.0;
+    moved[b] = largest[b] > limit;
   }
+  const scenario::LuneGeometry lune = c_->lune();
   // Grains that left the run moved too.
   const std::unordered_set<std::uint64_t> here(g.id.begin(),
                                                g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));

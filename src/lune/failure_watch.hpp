@@ -63,7 +63,8 @@ class FailureWatch {
   void load(const std::string& text);
 
  private:
-  /// The largest displacement [m] of a free grain from its start, in each latitude bin.
+  /// The largest displacement [m] of a free grain from its start, in each latitude bin (by its
+  /// start); -1 for a bin without free grains.
   std::vector<double> bin_displacements(const sim::ParticleState& grains) const;
 
   const LuneConfig* c_;
