@@ -31,14 +31,14 @@ void FailureWatch::start(const sim::ParticleState& g) {
 }
 
 std::vector<double> FailureWatch::bin_displacements(const sim::ParticleState& g) const {
-  std::vector<double> largest(60, -1.0);
+  std::vector<double> largest(latitude_bins, -1.0);
   const scenario::LuneGeometry lune = c_->lune();
   for (std::size_t i = 0; i < g.owned; ++i) {
     if (g.fixed[i]) continue;
     const auto it = start_.find(g.id[i]);
     if (it == start_.end()) continue;
     const double lat = radians_to_degrees(lune.latitude(it->second.x));
-    const auto b = static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0));
+    const std::size_t b = latitude_bin(lat);
     largest[b] = std::max(largest[b], norm(g.position[i] - it->second));
   }
   return largest;
@@ -197,7 +197,7 @@ json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
   for (const auto& [id, x] : start_) {
     if (!here.count(id)) {
       const double lat = radians_to_degrees(lune.latitude(x.x));
-      moved[static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0))] = 1;
+      moved[latitude_bin(lat)] = 1;
     }
   }
   json intact = json::array();

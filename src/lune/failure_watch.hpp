@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
 #include <string>
@@ -30,6 +31,12 @@
 //     diameter from its start (the intact caps).
 
 namespace regolith::lune {
+
+/// The paper's 60 latitude bins of 3 deg: bin b covers -90 + 3b .. -87 + 3b deg.
+inline constexpr std::size_t latitude_bins = 60;
+inline std::size_t latitude_bin(double latitude_deg) {
+  return static_cast<std::size_t>(std::clamp((latitude_deg + 90.0) / 3.0, 0.0, 59.0));
+}
 
 class FailureWatch {
  public:

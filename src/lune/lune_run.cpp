@@ -542,13 +542,13 @@ class Driver {
   // Mean horizontal speed in 60 bins of 3 deg of latitude (the paper's speed profile).
   void speed_profile() {
     const sim::ParticleState& g = sim_->state();
-    constexpr std::size_t bins = 60;
+    constexpr std::size_t bins = latitude_bins;
     std::vector<double> sum(bins, 0.0);
     std::vector<std::size_t> count(bins, 0);
     for (std::size_t i = 0; i < g.owned; ++i) {
       if (g.fixed[i]) continue;
       const double lat = radians_to_degrees(c_.lune().latitude(g.position[i].x));
-      const auto b = static_cast<std::size_t>(std::clamp((lat + 90.0) / 3.0, 0.0, 59.0));
+      const std::size_t b = latitude_bin(lat);
       sum[b] += std::hypot(g.velocity[i].x, g.velocity[i].y);
       ++count[b];
     }
