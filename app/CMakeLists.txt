@@ -2,9 +2,11 @@ add_executable(regolith
   main.cpp
   command_output.cpp
   figures_command.cpp
+  lune_cases.cpp
   lune_commands.cpp
   reproduce_command.cpp
   run_command.cpp
+  stop_on_signals.cpp
   theory_commands.cpp
 )
 target_link_libraries(regolith PRIVATE regolith_theory regolith_io regolith_dem_io regolith_lune CLI11::CLI11 regolith_warnings)

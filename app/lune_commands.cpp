@@ -1,6 +1,5 @@
 #include "lune_commands.hpp"
 
-#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <ranges>
@@ -14,14 +13,11 @@
 #include "io/atomic_file.hpp"
 #include "lune/lune_run.hpp"
 #include "lune/repose_angle.hpp"
+#include "stop_on_signals.hpp"
 
 namespace regolith::app {
 
 namespace {
-
-std::atomic<bool> stop_requested{false};
-
-extern "C" void request_stop(int) { stop_requested.store(true); }
 
 struct LuneOptions {
   std::string config;
@@ -32,30 +28,13 @@ struct LuneOptions {
   double stop_at_time = -1.0;
 };
 
-// An interrupted run (Ctrl-C, a batch system's SIGTERM) writes a checkpoint and stops cleanly.
-class StopOnSignals {
- public:
-  StopOnSignals() {
-    previous_int_ = std::signal(SIGINT, request_stop);
-    previous_term_ = std::signal(SIGTERM, request_stop);
-  }
-  ~StopOnSignals() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-
- private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
-};
-
 void run_lune(const LuneOptions& o, bool with_run) {
   lune::DriverOptions options;
   options.with_run = with_run;
   options.quiet = o.quiet;
   options.progress_interval = o.progress_interval;
   if (o.stop_at_time >= 0.0) options.stop_at_time = o.stop_at_time;
-  options.stop_requested = &stop_requested;
+  options.stop_requested = &stop_requested();
   StopOnSignals signals;
   lune::DriverResult result;
   if (!o.resume.empty()) {

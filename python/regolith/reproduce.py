@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import regolith  # noqa: E402
-from regolith import figures, lune_figures  # noqa: E402
+from regolith import ensemble, figures, lune_figures  # noqa: E402
 
 PAPER = {
     "cohesionless": "speed peaks between 24 and 33 deg in both hemispheres (theory 27.5 deg); "
@@ -81,6 +81,7 @@ def case_row(out_dir, name):
         "mode": failure.get("mode", "none"),
         "lofted": failure.get("lofted", 0),
         "intact": intact_ranges(failure.get("intact_bin_centres_deg", [])),
+        "intact_centres": [round(c, 6) for c in failure.get("intact_bin_centres_deg", [])],
         "wall_s": stage[0]["wall_s"] if stage else float("nan"),
         "simulated_s": stage[0]["simulated_s"] if stage else float("nan"),
         "grains": summary["grains"],
@@ -121,7 +122,7 @@ def verdict(row):
             + (f"-{hi:.1f}" if hi > lo else "") + " deg")
 
 
-def theory_vs_simulation(rows, out_dir):
+def theory_vs_simulation(rows, out_dir, summaries=None):
     theta = rows[0]["theta"]
     bonds = np.logspace(-4, 1, 400)
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -133,6 +134,14 @@ def theory_vs_simulation(rows, out_dir):
             ax.plot(b, abs(row["onset"]["latitude_deg"]), "o", color="#d7191c")
         if row["first_lofted"]:
             ax.plot(b, abs(row["first_lofted"]["latitude_deg"]), "^", color="#2c7bb6")
+    for summary in (summaries or {}).values():
+        mean, sd = summary["onset_abs_latitude_deg"]
+        if summary["with_onset"]:
+            ax.errorbar(max(summary["bond"], 1e-4), mean, yerr=0.0 if math.isnan(sd) else sd,
+                        fmt="s", color="black", mfc="none", capsize=3)
+    if summaries:
+        ax.plot([], [], "s", color="black", mfc="none",
+                label="ensemble: mean onset |latitude| +- sd")
     ax.plot([], [], "o", color="#d7191c", label="simulation: onset |latitude|")
     ax.plot([], [], "^", color="#2c7bb6", label="simulation: first lofted |latitude|")
     ax.set_xlabel("Bond number B (B = 0 at 1e-4)")
@@ -143,18 +152,73 @@ def theory_vs_simulation(rows, out_dir):
     return figures._save(fig, out_dir, "theory_vs_simulation")
 
 
+def _pm(pair, digits):
+    mean, sd = pair
+    if math.isnan(mean):
+        return "-"
+    return f"{mean:.{digits}f}" + ("" if math.isnan(sd) else f" +- {sd:.{digits}f}")
+
+
+def ensembles(out_dir, rows, fig_dir):
+    """Each case run with several seeds: its mean profile (CSV, figure) and failure summary."""
+    by_name = {r["name"]: r for r in rows}
+    summaries, made = {}, []
+    for case, names in ensemble.seed_groups([r["name"] for r in rows]):
+        if len(names) < 2:
+            continue
+        stats = ensemble.profile_statistics([os.path.join(out_dir, n) for n in names])
+        ensemble.write_profile_csv(os.path.join(out_dir, f"ensemble_{case}_profile.csv"), stats)
+        os.makedirs(os.path.join(fig_dir, case), exist_ok=True)
+        made += ensemble.profile_figure(stats, os.path.join(fig_dir, case), case, figures._save)
+        summary = ensemble.summarize([by_name[n] for n in names])
+        first = by_name[names[0]]
+        summary.update(case=case, runs=names, bond=first["bond"], theory=first["theory"],
+                       regime=first["regime"], mean_profile_peaks=ensemble.mean_peaks(stats))
+        summaries[case] = summary
+    return summaries, made
+
+
+def ensemble_lines(summaries):
+    lines = ["## Ensembles: mean and spread over the seeds", "",
+             "Each seed settles its own bed (its own grain sizes and settling velocities) and runs "
+             "the case; mean +- sample standard deviation over the seeds in which it happened "
+             "(how many in brackets). The mean speed profile, with min-max over the seeds, is "
+             "`ensemble_CASE_profile.csv` and `figures/CASE/ensemble_speed_profile`.", "",
+             "| case | B | seeds | theory: first failure | onset \\|latitude\\| [deg] | "
+             "onset spin [Omega_c] | onset time [s] | modes | first lofted \\|latitude\\| [deg] | "
+             "peaks of the mean profile (S, N) | intact in every seed | wall, all seeds |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for case, s in summaries.items():
+        t = s["theory"]
+        lo, hi = math.degrees(t["latitude_lo"]), math.degrees(t["latitude_hi"])
+        theory = f"{lo:.1f}" + (f"-{hi:.1f}" if hi > lo else "") + f" deg, {t['mode']}"
+        n = s["seeds"]
+        modes = ", ".join(f"{m} {c}" for m, c in sorted(s["modes"].items()))
+        peaks = ", ".join(f"{lat:.1f} deg ({v:.2g} m/s)" for lat, v in s["mean_profile_peaks"])
+        intact = ", ".join(f"{a:.0f}..{b:.0f}" for a, b in
+                           intact_ranges(s["intact_in_every_seed"])) or "none"
+        lines.append(
+            f"| {case} | {s['bond']:g} | {n} | {theory} | "
+            f"{_pm(s['onset_abs_latitude_deg'], 1)} ({s['with_onset']}/{n}) | "
+            f"{_pm(s['onset_spin_over_critical'], 2)} | {_pm(s['onset_time_s'], 0)} | {modes} | "
+            f"{_pm(s['lofted_abs_latitude_deg'], 1)} ({s['with_lofted']}/{n}) | {peaks} | "
+            f"{intact} | {s['wall_s']:.0f} s |")
+    return lines + [""]
+
+
 def report(out_dir, names):
     rows = [case_row(out_dir, n) for n in names]
     fig_dir = os.path.join(out_dir, "figures")
     os.makedirs(fig_dir, exist_ok=True)
-    made = theory_vs_simulation(rows, fig_dir)
+    summaries, made = ensembles(out_dir, rows, fig_dir)
+    made += theory_vs_simulation(rows, fig_dir, summaries)
     for row in rows:
         made += lune_figures.make_all(os.path.join(out_dir, row["name"]),
                                       os.path.join(fig_dir, row["name"]), figures._save)
     lines = ["# regolith reproduce: the paper's regimes against the theory", ""]
     first = rows[0]
     lines += [f"Scale: {first['grains']} grains, each run {first['simulated_s']:.0f} s simulated "
-              "after the shared settled bed (settled/). The paper's scale: "
+              "after its seed's settled bed (settled/, settled_seedK/). The paper's scale: "
               "`regolith reproduce --config examples/lune/paper_lune.toml --out DIR` (5000 grains; "
               "about 6.4 s of wall clock per simulated second on one core here).", "",
               "| case | B | theory: first failure (latitude, Omega_c, mode) | onset: latitude, spin | "
@@ -184,8 +248,14 @@ def report(out_dir, names):
               "interval after the onset, landslide otherwise. Intact: bins where no free grain moved "
               "a tenth of a diameter. At this reduced scale a bin holds a few grains, so single "
               "bins are noisy; where the simulation and the theory disagree this table says so "
-              "rather than tuning it away.", "",
-              "## Why they can differ", "",
+              "rather than tuning it away.", ""]
+    if summaries:
+        lines += ensemble_lines(summaries)
+        path = os.path.join(out_dir, "ensemble.json")
+        with open(path + ".partial", "w") as f:
+            json.dump(summaries, f, indent=1, allow_nan=True)
+        os.replace(path + ".partial", path)
+    lines += ["## Why they can differ", "",
               "- The theory's theta is the aggregate's friction angle; Omega_c above uses "
               f"{math.degrees(first['theta']):.1f} deg. `regolith calibrate` measures the grains' "
               "own (about 22 deg for the shipped contact law, mu 0.5 and mu_r 0.1): a weaker bed "

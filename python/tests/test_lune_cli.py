@@ -290,3 +290,58 @@ def test_reproduce_writes_a_report_against_the_theory(cli, tmp_path):
     proc = run(cli, *args)
     assert proc.returncode == 0, proc.stderr
     assert (out / "B_2" / "final_grains.csv").read_bytes() == before
+
+
+def test_reproduce_ensemble_of_holds_in_parallel(cli, tmp_path):
+    """Two seeds of one hold case run as two child processes: each seed settles its own bed, the
+    hold keeps the spin fixed (no spin-up), and the report's ensemble profile is the bin-by-bin
+    mean of the two runs' own last profiles."""
+    out = tmp_path / "ens"
+    args = ["reproduce", "--config", str(TINY), "--bonds", "2", "--hold-spins", "1.05",
+            "--seeds", "2", "--jobs", "2", "--duration", "4", "--out", str(out), "--quiet"]
+    proc = run(cli, *args)
+    assert proc.returncode == 0, proc.stderr
+    runs = [out / "B_2_hold1.05", out / "B_2_hold1.05_seed2"]
+    for d in [out / "settled", out / "settled_seed2", *runs]:
+        assert (d / "summary.json").is_file(), d
+    assert (out / "logs" / "B_2_hold1.05_seed2.log").is_file()
+    assert "seed = 2" in (out / "settled_seed2" / "config.resolved.toml").read_text()
+    assert ((out / "settled" / "settled_grains.csv").read_bytes()
+            != (out / "settled_seed2" / "settled_grains.csv").read_bytes())
+    resolved = (runs[1] / "config.resolved.toml").read_text()
+    assert "spin_up = false" in resolved
+    spins = [float(r["spin_over_critical"])
+             for r in csv.DictReader(open(runs[1] / "speed_profile.csv"))]
+    assert min(spins) == pytest.approx(1.05, rel=1e-9) == max(spins)
+
+    def last_profile(d):
+        rows = list(csv.DictReader(open(d / "speed_profile.csv")))
+        last = max(int(r["step"]) for r in rows)
+        return {float(r["latitude_lo_deg"]): float(r["mean_horizontal_speed_m_s"])
+                for r in rows if int(r["step"]) == last and int(r["grains"]) > 0}
+
+    a, b = (last_profile(d) for d in runs)
+    rows = list(csv.DictReader(open(out / "ensemble_B_2_hold1.05_profile.csv")))
+    last = max(int(r["profile"]) for r in rows)
+    checked = 0
+    for r in rows:
+        lat = float(r["latitude_lo_deg"])
+        if int(r["profile"]) == last and lat in a and lat in b:
+            assert int(r["seeds"]) == 2
+            assert float(r["mean_speed_m_s"]) == pytest.approx((a[lat] + b[lat]) / 2, rel=1e-5)
+            checked += 1
+    assert checked > 10
+    report = (out / "report.md").read_text()
+    assert any(line.startswith("| B_2_hold1.05 | 2 | 2 |") for line in report.splitlines()), report
+    assert (out / "figures" / "B_2_hold1.05" / "ensemble_speed_profile.png").is_file()
+
+
+def test_reproduce_refuses_a_bad_case_before_running_any(cli, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(TINY.read_text().replace("count = 150", "count = 150\ndiameter_min = -0.01"))
+    out = tmp_path / "r"
+    proc = run(cli, "reproduce", "--config", str(bad), "--bonds", "2", "--seeds", "2", "--jobs",
+               "2", "--out", str(out), "--quiet")
+    assert proc.returncode == 2
+    assert "diameter_min" in proc.stderr
+    assert not (out / "settled").exists() and not (out / "logs").exists()
