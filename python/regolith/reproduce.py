@@ -258,7 +258,8 @@ def report(out_dir, names):
     lines += ["## Why they can differ", "",
               "- The theory's theta is the aggregate's friction angle; Omega_c above uses "
               f"{math.degrees(first['theta']):.1f} deg. `regolith calibrate` measures the grains' "
-              "own (about 22 deg for the shipped contact law, mu 0.5 and mu_r 0.1): a weaker bed "
+              "own (34.5 +- 2.0 deg over six heaps for the shipped contact law, mu 0.5 and mu_r 1, "
+              "tuned to it as the paper tuned its rolling resistance): a weaker bed "
               "fails below this Omega_c and, without cohesion, nearer 45 - theta/2 deg.",
               "- A thin continuum layer in the theory; here a few grains deep, with a rough fixed "
               "floor, so the first bin to move can be a single grain.",

@@ -86,7 +86,10 @@ contact::ContactParameters run_contact_defaults() {
   p.restitution = 0.5;
   p.friction = 0.5;
   p.tangential_stiffness = 100.0;
-  p.rolling_friction = 0.1;
+  // Rolling resistance stands in for the grains' shape, as in the paper, which tuned it until its
+  // spheres reached about 35 deg: `regolith calibrate` measures 34.5 +- 2.0 deg (6 seeds) for
+  // mu_r = 1 (0.1 gives 22 deg, 0.6 gives 29; docs/lune.md).
+  p.rolling_friction = 1.0;
   p.rolling_stiffness = 100.0 * 0.006 * 0.006;  // k_t R*^2 for the mean pair
   return p;
 }
