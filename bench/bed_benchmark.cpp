@@ -47,9 +47,12 @@ struct Timing {
   double contacts_per_grain;
 };
 
+// Every simulation of this run re-orders its grains this often [steps] (--reorder).
+std::size_t reorder_interval = 1000;
+
 Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, std::size_t steps,
                   int threads) {
-  auto sim = bench::make_bed_simulation(grains, box, false, threads);
+  auto sim = bench::make_bed_simulation(grains, box, false, threads, reorder_interval);
   sim->run(10);  // the first list and warm caches
   const std::size_t builds = sim->neighbors().builds();
   const auto t0 = std::chrono::steady_clock::now();
@@ -78,7 +81,7 @@ double resident_bytes() {
 
 void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
                int threads) {
-  auto timed = bench::make_bed_simulation(bed, box, true, threads);
+  auto timed = bench::make_bed_simulation(bed, box, true, threads, reorder_interval);
   timed->run(10);
   const sim::PhaseTimes before = timed->phase_times();
   const auto t0 = std::chrono::steady_clock::now();
@@ -137,6 +140,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--json", json_path,
                  "Also write the medians here (for bench/compare_lammps.py --ours)");
+  app.add_option("--reorder", reorder_interval,
+                 "Re-order the grains along a Morton curve every this many steps (0: never, "
+                 "the bed's own order along x)")
+      ->capture_default_str();
   app.add_flag("--scaling", scaling,
                "Also time the 0.3 m bed made 10, 100 and 200 times longer (5e4, 5e5, 1e6 "
                "grains) and report memory per grain");
@@ -145,8 +152,9 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out);
   fmt::print(
       "workload: {} grains, d 2-3 cm, periodic x and y, {} m long, dt {} s, {} steps x {} "
-      "repeats, up to {} OpenMP threads available\n",
-      grains, bench::bed_length, bench::time_step, steps, repeats, omp_get_max_threads());
+      "repeats, up to {} OpenMP threads available, grains re-ordered every {} steps\n",
+      grains, bench::bed_length, bench::time_step, steps, repeats, omp_get_max_threads(),
+      reorder_interval);
   sim::ParticleState first_bed;
   double one_thread_rate = 0.0;
   nlohmann::json summary = nlohmann::json::object();
@@ -200,7 +208,7 @@ int main(int argc, char** argv) {
         std::vector<double> rates;
         double memory = 0.0;
         for (int r = 0; r < repeats; ++r) {
-          auto sim = bench::make_bed_simulation(big, big_box, false, t);
+          auto sim = bench::make_bed_simulation(big, big_box, false, t, reorder_interval);
           sim->run(10);
           const auto t0 = std::chrono::steady_clock::now();
           sim->run(big_steps);

@@ -25,7 +25,8 @@ contact::ContactParameters bed_contact() {
 }
 
 std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, const BedBox& box,
-                                                     bool time_phases, int threads) {
+                                                     bool time_phases, int threads,
+                                                     std::size_t reorder_interval) {
   sim::SimulationSetup setup;
   setup.grains = std::move(grains);
   setup.contact = bed_contact();
@@ -38,6 +39,7 @@ std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, 
   setup.options.skin = skin;
   setup.options.time_phases = time_phases;
   setup.options.threads = threads;
+  setup.options.reorder_interval = reorder_interval;
   setup.options.periodic = {true, true, false};
   setup.options.box_lo = {0.0, 0.0, 0.0};
   setup.options.box_hi = {box.length, box.width, 0.0};

@@ -29,9 +29,11 @@ struct BedBox {
 contact::ContactParameters bed_contact();
 
 /// A simulation of `grains` in `box` (periodic in x and y, floor plane at z = 0, gravity), with
-/// `threads` OpenMP threads (0: the engine's default).
+/// `threads` OpenMP threads (0: the engine's default), re-ordering the grains every
+/// `reorder_interval` steps (0: never; SimulationOptions::reorder_interval).
 std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, const BedBox& box,
-                                                     bool time_phases = false, int threads = 0);
+                                                     bool time_phases = false, int threads = 0,
+                                                     std::size_t reorder_interval = 0);
 
 /// `n` grains on a loose lattice above the floor with random velocities (seeded).
 sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed);

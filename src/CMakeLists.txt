@@ -34,6 +34,7 @@ add_library(regolith_dem
   neighbor/neighbor_list.cpp
   sim/particle_state.cpp
   sim/simulation.cpp
+  sim/spatial_order.cpp
   sim/time_step.cpp
 )
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -30,6 +30,7 @@ add_executable(regolith_physics_tests
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp
+  physics/test_reorder.cpp
   physics/test_threads.cpp
   physics/test_velocity_dependent_forces.cpp
   physics/test_walls.cpp

@@ -466,6 +466,10 @@ class Driver {
     setup.contact = is_run ? c_.run.contact : c_.settle.contact;
     setup.wall = wall_parameters(setup.contact);
     setup.options.time_step = d_.time_step;
+    // The lattice's order is layered (a row of the floor, then the next): re-ordered along a
+    // Morton curve, each thread's grains are one stretch of the lune. Every grain is followed by
+    // id, never by index.
+    setup.options.reorder_interval = 1000;
     // Settling at 9.81 m/s^2 loads these soft grains to about 1.5 % of a radius at rest.
     setup.options.overlap_warning = is_run ? 0.01 : 0.05;
     setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));

@@ -102,6 +102,47 @@ ParticleState ParticleState::extract(const std::vector<std::uint8_t>& remove) {
   return out;
 }
 
+namespace {
+
+template <class T>
+void gather(std::vector<T>& column, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = column[order[k]];
+  column.swap(scratch);
+}
+
+template <class T>
+void gather(std::vector<T>& column, const std::vector<std::uint32_t>& order) {
+  std::vector<T> scratch;
+  gather(column, order, scratch);
+}
+
+}  // namespace
+
+void ParticleState::permute(const std::vector<std::uint32_t>& order) {
+  if (owned != size()) throw std::logic_error("permute: clear the ghosts first");
+  if (order.size() != owned) throw std::logic_error("permute: one index per owned grain");
+  std::vector<std::uint8_t> seen(owned, 0);
+  for (const std::uint32_t k : order) {
+    if (k >= owned || seen[k]++) throw std::logic_error("permute: not a permutation");
+  }
+  std::vector<Vec3> vectors;  // one scratch for the six vector columns
+  gather(position, order, vectors);
+  gather(velocity, order, vectors);
+  gather(angular_velocity, order, vectors);
+  gather(force, order, vectors);
+  gather(torque, order, vectors);
+  std::vector<double> scalars;
+  gather(radius, order, scalars);
+  gather(mass, order, scalars);
+  gather(inverse_mass, order, scalars);
+  gather(inverse_inertia, order, scalars);
+  gather(id, order);
+  gather(fixed, order);
+  gather(material, order);
+  gather(tag, order);
+}
+
 void ParticleState::set_fixed(std::size_t i, bool is_fixed) {
   fixed[i] = is_fixed ? 1 : 0;
   inverse_mass[i] = is_fixed ? 0.0 : 1.0 / mass[i];

@@ -52,6 +52,10 @@ struct ParticleState {
   /// order of the rest; returns the removed ones as a state of their own.
   ParticleState extract(const std::vector<std::uint8_t>& remove);
 
+  /// Re-orders the owned grains (ghosts must have been cleared): grain k becomes the grain that
+  /// was at order[k], every column moved together. `order` must be a permutation of [0, owned).
+  void permute(const std::vector<std::uint32_t>& order);
+
   /// Makes grain i fixed (kinematic, zero velocity and spin) or free.
   void set_fixed(std::size_t i, bool is_fixed);
 };

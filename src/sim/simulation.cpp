@@ -11,6 +11,7 @@
 
 #include "contact/hertz.hpp"
 #include "core/input_error.hpp"
+#include "sim/spatial_order.hpp"
 
 namespace regolith::sim {
 
@@ -411,6 +412,14 @@ void Simulation::compute_forces() {
   }
 }
 
+void Simulation::reorder_grains() {
+  state_.clear_ghosts();  // remade with the forced rebuild below
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
+  state_.permute(morton_order(state_, 2.0 * r_max + neighbors_.skin()));
+  ++reorders_;
+}
+
 void Simulation::step() {
   ParticleState& s = state_;
   const double dt = options_.time_step;
@@ -418,6 +427,11 @@ void Simulation::step() {
   std::vector<Vec3>& accel_old = accel_old_;
   std::vector<Vec3>& alpha_old = alpha_old_;
   PhaseClock clock(options_.time_phases);
+  // The contact histories follow the grains by id through the forced rebuild.
+  const bool reorder =
+      options_.reorder_interval > 0 && steps_ % options_.reorder_interval == 0 && s.owned > 0;
+  if (reorder) reorder_grains();
+  clock.lap(phase_times_.neighbors);
   accel_old.resize(s.owned);
   alpha_old.resize(s.owned);
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
@@ -439,7 +453,7 @@ void Simulation::step() {
   }
   time_ += dt;
   clock.lap(phase_times_.integration);
-  update_neighbors(false);
+  update_neighbors(reorder);
   clock.lap(phase_times_.neighbors);
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
   compute_forces();  // times its own phases
@@ -497,9 +511,15 @@ Snapshot Simulation::snapshot() const {
 }
 
 void Simulation::restore(const Snapshot& snapshot) {
-  const bool same_grains =
-      snapshot.grains.owned == state_.owned && snapshot.grains.size() == snapshot.grains.owned &&
-      std::equal(snapshot.grains.id.begin(), snapshot.grains.id.end(), state_.id.begin());
+  // The same grains, in any order (a run that re-orders them saves its own order).
+  auto sorted_ids = [](const ParticleState& g) {
+    std::vector<std::uint64_t> ids(g.id.begin(), g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  const bool same_grains = snapshot.grains.owned == state_.owned &&
+                           snapshot.grains.size() == snapshot.grains.owned &&
+                           sorted_ids(snapshot.grains) == sorted_ids(state_);
   if (!same_grains) {
     throw InputError(
         fmt::format("the checkpoint holds {} grains that do not match this scene's {} (ids differ)",

@@ -41,6 +41,13 @@ struct SimulationOptions {
   /// OMP_NUM_THREADS or the cores). The result does not depend on it: a run gives the same bits
   /// on any number of threads.
   int threads = 0;
+  /// Every this many steps (counted from step 0) the owned grains are re-ordered along a Morton
+  /// curve of neighbour-sized cells (sim/spatial_order.hpp), so that grains near in space are
+  /// near in memory and each thread's share is a compact patch; 0: never (indices stay as
+  /// given). At fixed step counts, not at list rebuilds, so a resumed run re-orders at the same
+  /// steps as an uninterrupted one and gives the same bits. Refer to grains by id, not by index,
+  /// when it is on.
+  std::size_t reorder_interval = 0;
 };
 
 /// Wall-clock seconds spent in each phase of the steps taken with time_phases on.
@@ -93,6 +100,8 @@ class Simulation {
   double time() const { return time_; }
   double time_step() const { return options_.time_step; }
   std::size_t steps_taken() const { return steps_; }
+  /// How many times the grains have been re-ordered (SimulationOptions::reorder_interval).
+  std::size_t reorders() const { return reorders_; }
   const ParticleState& state() const { return state_; }
   ParticleState& mutable_state() { return state_; }
   const contact::ContactTally& last_tally() const { return tally_; }
@@ -154,6 +163,7 @@ class Simulation {
   void fold_ghost_forces();
   /// Wraps, refreshes ghosts and the neighbour list as needed, before a force evaluation.
   void update_neighbors(bool force_rebuild);
+  void reorder_grains();
   template <class Law>
   void pair_forces(const Law& law);
   /// After a list rebuild: the slots of the entries that reach outside their row's block.
@@ -178,6 +188,7 @@ class Simulation {
   double max_overlap_ratio_ = 0.0;
   bool overlap_warned_ = false;
   std::vector<std::string> warnings_;
+  std::size_t reorders_ = 0;
   std::vector<Vec3> accel_old_;  // scratch of step(), kept to avoid an allocation per step
   std::vector<Vec3> alpha_old_;
   bool periodic_ = false;

@@ -61,7 +61,10 @@ TEST(LuneSettling, SmallLuneComesToRestFlatAndPacked) {
   const BedMeasures bed = measure_bed(g, config);
   EXPECT_GE(bed.packing, 0.5);
   EXPECT_LE(bed.packing, 0.64);
-  EXPECT_LT(bed.surface_range, d);  // flat to within one (mean) diameter
+  // Flat to within 1.5 mean diameters: the highest grain top of 20 bins of ~17 grains scatters
+  // by realization (six seeds: 1.4 to 2.6 cm); the fault this guards against, grains piled
+  // toward the poles, leaves a range of several centimetres (docs/lune.md).
+  EXPECT_LT(bed.surface_range, 1.5 * d);
   EXPECT_NEAR(bed.thickness / config.body.regolith_thickness, 1.0, 0.2);
   EXPECT_EQ(bed.outside, 0u);
   EXPECT_LT(bed.max_wall_overlap, 0.02 * 0.5 * config.grains.diameter_min);
