@@ -105,7 +105,8 @@ ParticleState ParticleState::extract(const std::vector<std::uint8_t>& remove) {
 namespace {
 
 template <class T>
-void gather(std::vector<T>& column, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+void gather(std::vector<T>& column, const std::vector<std::uint32_t>& order,
+            std::vector<T>& scratch) {
   scratch.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = column[order[k]];
   column.swap(scratch);

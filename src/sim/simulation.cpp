@@ -259,13 +259,16 @@ void Simulation::pair_forces(const Law& law) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const bool given_kn = contact_.normal_stiffness > 0.0;
-  if (indexed_build_ != neighbors_.builds()) index_cross_entries();
   const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
-  block_tallies_.assign(blocks, contact::ContactTally{});
+#pragma omp single
+  {
+    if (indexed_build_ != neighbors_.builds()) index_cross_entries();
+    block_tallies_.assign(blocks, contact::ContactTally{});
+  }
   // Each block of rows writes only its own grains' forces; what a pair does to a grain outside
   // the block is kept in that pair's slot and added below. Blocks do not depend on the thread
   // count, so neither does any sum: the same bits on one thread or many.
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
     const std::size_t row_end = std::min(s.owned, (b + 1) * block_rows);
@@ -320,13 +323,14 @@ void Simulation::pair_forces(const Law& law) {
     }
     block_tallies_[b] = tally;
   }
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t g = 0; g < s.size(); ++g) {
     for (std::uint32_t m = cross_offsets_[g]; m < cross_offsets_[g + 1]; ++m) {
       s.force[g] += cross_force_[cross_by_target_[m]];
       s.torque[g] += cross_torque_[cross_by_target_[m]];
     }
   }
+#pragma omp single
   for (const auto& t : block_tallies_) tally_ += t;
 }
 
@@ -334,8 +338,12 @@ void Simulation::wall_forces() {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
-  block_tallies_.assign(blocks, contact::ContactTally{});
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp single
+  {
+    for (const auto& wall : walls_) wall->set_time(time_);
+    block_tallies_.assign(blocks, contact::ContactTally{});
+  }
+#pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;
     const std::size_t end = std::min(s.owned, (b + 1) * block_rows);
@@ -362,53 +370,57 @@ void Simulation::wall_forces() {
     }
     block_tallies_[b] = tally;
   }
+#pragma omp single
   for (const auto& t : block_tallies_) tally_ += t;
 }
 
-namespace {
+void Simulation::start_phase_clock() {
+  if (options_.time_phases) phase_mark_ = std::chrono::steady_clock::now();
+}
 
-// Adds the seconds since `mark` to `bucket` and moves `mark` on, when timing is on.
-class PhaseClock {
- public:
-  explicit PhaseClock(bool on) : on_(on) {
-    if (on_) mark_ = std::chrono::steady_clock::now();
-  }
-  void lap(double& bucket) {
-    if (!on_) return;
-    const auto now = std::chrono::steady_clock::now();
-    bucket += std::chrono::duration<double>(now - mark_).count();
-    mark_ = now;
-  }
-
- private:
-  bool on_;
-  std::chrono::steady_clock::time_point mark_;
-};
-
-}  // namespace
+void Simulation::lap(double& bucket) {
+  if (!options_.time_phases) return;
+  const auto now = std::chrono::steady_clock::now();
+  bucket += std::chrono::duration<double>(now - phase_mark_).count();
+  phase_mark_ = now;
+}
 
 void Simulation::compute_forces() {
-  PhaseClock clock(options_.time_phases);
-#pragma omp parallel for num_threads(threads_) schedule(static)
+  start_phase_clock();
+#pragma omp parallel num_threads(threads_)
+  forces_in_team();
+}
+
+// Run by every thread of a team: the loops are shared out (the same contiguous share of grains
+// to a thread in each), the serial parts run on one thread between the loops' barriers.
+void Simulation::forces_in_team() {
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < state_.size(); ++i) {
     state_.force[i] = {};
     state_.torque[i] = {};
   }
+#pragma omp single
   tally_ = {};
   std::visit([&](const auto& law) { pair_forces(law); }, law_);
-  fold_ghost_forces();
-  clock.lap(phase_times_.pair_forces);
-  for (const auto& wall : walls_) wall->set_time(time_);
+#pragma omp single
+  {
+    fold_ghost_forces();
+    lap(phase_times_.pair_forces);
+  }
   wall_forces();
-  for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
-  clock.lap(phase_times_.walls_and_fields);
-  max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
-  if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
-    overlap_warned_ = true;
-    warnings_.push_back(fmt::format(
-        "at t = {:.6g} s an overlap reached {:.3g} % of a grain radius (threshold {:.3g} %): the "
-        "grains are soft for these impacts (raise the stiffness) or the time step is too large",
-        time_, 100.0 * tally_.max_overlap_ratio, 100.0 * options_.overlap_warning));
+#pragma omp single
+  {
+    for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
+    lap(phase_times_.walls_and_fields);
+    max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
+    if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
+      overlap_warned_ = true;
+      warnings_.push_back(fmt::format(
+          "at t = {:.6g} s an overlap reached {:.3g} % of a grain radius (threshold {:.3g} %): "
+          "the grains are soft for these impacts (raise the stiffness) or the time step is too "
+          "large",
+          time_, 100.0 * tally_.max_overlap_ratio, 100.0 * options_.overlap_warning));
+    }
   }
 }
 
@@ -426,45 +438,52 @@ void Simulation::step() {
   const double half = 0.5 * dt;
   std::vector<Vec3>& accel_old = accel_old_;
   std::vector<Vec3>& alpha_old = alpha_old_;
-  PhaseClock clock(options_.time_phases);
+  start_phase_clock();
   // The contact histories follow the grains by id through the forced rebuild.
   const bool reorder =
       options_.reorder_interval > 0 && steps_ % options_.reorder_interval == 0 && s.owned > 0;
   if (reorder) reorder_grains();
-  clock.lap(phase_times_.neighbors);
+  lap(phase_times_.neighbors);
   accel_old.resize(s.owned);
   alpha_old.resize(s.owned);
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    accel_old[i] = s.force[i] * s.inverse_mass[i];
-    alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
-    // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
-    s.velocity[i] += half * accel_old[i];
-    s.angular_velocity[i] += half * alpha_old[i];
-    s.position[i] += dt * s.velocity[i];
-    drift_velocity_[i] = s.velocity[i];
-    drift_angular_velocity_[i] = s.angular_velocity[i];
-    s.velocity[i] += half * accel_old[i];
-    s.angular_velocity[i] += half * alpha_old[i];
+    // One team for the whole step: its threads wait at the loops' barriers instead of being put
+    // to sleep and woken for every loop.
+#pragma omp parallel num_threads(threads_)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < s.owned; ++i) {
+      accel_old[i] = s.force[i] * s.inverse_mass[i];
+      alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
+      // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
+      s.velocity[i] += half * accel_old[i];
+      s.angular_velocity[i] += half * alpha_old[i];
+      s.position[i] += dt * s.velocity[i];
+      drift_velocity_[i] = s.velocity[i];
+      drift_angular_velocity_[i] = s.angular_velocity[i];
+      s.velocity[i] += half * accel_old[i];
+      s.angular_velocity[i] += half * alpha_old[i];
+    }
+#pragma omp single
+    {
+      time_ += dt;
+      lap(phase_times_.integration);
+      update_neighbors(reorder);
+      lap(phase_times_.neighbors);
+      for (const auto& field : fields_) field_power += field->dissipated_power(s);
+    }
+    forces_in_team();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < s.owned; ++i) {
+      // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
+      s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
+      s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
+    }
   }
-  time_ += dt;
-  clock.lap(phase_times_.integration);
-  update_neighbors(reorder);
-  clock.lap(phase_times_.neighbors);
-  for (const auto& field : fields_) field_power += field->dissipated_power(s);
-  compute_forces();  // times its own phases
-  clock = PhaseClock(options_.time_phases);
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
-    s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
-    s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
-  }
-  clock.lap(phase_times_.integration);
+  lap(phase_times_.integration);
   dissipated_.dissipated_normal_damping += tally_.normal_damping;
   dissipated_.dissipated_tangential_damping += tally_.tangential_damping;
   dissipated_.dissipated_sliding += tally_.sliding;
@@ -513,7 +532,8 @@ Snapshot Simulation::snapshot() const {
 void Simulation::restore(const Snapshot& snapshot) {
   // The same grains, in any order (a run that re-orders them saves its own order).
   auto sorted_ids = [](const ParticleState& g) {
-    std::vector<std::uint64_t> ids(g.id.begin(), g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));
+    std::vector<std::uint64_t> ids(g.id.begin(),
+                                   g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));
     std::sort(ids.begin(), ids.end());
     return ids;
   };

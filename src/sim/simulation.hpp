@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <variant>
@@ -152,6 +153,9 @@ class Simulation {
   static LawVariant law_for(const contact::ContactParameters& p, double damping);
 
   void compute_forces();
+  void forces_in_team();
+  void start_phase_clock();
+  void lap(double& bucket);  // adds the time since the last lap to bucket (time_phases only)
   bool is_periodic() const { return periodic_; }
   /// Wraps owned grains that left the periodic box back into it; true if any did.
   bool wrap_positions();
@@ -193,6 +197,7 @@ class Simulation {
   std::vector<Vec3> alpha_old_;
   bool periodic_ = false;
   PhaseTimes phase_times_;
+  std::chrono::steady_clock::time_point phase_mark_;
   std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
   std::vector<Vec3> drift_angular_velocity_;
   // Threads: rows are cut into fixed blocks (independent of the thread count) that each write

@@ -147,7 +147,8 @@ TEST(Reorder, MortonKeysInterleaveTheCellBits) {
 
 TEST(Reorder, PermuteRefusesWhatIsNotAPermutation) {
   sim::ParticleState s;
-  for (std::uint64_t k = 0; k < 3; ++k) s.add_grain(k, {double(k), 0, 0}, {}, {}, 0.1, 1000.0, false);
+  for (std::uint64_t k = 0; k < 3; ++k)
+    s.add_grain(k, {double(k), 0, 0}, {}, {}, 0.1, 1000.0, false);
   EXPECT_THROW(s.permute({0, 0, 1}), std::logic_error);
   EXPECT_THROW(s.permute({0, 1}), std::logic_error);
   s.permute({2, 0, 1});
