@@ -1,5 +1,6 @@
 #include "lune_commands.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <ranges>
@@ -13,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "lune/lune_run.hpp"
 #include "lune/repose_angle.hpp"
+#include "lune/tensile_strength.hpp"
 #include "stop_on_signals.hpp"
 
 namespace regolith::app {
@@ -85,6 +87,41 @@ void run_calibrate(const CalibrateOptions& o) {
       fmt::join(result.angles | std::views::transform([&](double a) { return a * deg; }), ", "));
   fmt::print("use it with run.calibration = \"{}\" (or run.friction_angle_deg = {:.2f})\n",
              o.out.empty() ? "DIR" : o.out, result.angle * deg);
+  nlohmann::json tension;
+  if (config.run.contact.tensile_strength > 0.0) {
+    lune::TensileSettings t;
+    t.seeds = o.seeds;
+    t.gravity = o.gravity;
+    progress(fmt::format(
+        "calibrate: bulk tensile strength by direct tension, {} seed(s), the run's cohesion "
+        "sigma_yy = {:.4g} Pa (B = {:.4g}) at the test's gravity",
+        o.seeds, config.run.contact.tensile_strength, config.run.bond));
+    const lune::TensileResult r =
+        lune::measure_tensile_strength(config, config.run.contact, t, progress);
+    const double cohesion = r.strength * std::tan(result.angle);
+    fmt::print(
+        "tensile strength: {:.4g} +- {:.2g} Pa = {:.3f} sigma_yy (packing {:.3f}, {:.2f} contacts "
+        "per grain); the theory's sigma_yy phi cos(45 deg) / sqrt(3) = {:.3f} sigma_yy, Rumpf's "
+        "phi k F_c / (pi d^2) = {:.3f} sigma_yy\n",
+        r.strength, r.uncertainty, r.ratio, r.packing, r.coordination,
+        r.theory_strength / r.contact_strength, r.rumpf_strength / r.contact_strength);
+    fmt::print("bulk cohesion c = sigma_t tan(theta) = {:.4g} Pa (the theory assumes {:.4g} Pa)\n",
+               cohesion, r.theory_strength * std::tan(result.angle));
+    tension = {{"method",
+                "direct tension of a packed periodic bed between a floor and a plate of fixed "
+                "grains, gravity off, the plate pulled up quasi-statically"},
+               {"contact_tensile_strength_pa", r.contact_strength},
+               {"tensile_strength_pa", r.strength},
+               {"uncertainty_pa", r.uncertainty},
+               {"over_contact_strength", r.ratio},
+               {"per_seed_pa", r.strengths},
+               {"packing", r.packing},
+               {"contacts_per_grain", r.coordination},
+               {"theory_tensile_strength_pa", r.theory_strength},
+               {"rumpf_tensile_strength_pa", r.rumpf_strength},
+               {"cohesion_pa", cohesion},
+               {"theory_cohesion_pa", r.theory_strength * std::tan(result.angle)}};
+  }
   if (o.out.empty()) return;
   nlohmann::json j = {{"method",
                        "column collapse (dam break), heap slope fitted between 20 and 80 % "
@@ -96,6 +133,7 @@ void run_calibrate(const CalibrateOptions& o) {
                       {"tangential_stiffness_n_m", result.tangential_stiffness},
                       {"rolling_stiffness_n_m_rad", result.rolling_stiffness},
                       {"config", o.config}};
+  if (!tension.is_null()) j["tension"] = tension;
   for (std::size_t k = 0; k < result.angles.size(); ++k) {
     j["per_seed"].push_back({{"angle_deg", result.angles[k] * deg},
                              {"fit_error_deg", result.fit_errors[k] * deg},
@@ -113,7 +151,8 @@ void add_calibrate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "calibrate",
       "Measure the bulk angle of friction of the config's grains and run contact law (angle of "
-      "repose of a column collapse), for the critical spin Omega_c");
+      "repose of a column collapse), for the critical spin Omega_c, and with cohesion (run.bond) "
+      "the bulk tensile strength and cohesion (direct tension)");
   cmd->add_option("config", o->config, "Lune config (TOML): its [grains] and [run.contact]")
       ->required()
       ->check(CLI::ExistingFile);

@@ -65,7 +65,9 @@ add_library(regolith_lune
   lune/lune_config.cpp
   lune/lune_packing.cpp
   lune/lune_run.cpp
+  lune/calibration_bed.cpp
   lune/repose_angle.cpp
+  lune/tensile_strength.cpp
   lune/spin_protocol.cpp
 )
 target_link_libraries(regolith_lune PUBLIC regolith_scenario regolith_dem_io regolith_theory PRIVATE regolith_warnings)

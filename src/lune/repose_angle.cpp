@@ -10,6 +10,7 @@
 
 #include "core/random.hpp"
 #include "dynamics/stokes_drag.hpp"
+#include "lune/calibration_bed.hpp"
 #include "sim/simulation.hpp"
 #include "sim/time_step.hpp"
 
@@ -54,42 +55,15 @@ struct Heap {
 Heap collapse(const LuneConfig& c, const contact::ContactParameters& contact,
               const ReposeSettings& s, std::uint64_t seed,
               const std::function<void(const std::string&)>& progress) {
-  const double d_min = c.grains.diameter_min, d_max = c.grains.diameter_max;
+  const double d_max = c.grains.diameter_max;
   const double d = c.grains.mean_diameter();
   RandomStream random(seed);
   sim::ParticleState grains;
   std::uint64_t id = 0;
-  // A rough floor: one layer of fixed grains on a grid.
-  const auto across = std::max<std::size_t>(1, static_cast<std::size_t>(s.box_width / d_max));
-  const double dy = s.box_width / static_cast<double>(across);
-  const auto along = static_cast<std::size_t>(s.box_length / d_max);
-  for (std::size_t i = 0; i < along; ++i) {
-    for (std::size_t j = 0; j < across; ++j) {
-      const double r = 0.5 * random.uniform(d_min, d_max);
-      grains.add_grain(
-          id++, {(static_cast<double>(i) + 0.5) * d_max, (static_cast<double>(j) + 0.5) * dy, r},
-          {}, {}, r, c.body.grain_density, true);
-    }
-  }
-  // The column: a simple cubic lattice behind the gate, a little looser than touching.
-  const double a = 1.05 * d_max;
-  const auto columns = static_cast<std::size_t>(s.column_width / a);
-  const auto rows = std::max<std::size_t>(1, static_cast<std::size_t>(s.box_width / a));
-  const double row_pitch = s.box_width / static_cast<double>(rows);
-  std::size_t free = 0;
-  for (double z = 1.5 * d_max + 0.5 * a; z < s.column_height; z += a) {
-    for (std::size_t i = 0; i < columns; ++i) {
-      for (std::size_t j = 0; j < rows; ++j) {
-        const double r = 0.5 * random.uniform(d_min, d_max);
-        const Vec3 v = 0.01 * std::sqrt(s.gravity * d) * random.direction();
-        grains.add_grain(
-            id++,
-            {(static_cast<double>(i) + 0.5) * a, (static_cast<double>(j) + 0.5) * row_pitch, z}, v,
-            {}, r, c.body.grain_density, false);
-        ++free;
-      }
-    }
-  }
+  add_rough_floor(grains, c, s.box_length, s.box_width, random, id);
+  // The column behind the gate.
+  const std::size_t free = add_loose_lattice(grains, c, s.column_width, s.box_width,
+                                             s.column_height, s.gravity, random, id);
   const double mass = c.body.grain_density * c.grains.mean_volume();
   const double threshold =
       c.settle.kinetic_energy_threshold * static_cast<double>(free) * mass * s.gravity * d;
@@ -122,17 +96,7 @@ Heap collapse(const LuneConfig& c, const contact::ContactParameters& contact,
       sim::choose_time_step(grains, contact, {}, std::sqrt(2.0 * s.gravity * s.column_height))
           .time_step;
   auto settle = [&](sim::Simulation& sim, double min_time, const char* what) {
-    const double start = sim.time();
-    while (true) {
-      sim.run(50);
-      const double t = sim.time() - start;
-      if (t >= min_time && sim.energy().kinetic() < threshold) break;
-      if (t >= s.max_time) {
-        if (progress) progress(fmt::format("  {}: time cap {} s reached", what, s.max_time));
-        break;
-      }
-    }
-    if (progress) progress(fmt::format("  {}: {:.3g} s simulated", what, sim.time() - start));
+    run_until_still(sim, threshold, min_time, s.max_time, what, progress);
   };
   auto column = build(true, grains, dt);
   settle(*column, 0.2, "column settled behind the gate");
