@@ -49,6 +49,19 @@ std::size_t add_loose_lattice(sim::ParticleState& grains, const LuneConfig& c, d
   return added;
 }
 
+sim::SimulationSetup calibration_setup(const sim::ParticleState& grains,
+                                       const contact::ContactParameters& contact, double dt) {
+  sim::SimulationSetup setup;
+  setup.grains = grains;
+  setup.grains.clear_ghosts();
+  setup.contact = contact;
+  setup.wall.youngs_modulus = contact.youngs_modulus;
+  setup.wall.poisson_ratio = contact.poisson_ratio;
+  setup.wall.normal_stiffness = contact.normal_stiffness;
+  setup.options.time_step = dt;
+  return setup;
+}
+
 void run_until_still(sim::Simulation& sim, double threshold, double min_time, double max_time,
                      const char* what, const std::function<void(const std::string&)>& progress) {
   const double start = sim.time();

@@ -30,6 +30,11 @@ std::size_t add_loose_lattice(sim::ParticleState& grains, const LuneConfig& conf
                               double width, double height, double gravity, RandomStream& random,
                               std::uint64_t& next_id);
 
+/// A setup for `grains` (ghosts dropped) with `contact`, walls of the same material, time step
+/// `dt`; the caller adds walls, fields and the box.
+sim::SimulationSetup calibration_setup(const sim::ParticleState& grains,
+                                       const contact::ContactParameters& contact, double dt);
+
 /// Runs `sim` until its kinetic energy is below `threshold` [J] (after at least `min_time` s) or
 /// `max_time` s have passed (then says so); `progress` (may be empty) gets a line either way.
 void run_until_still(sim::Simulation& sim, double threshold, double min_time, double max_time,

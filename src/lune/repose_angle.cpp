@@ -68,14 +68,7 @@ Heap collapse(const LuneConfig& c, const contact::ContactParameters& contact,
   const double threshold =
       c.settle.kinetic_energy_threshold * static_cast<double>(free) * mass * s.gravity * d;
   auto build = [&](bool gate, const sim::ParticleState& g, double dt) {
-    sim::SimulationSetup setup;
-    setup.grains = g;
-    setup.grains.clear_ghosts();
-    setup.contact = contact;
-    setup.wall.youngs_modulus = contact.youngs_modulus;
-    setup.wall.poisson_ratio = contact.poisson_ratio;
-    setup.wall.normal_stiffness = contact.normal_stiffness;
-    setup.options.time_step = dt;
+    sim::SimulationSetup setup = calibration_setup(g, contact, dt);
     setup.options.periodic = {false, true, false};
     setup.options.box_lo = {-1.0, 0.0, -1.0};
     setup.options.box_hi = {s.box_length + 1.0, s.box_width, 10.0 * s.column_height};

@@ -71,13 +71,7 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
   const double fade_time = 20.0 * std::sqrt(d / s.gravity);
   auto build = [&](const sim::ParticleState& g, const contact::ContactParameters& contact,
                    double dt, int gravity, double start_time) {
-    sim::SimulationSetup setup;
-    setup.grains = g;
-    setup.grains.clear_ghosts();
-    setup.contact = contact;
-    setup.wall.youngs_modulus = contact.youngs_modulus;
-    setup.wall.poisson_ratio = contact.poisson_ratio;
-    setup.options.time_step = dt;
+    sim::SimulationSetup setup = calibration_setup(g, contact, dt);
     setup.options.periodic = {true, true, false};
     setup.options.box_lo = {0.0, 0.0, 0.0};
     setup.options.box_hi = {width, width, 0.0};

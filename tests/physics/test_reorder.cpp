@@ -5,7 +5,7 @@
 #include <map>
 #include <random>
 
-#include "box_scene.hpp"
+#include "shaken_bed.hpp"
 #include "sim/spatial_order.hpp"
 
 // Re-ordering the grains along a Morton curve (SimulationOptions::reorder_interval) moves every
@@ -16,26 +16,10 @@
 namespace regolith::testing {
 namespace {
 
-constexpr double length = 0.4;  // [m] periodic in x and y, floor at z = 0
-
-// The shaken periodic bed of the thread test, its grains' order scrambled (as a pour or a file
-// might give it) unless `scramble` is false.
+// The shaken bed of the thread test, its order scrambled unless `scramble` is false.
 std::unique_ptr<sim::Simulation> bed(std::size_t reorder_interval, int threads = 1,
                                      bool scramble = true) {
-  auto grains = lattice_grains(15, 15, 6, 0.0255, 0.0115, 0.0125, 0.5, 7);
-  if (scramble) std::shuffle(grains.begin(), grains.end(), std::mt19937_64(3));
-  auto p = frictional_rolling(1e7);
-  p.normal_damping = 0.5;
-  sim::SimulationSetup setup = make_setup(grains, p, 5e-5);
-  setup.wall.normal_damping = 0.5;
-  setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
-  setup.fields = earth_gravity();
-  setup.options.periodic = {true, true, false};
-  setup.options.box_lo = {0.0, 0.0, 0.0};
-  setup.options.box_hi = {length, length, 0.0};
-  setup.options.threads = threads;
-  setup.options.reorder_interval = reorder_interval;
-  return std::make_unique<sim::Simulation>(std::move(setup));
+  return shaken_periodic_bed(threads, reorder_interval, scramble);
 }
 
 std::map<std::uint64_t, std::size_t> index_by_id(const sim::ParticleState& s) {

@@ -2,8 +2,8 @@
 
 #include <cstring>
 
-#include "box_scene.hpp"
 #include "core/input_error.hpp"
+#include "shaken_bed.hpp"
 
 // The step's threads cut the grains into fixed blocks, each writing only its own grains, and
 // add the rest in a fixed order: a run must give the same bits on any number of threads.
@@ -11,24 +11,7 @@
 namespace regolith::testing {
 namespace {
 
-constexpr double length = 0.4;  // [m] periodic in x and y, floor at z = 0
-
-std::unique_ptr<sim::Simulation> falling_bed(int threads) {
-  // 1350 grains, close and shaken: several blocks of rows, contacts across blocks and through the
-  // periodic faces.
-  const auto grains = lattice_grains(15, 15, 6, 0.0255, 0.0115, 0.0125, 0.5, 7);
-  auto p = frictional_rolling(1e7);
-  p.normal_damping = 0.5;
-  sim::SimulationSetup setup = make_setup(grains, p, 5e-5);
-  setup.wall.normal_damping = 0.5;
-  setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
-  setup.fields = earth_gravity();
-  setup.options.periodic = {true, true, false};
-  setup.options.box_lo = {0.0, 0.0, 0.0};
-  setup.options.box_hi = {length, length, 0.0};
-  setup.options.threads = threads;
-  return std::make_unique<sim::Simulation>(std::move(setup));
-}
+std::unique_ptr<sim::Simulation> falling_bed(int threads) { return shaken_periodic_bed(threads); }
 
 bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
