@@ -261,6 +261,11 @@ def report(out_dir, names):
               "own (34.5 +- 2.0 deg over six heaps for the shipped contact law, mu 0.5 and mu_r 1, "
               "tuned to it as the paper tuned its rolling resistance): a weaker bed "
               "fails below this Omega_c and, without cohesion, nearer 45 - theta/2 deg.",
+              "- Failure without cohesion is a creep: at Omega_c the theory's margin is zero, and a "
+              "little above it the excess force is a fraction of a gravity of ~3e-7 m/s^2 (the reduced body), so the "
+              "failing bins speed up by a few nm/s each second; a few hundred seconds move a "
+              "grain a fraction of the 5 %-of-a-diameter onset threshold. The paper held its "
+              "runs up to 30000 s: `--hold-spins 1.05 1.1 --duration 30000`.",
               "- A thin continuum layer in the theory; here a few grains deep, with a rough fixed "
               "floor, so the first bin to move can be a single grain.",
               "- The mapped box: the centrifugal force is exact only at r = R1, the lune's walls "
