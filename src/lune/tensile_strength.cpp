@@ -67,7 +67,7 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
   const std::size_t free =
       add_loose_lattice(grains, c, width, width, s.bed_height, s.gravity, random, id);
 
-  // gravity: 1 full, 0 none, -1 fading from the start time over 20 sqrt(d/g).
+  // gravity: 1 full, -1 fading from the start time over 20 sqrt(d/g) (both with drag), 0 none.
   const double fade_time = 20.0 * std::sqrt(d / s.gravity);
   auto build = [&](const sim::ParticleState& g, const contact::ContactParameters& contact,
                    double dt, int gravity, double start_time) {
@@ -81,9 +81,12 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
     } else if (gravity < 0) {
       setup.fields.push_back(std::make_unique<FadingGravity>(s.gravity, start_time, fade_time));
     }
-    // Drag takes the energy of packing and relaxing out; at the plate's speed its force is
-    // below 1e-4 of a contact's cohesive pull.
-    setup.fields.push_back(std::make_unique<dynamics::StokesDrag>(2.0 * std::sqrt(d / s.gravity)));
+    // Drag takes the energy of packing and unloading out. Not in the pull: dragged along behind
+    // the plate, the bed added 5 % to the peak at the default speed.
+    if (gravity != 0) {
+      setup.fields.push_back(
+          std::make_unique<dynamics::StokesDrag>(2.0 * std::sqrt(d / s.gravity)));
+    }
     return std::make_unique<sim::Simulation>(std::move(setup));
   };
   const double mass = c.body.grain_density * c.grains.mean_volume();

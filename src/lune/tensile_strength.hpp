@@ -19,7 +19,7 @@
 // The test sets sigma_yy so that the grains' weight at the test's gravity has the run's Bond
 // number: the bed is prepared (packed, unloaded) as the run's would be, and the grains stay rigid
 // (cohesive overlaps ~0.2 % of a diameter at B = 1). sigma_t / sigma_yy is then the run's, and
-// sigma_t is reported for the run's sigma_yy. The ratio depends on B (0.21 at B = 1, 0.26 at
+// sigma_t is reported for the run's sigma_yy. The ratio depends on B (0.21 at B = 1, 0.24 at
 // B = 2 for the default grains): a stronger cohesion keeps more contacts through the unloading.
 
 namespace regolith::lune {

@@ -3,7 +3,7 @@
 // speed the same bed gives the same strength (the pull is quasi-static); the strength lies below
 // Rumpf's estimate, which has every contact across the breaking plane pull its full F_c along
 // the axis at once. (In units of sigma_yy it is not independent of B: a stronger cohesion keeps
-// more contacts through the unloading, 0.21 sigma_yy at B = 1 and 0.26 at B = 2 measured.)
+// more contacts through the unloading, 0.21 sigma_yy at B = 1 and 0.24 at B = 2 measured.)
 
 #include <gtest/gtest.h>
 
