@@ -16,6 +16,7 @@
 #include "lune/repose_angle.hpp"
 #include "lune/tensile_strength.hpp"
 #include "stop_on_signals.hpp"
+#include "theory/bond_number.hpp"
 
 namespace regolith::app {
 
@@ -98,7 +99,9 @@ void run_calibrate(const CalibrateOptions& o) {
         o.seeds, config.run.contact.tensile_strength, config.run.bond));
     const lune::TensileResult r =
         lune::measure_tensile_strength(config, config.run.contact, t, progress);
-    const double cohesion = r.strength * std::tan(result.angle);
+    const double cohesion = theory::cohesion_from_tensile_strength(r.strength, result.angle);
+    const double theory_cohesion =
+        theory::cohesion_from_tensile_strength(r.theory_strength, result.angle);
     fmt::print(
         "tensile strength: {:.4g} +- {:.2g} Pa = {:.3f} sigma_yy (packing {:.3f}, {:.2f} contacts "
         "per grain); the theory's sigma_yy phi cos(45 deg) / sqrt(3) = {:.3f} sigma_yy, Rumpf's "
@@ -106,7 +109,7 @@ void run_calibrate(const CalibrateOptions& o) {
         r.strength, r.uncertainty, r.ratio, r.packing, r.coordination,
         r.theory_strength / r.contact_strength, r.rumpf_strength / r.contact_strength);
     fmt::print("bulk cohesion c = sigma_t tan(theta) = {:.4g} Pa (the theory assumes {:.4g} Pa)\n",
-               cohesion, r.theory_strength * std::tan(result.angle));
+               cohesion, theory_cohesion);
     tension = {{"method",
                 "direct tension of a packed periodic bed between a floor and a plate of fixed "
                 "grains, gravity off, the plate pulled up quasi-statically"},
@@ -120,7 +123,7 @@ void run_calibrate(const CalibrateOptions& o) {
                {"theory_tensile_strength_pa", r.theory_strength},
                {"rumpf_tensile_strength_pa", r.rumpf_strength},
                {"cohesion_pa", cohesion},
-               {"theory_cohesion_pa", r.theory_strength * std::tan(result.angle)}};
+               {"theory_cohesion_pa", theory_cohesion}};
   }
   if (o.out.empty()) return;
   nlohmann::json j = {{"method",

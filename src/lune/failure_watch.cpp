@@ -185,8 +185,8 @@ json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
   // Intact bins: no free grain in them moved a tenth of a mean diameter from its start.
   const double limit = 0.1 * c_->grains.mean_diameter();
   const std::vector<double> largest = bin_displacements(g);
-  std::vector<int> moved(60, 0), present(60, 0);
-  for (std::size_t b = 0; b < 60; ++b) {
+  std::vector<int> moved(latitude_bins, 0), present(latitude_bins, 0);
+  for (std::size_t b = 0; b < latitude_bins; ++b) {
     present[b] = largest[b] >= 0.0;
     moved[b] = largest[b] > limit;
   }

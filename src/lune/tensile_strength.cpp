@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "contact/cohesion.hpp"
 #include "contact/hertz.hpp"
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
@@ -14,6 +15,7 @@
 #include "lune/calibration_bed.hpp"
 #include "lune/repose_angle.hpp"
 #include "sim/time_step.hpp"
+#include "theory/bond_number.hpp"
 
 namespace regolith::lune {
 
@@ -103,9 +105,9 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
   // The overlap at which a mean pair's Hertz push balances its cohesive pull: contacts of the
   // unloaded bed sit there, and a pulled one breaks about this much further.
   const double r = 0.5 * d;
+  const double pull_force = contact::cohesive_force(r, r, test_strength);
   const double e_star = contact::effective_modulus(cohesive.youngs_modulus, cohesive.poisson_ratio,
                                                    cohesive.youngs_modulus, cohesive.poisson_ratio);
-  const double pull_force = pi * r * r * test_strength;
   const double overlap =
       std::pow(pull_force / contact::hertz_stiffness(e_star, 0.5 * r), 2.0 / 3.0);
   const double speed = s.pull_per_step * overlap / dt;
@@ -226,9 +228,8 @@ TensileResult measure_tensile_strength(const LuneConfig& config,
     result.uncertainty = std::sqrt(var / (n - 1.0) / n);
   }
   const double d = config.grains.mean_diameter();
-  result.theory_strength =
-      run.tensile_strength * result.packing * std::cos(pi / 4.0) / std::sqrt(3.0);
-  const double pull_force = pi * 0.25 * d * d * run.tensile_strength;
+  result.theory_strength = theory::aggregate_tensile_strength(run.tensile_strength, result.packing);
+  const double pull_force = contact::cohesive_force(0.5 * d, 0.5 * d, run.tensile_strength);
   result.rumpf_strength = result.packing * result.coordination * pull_force / (pi * d * d);
   return result;
 }

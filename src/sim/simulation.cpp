@@ -104,9 +104,7 @@ Simulation::Simulation(SimulationSetup setup)
   // their current ones.
   periodic_ = options_.periodic[0] || options_.periodic[1] || options_.periodic[2];
   if (periodic_) {
-    double r_max = 0.0;
-    for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
-    const double range = 2.0 * r_max + neighbors_.skin();
+    const double range = interaction_range();
     const char* axes[] = {"x", "y", "z"};
     const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
     const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
@@ -121,6 +119,12 @@ Simulation::Simulation(SimulationSetup setup)
   state_.clear_ghosts();
   update_neighbors(true);
   compute_forces();
+}
+
+double Simulation::interaction_range() const {
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
+  return 2.0 * r_max + neighbors_.skin();
 }
 
 bool Simulation::wrap_positions() {
@@ -145,9 +149,7 @@ void Simulation::make_ghosts() {
   s.clear_ghosts();
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
   const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
-  double r_max = 0.0;
-  for (std::size_t i = 0; i < s.owned; ++i) r_max = std::max(r_max, s.radius[i]);
-  const double margin = 2.0 * r_max + neighbors_.skin();
+  const double margin = interaction_range();
   auto component = [](Vec3& v, int a) -> double& { return a == 0 ? v.x : (a == 1 ? v.y : v.z); };
   // Images shifted by -L, 0, +L along each periodic axis (not all zero) that fall within the
   // interaction margin of the box.
@@ -426,9 +428,7 @@ void Simulation::forces_in_team() {
 
 void Simulation::reorder_grains() {
   state_.clear_ghosts();  // remade with the forced rebuild below
-  double r_max = 0.0;
-  for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
-  state_.permute(morton_order(state_, 2.0 * r_max + neighbors_.skin()));
+  state_.permute(morton_order(state_, interaction_range()));
   ++reorders_;
 }
 

@@ -157,6 +157,8 @@ class Simulation {
   void start_phase_clock();
   void lap(double& bucket);  // adds the time since the last lap to bucket (time_phases only)
   bool is_periodic() const { return periodic_; }
+  /// [m] the largest pair's contact range plus the skin: the neighbour cell and ghost margin.
+  double interaction_range() const;
   /// Wraps owned grains that left the periodic box back into it; true if any did.
   bool wrap_positions();
   /// Makes the ghost images of the grains near the periodic faces.
