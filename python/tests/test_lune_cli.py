@@ -328,7 +328,7 @@ def test_reproduce_ensemble_of_holds_in_parallel(cli, tmp_path):
         lat = float(r["latitude_lo_deg"])
         if int(r["profile"]) == last and lat in a and lat in b:
             assert int(r["seeds"]) == 2
-            # Both files print 6 significant digits (speed_profile.csv 9): rel 1e-5 covers it.
+            # The ensemble CSV prints 6 significant digits: rel 1e-5 covers its rounding.
             assert float(r["mean_speed_m_s"]) == pytest.approx((a[lat] + b[lat]) / 2, rel=1e-5)
             checked += 1
     assert checked > 10
