@@ -11,6 +11,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Nothing here reads errno after a math call or traps floating-point exceptions: without them the
+# compiler can vectorise sqrt and compute both sides of a select (the batched contact law)
+# instead of guarding each one with a branch. Neither changes a computed value.
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# No fused multiply-adds behind the code's back: the contact batch is compiled for several
+# instruction sets (contact/contact_batch.hpp), and each must round as the baseline does.
+add_compile_options(-ffp-contract=off)
+
 option(REGOLITH_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(REGOLITH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REGOLITH_PYTHON "Build the pybind11 Python module and its tests" ON)

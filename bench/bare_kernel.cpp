@@ -1,7 +1,5 @@
 #include "bare_kernel.hpp"
 
-#include <cmath>
-
 #include "contact/hertz.hpp"
 
 namespace regolith::bench {
@@ -9,32 +7,24 @@ namespace regolith::bench {
 ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p) {
   const sim::ParticleState& s = simulation.state();
   const auto& list = simulation.neighbors();
+  const double e_star = contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
+                                                   p.youngs_modulus, p.poisson_ratio);
   ContactList out;
   for (std::size_t i = 0; i < s.owned; ++i) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       const std::size_t j = list.neighbor(e);
       const Vec3 d = s.position[j] - s.position[i];
       const double range = s.radius[i] + s.radius[j];
-      const double dist = norm(d);
-      if (dist >= range) continue;
-      contact::PairKinematics k;
-      k.normal = d / dist;
-      k.overlap = range - dist;
-      k.radius_i = s.radius[i];
-      k.radius_j = s.radius[j];
-      k.effective_radius = s.radius[i] * s.radius[j] / range;
-      k.inverse_mass_i = s.inverse_mass[i];
-      k.inverse_mass_j = s.inverse_mass[j];
-      k.velocity_i = k.drift_velocity_i = s.velocity[i];
-      k.velocity_j = k.drift_velocity_j = s.velocity[j];
-      k.angular_velocity_i = k.drift_angular_velocity_i = s.angular_velocity[i];
-      k.angular_velocity_j = k.drift_angular_velocity_j = s.angular_velocity[j];
-      k.normal_stiffness =
-          contact::hertz_stiffness(contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
-                                                              p.youngs_modulus, p.poisson_ratio),
-                                   k.effective_radius);
-      out.pairs.push_back(k);
-      out.histories.push_back(list.history(e));
+      const double dist2 = norm2(d);
+      if (dist2 >= range * range) continue;
+      if (out.batches.empty() || out.batches.back().full()) out.batches.emplace_back();
+      // The end-of-step velocities stand in for the mid-step ones: the same work.
+      out.batches.back().add(e, i, j, d, dist2, s.radius[i], s.radius[j], s.inverse_mass[i],
+                             s.inverse_mass[j], e_star, s.velocity[i] - s.velocity[j],
+                             s.angular_velocity[i], s.angular_velocity[j],
+                             s.velocity[i] - s.velocity[j], s.angular_velocity[i],
+                             s.angular_velocity[j], list.history(e));
+      ++out.contacts;
     }
   }
   return out;
@@ -46,12 +36,13 @@ ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box) {
   return touching_pairs(*sim, bed_contact());
 }
 
-double kernel_pass(const BedLaw& law, ContactList& contacts, double dt,
-                   contact::ContactTally& tally) {
+double kernel_pass(const BedLaw& law, ContactList& contacts, double dt) {
   double checksum = 0.0;
-  for (std::size_t c = 0; c < contacts.pairs.size(); ++c) {
-    const auto f = law.evaluate(contacts.pairs[c], contacts.histories[c], dt, tally);
-    checksum += f.force_on_i.z + f.torque_on_i.x + f.torque_on_j.y;
+  for (auto& batch : contacts.batches) {
+    contact::evaluate_batch(law, batch, dt);
+    for (int c = 0; c < batch.size; ++c) {
+      checksum += batch.force_z[c] + batch.torque_i_x[c] + batch.torque_j_y[c];
+    }
   }
   return checksum;
 }

@@ -104,13 +104,12 @@ double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBo
   bench::ContactList contacts = bench::bed_contacts(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
   const bench::BedLaw law{&p, p.normal_damping};
-  contact::ContactTally tally;
   std::vector<double> per_pass;
   double checksum = 0.0;
   for (int r = 0; r < repeats; ++r) {
     const int passes = 2000;
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < passes; ++k) checksum += bench::kernel_pass(law, contacts, 5e-5, tally);
+    for (int k = 0; k < passes; ++k) checksum += bench::kernel_pass(law, contacts, 5e-5);
     per_pass.push_back(seconds_since(t0) / passes);
   }
   if (checksum == 42.0) fmt::print(" ");  // keeps the work observable

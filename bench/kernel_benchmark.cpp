@@ -33,11 +33,10 @@ void contact_kernel(benchmark::State& state) {
   bench::ContactList contacts = bench::bed_contacts(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
   const bench::BedLaw law{&p, p.normal_damping};
-  contact::ContactTally tally;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(bench::kernel_pass(law, contacts, bench::time_step, tally));
+    benchmark::DoNotOptimize(bench::kernel_pass(law, contacts, bench::time_step));
   }
-  const auto n = static_cast<double>(contacts.pairs.size());
+  const auto n = static_cast<double>(contacts.contacts);
   state.counters["contacts"] = n;
   state.counters["ns_per_contact"] = benchmark::Counter(
       n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);

@@ -23,6 +23,7 @@ add_executable(regolith_physics_tests
   physics/test_box_energy.cpp
   physics/test_checkpoint.cpp
   physics/test_cohesive_pair.cpp
+  physics/test_contact_batch.cpp
   physics/test_damped_pile.cpp
   physics/test_lune_building_blocks.cpp
   physics/test_lune_scenario.cpp

@@ -17,7 +17,8 @@
 //   tangential  spring k_t on the accumulated slip, viscous gamma_t, |f_t| <= mu F_lim
 //   rolling     spring k_r on the accumulated relative rotation, |M_r| <= mu_r R_r F_lim
 // with F_lim = |f_n| (LimitForce::total) or k_n xi^(3/2) (LimitForce::hertz). The options are
-// template arguments so the pair loop carries no option branches.
+// template arguments so the pair loop carries no option branches, and the law itself has none
+// either (selects only): contact/contact_batch.hpp runs it on several contacts per instruction.
 
 namespace regolith::contact {
 
@@ -28,11 +29,13 @@ struct PairKinematics {
   double radius_i, radius_j;
   double effective_radius;                ///< R* = r_i r_j / (r_i + r_j) [m]
   double inverse_mass_i, inverse_mass_j;  ///< 0 for a fixed grain
-  Vec3 velocity_i, velocity_j;            ///< predicted end-of-step velocities (for the dashpots)
+  /// v_i - v_j, from the predicted end-of-step velocities (for the dashpots)
+  Vec3 relative_velocity;
   Vec3 angular_velocity_i, angular_velocity_j;
-  /// Mid-step velocities, by which the grains actually moved during this step: the springs
-  /// are extended by them, so they track the true slip and store exactly the work done on them.
-  Vec3 drift_velocity_i, drift_velocity_j;
+  /// The same from the mid-step velocities, by which the grains actually moved during this step:
+  /// the springs are extended by them, so they track the true slip and store exactly the work
+  /// done on them.
+  Vec3 relative_drift_velocity;
   Vec3 drift_angular_velocity_i, drift_angular_velocity_j;
   double normal_stiffness;  ///< k_n of this pair [N/m^1.5]
 };
@@ -48,8 +51,10 @@ struct ContactLaw {
   const ContactParameters* parameters;
   double damping_parameter;  ///< gamma_n [kg/s] or the calibrated alpha
 
-  PairForces evaluate(const PairKinematics& k, ContactHistory& history, double dt,
-                      ContactTally& tally) const {
+  // Always inlined: the batch loop's clones for wider instruction sets (contact_batch.hpp) may
+  // not otherwise inline a function compiled for the baseline, and a call stops vectorisation.
+  [[gnu::always_inline]] PairForces evaluate(const PairKinematics& k, ContactHistory& history,
+                                             double dt, ContactTally& tally) const {
     const ContactParameters& p = *parameters;
     const Vec3& n = k.normal;
     const double xi = k.overlap;
@@ -63,12 +68,12 @@ struct ContactLaw {
     const double slip_lever_i = k.radius_i - slip_shift;
     const double slip_lever_j = k.radius_j - slip_shift;
     const Vec3 v_rel =
-        k.velocity_i - k.velocity_j +
+        k.relative_velocity +
         cross(slip_lever_i * k.angular_velocity_i + slip_lever_j * k.angular_velocity_j, n);
     const double overlap_rate = dot(v_rel, n);
     const Vec3 v_t = v_rel - overlap_rate * n;
     const Vec3 drift_rel =
-        k.drift_velocity_i - k.drift_velocity_j +
+        k.relative_drift_velocity +
         cross(slip_lever_i * k.drift_angular_velocity_i + slip_lever_j * k.drift_angular_velocity_j,
               n);
     const Vec3 slip = drift_rel - dot(drift_rel, n) * n;
@@ -77,7 +82,7 @@ struct ContactLaw {
     const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
     double f_elastic_damped = f_hertz + gamma * overlap_rate;
     if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
-    // Without cohesion the pull is zero: skip its division (most runs have none).
+    // Without cohesion the pull is zero (a batch of contacts computes the division and drops it).
     const double f_c = p.tensile_strength != 0.0
                            ? cohesive_force(k.radius_i, k.radius_j, p.tensile_strength)
                            : 0.0;
@@ -87,15 +92,17 @@ struct ContactLaw {
     ContactHistory& h = history;
     h.tangential = project_keep_length(h.tangential, n);
     const double tangential_before = 0.5 * p.tangential_stiffness * norm2(h.tangential);
-    const auto tangential = limited_spring(h.tangential, slip * dt, p.tangential_stiffness,
-                                           -p.tangential_damping * v_t, p.friction * f_limit);
+    Vec3 f_t;
+    const bool sliding = limited_spring(h.tangential, slip * dt, p.tangential_stiffness,
+                                        -p.tangential_damping * v_t, p.friction * f_limit, f_t);
     const double tangential_after = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     const Vec3 w_rel = k.drift_angular_velocity_i - k.drift_angular_velocity_j;
     const Vec3 w_roll = w_rel - dot(w_rel, n) * n;
     h.rolling = project_keep_length(h.rolling, n);
     const double rolling_before = 0.5 * p.rolling_stiffness * norm2(h.rolling);
-    const auto rolling = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness, Vec3{},
-                                        p.rolling_friction * r_eff * f_limit);
+    Vec3 m_r;
+    const bool rolling_slips = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness, Vec3{},
+                                              p.rolling_friction * r_eff * f_limit, m_r);
     const double rolling_after = 0.5 * p.rolling_stiffness * norm2(h.rolling);
     // Below its limit a spring is conservative (its energy change is exact) and only the dashpot
     // dissipates, gamma_t |v_t|^2 per second. At the limit, the work the relative motion did
@@ -104,31 +111,25 @@ struct ContactLaw {
       return -dot(force, rate) * dt - (after - before);
     };
 
-    tally.hertz_energy += hertz_energy(xi, k.normal_stiffness);
+    tally.hertz_energy += 0.4 * f_hertz * xi;  // (2/5) k_n xi^(5/2), its square root reused
     tally.cohesion_energy -= f_c * xi;
     tally.tangential_energy += tangential_after;
     tally.rolling_energy += rolling_after;
     const double normal_power = (f_elastic_damped - f_hertz) * overlap_rate;
     tally.normal_damping += 0.5 * (h.normal_damping_power + normal_power) * dt;
     h.normal_damping_power = normal_power;
-    double tangential_power = 0.0;
-    if (tangential.limited) {
-      tally.sliding += slip_loss(tangential.force, slip, tangential_before, tangential_after);
-    } else {
-      tangential_power = p.tangential_damping * norm2(v_t);
-      tally.tangential_damping += 0.5 * (h.tangential_damping_power + tangential_power) * dt;
-    }
+    const double tangential_power = sliding ? 0.0 : p.tangential_damping * norm2(v_t);
+    tally.sliding += sliding ? slip_loss(f_t, slip, tangential_before, tangential_after) : 0.0;
+    tally.tangential_damping +=
+        sliding ? 0.0 : 0.5 * (h.tangential_damping_power + tangential_power) * dt;
     h.tangential_damping_power = tangential_power;
-    if (rolling.limited) {
-      tally.rolling_slip += slip_loss(rolling.force, w_roll, rolling_before, rolling_after);
-    }
+    tally.rolling_slip +=
+        rolling_slips ? slip_loss(m_r, w_roll, rolling_before, rolling_after) : 0.0;
     tally.max_overlap_ratio =
         std::max(tally.max_overlap_ratio, xi / std::min(k.radius_i, k.radius_j));
     ++tally.contacts;
 
-    const Vec3 f_t = tangential.force;
-    return {-f_n * n + f_t, lever_i * cross(n, f_t) + rolling.force,
-            lever_j * cross(n, f_t) - rolling.force};
+    return {-f_n * n + f_t, lever_i * cross(n, f_t) + m_r, lever_j * cross(n, f_t) - m_r};
   }
 };
 

@@ -12,37 +12,33 @@
 
 namespace regolith::contact {
 
-/// Rotates `spring` into the plane normal to the unit vector n, keeping its length.
+/// Rotates `spring` into the plane normal to the unit vector n, keeping its length. Free of
+/// branches, so the batched contact loop runs it on several contacts at once: a spring already
+/// in the plane (or not yet stretched) gives p == spring, after == before and a scale of exactly 1.
 inline Vec3 project_keep_length(const Vec3& spring, const Vec3& n) {
-  const double along = dot(spring, n);
-  if (along == 0.0) return spring;  // already in the plane (a spring not yet stretched, too)
   const double before = norm2(spring);
-  Vec3 p = spring - along * n;
+  const Vec3 p = spring - dot(spring, n) * n;
   const double after = norm2(p);
-  if (after > 0.0) p *= std::sqrt(before / after);
-  return p;
+  const double scale = after > 0.0 ? std::sqrt(before / (after > 0.0 ? after : 1.0)) : 1.0;
+  return p * scale;
 }
 
-struct SpringResult {
-  Vec3 force;    ///< restoring force (or torque) on the first body
-  bool limited;  ///< the Coulomb-type limit was reached (gross sliding or rolling slip)
-};
-
-/// Updates `spring` by `increment` and returns -k spring + `damping` (the viscous part, e.g.
-/// -gamma v_t), truncated to magnitude `limit`; a truncated spring is shortened to match.
-inline SpringResult limited_spring(Vec3& spring, const Vec3& increment, double stiffness,
-                                   const Vec3& damping, double limit) {
+/// Updates `spring` by `increment` and sets `force` to -k spring + `damping` (the viscous part,
+/// e.g. -gamma v_t), truncated to magnitude `limit`; a truncated spring is shortened to match.
+/// Returns whether the limit was reached (gross sliding or rolling slip). Free of branches
+/// (selects only), like project_keep_length.
+inline bool limited_spring(Vec3& spring, const Vec3& increment, double stiffness,
+                           const Vec3& damping, double limit, Vec3& force) {
   spring += increment;
-  Vec3 force = -stiffness * spring + damping;
-  // Squared magnitudes first: a stuck contact, the common case, needs no square root.
-  const double magnitude2 = norm2(force);
-  if (magnitude2 <= limit * limit || magnitude2 == 0.0) return {force, false};
-  const double magnitude = std::sqrt(magnitude2);
-  if (magnitude <= limit) return {force, false};
-  force *= limit / magnitude;
+  const Vec3 trial = -stiffness * spring + damping;
+  const double magnitude = std::sqrt(norm2(trial));
+  const bool limited = magnitude > limit;
+  force = trial * (limited ? limit / (limited ? magnitude : 1.0) : 1.0);
   // Spring length consistent with the limited force; stiffness 0 means no spring at all.
-  if (stiffness > 0.0) spring = -(force - damping) / stiffness;
-  return {force, true};
+  const bool reset = limited && stiffness > 0.0;
+  const Vec3 consistent = (damping - force) / (reset ? stiffness : 1.0);
+  spring = select(reset, consistent, spring);
+  return limited;
 }
 
 }  // namespace regolith::contact

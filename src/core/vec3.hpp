@@ -48,5 +48,9 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(norm2(a)); }
+/// `condition ? a : b` component by component: a select, not a branch, in vectorised loops.
+constexpr Vec3 select(bool condition, const Vec3& a, const Vec3& b) {
+  return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
+}
 
 }  // namespace regolith

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "contact/contact_batch.hpp"
 #include "contact/hertz.hpp"
 #include "core/input_error.hpp"
 #include "sim/spatial_order.hpp"
@@ -270,59 +271,66 @@ void Simulation::pair_forces(const Law& law) {
   // Each block of rows writes only its own grains' forces; what a pair does to a grain outside
   // the block is kept in that pair's slot and added below. Blocks do not depend on the thread
   // count, so neither does any sum: the same bits on one thread or many.
+  // Within a block the touching pairs are gathered into batches for the contact law
+  // (contact/contact_batch.hpp) and their results added back in list order.
+  contact::ContactBatch batch;  // on this thread's stack
+  batch.given_stiffness = given_kn ? contact_.normal_stiffness : 0.0;
+  auto evaluate_and_scatter = [&](contact::ContactTally& tally) {
+    contact::evaluate_batch(law, batch, dt);
+    for (int c = 0; c < batch.size; ++c) {
+      const std::size_t e = batch.entry[c];
+      const std::size_t i = batch.grain_i[c];
+      const std::size_t j = batch.grain_j[c];
+      neighbors_.history(e) = batch.history(c);
+      const Vec3 f = batch.force(c);
+      s.force[i] += f;
+      s.torque[i] += batch.torque_i(c);
+      const std::uint32_t slot = cross_slot_[e];
+      if (slot == no_slot) {
+        s.force[j] -= f;
+        s.torque[j] += batch.torque_j(c);
+      } else {
+        cross_force_[slot] = -f;
+        cross_torque_[slot] = batch.torque_j(c);
+      }
+      batch.add_tally(c, tally);
+    }
+    batch.size = 0;
+  };
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
     const std::size_t row_end = std::min(s.owned, (b + 1) * block_rows);
     for (std::size_t i = b * block_rows; i < row_end; ++i) {
+      const Vec3 x_i = s.position[i];
+      const double r_i = s.radius[i];
+      const double inv_m_i = s.inverse_mass[i];
+      const std::size_t material_row = s.material[i] * material_count_;
       for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
         const std::size_t j = neighbors_.neighbor(e);
-        const std::uint32_t slot = cross_slot_[e];
-        const Vec3 d = s.position[j] - s.position[i];
-        const double range = s.radius[i] + s.radius[j];
+        const Vec3 d = s.position[j] - x_i;
+        const double range = r_i + s.radius[j];
         const double dist2 = norm2(d);
         contact::ContactHistory& history = neighbors_.history(e);
-        if (dist2 >= range * range || s.inverse_mass[i] + s.inverse_mass[j] == 0.0) {
+        if (dist2 >= range * range || inv_m_i + s.inverse_mass[j] == 0.0) {
           // The contact, if there was one, has ended: what its springs still held is lost.
           tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
           tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
           history = {};
+          const std::uint32_t slot = cross_slot_[e];
           if (slot != no_slot) cross_force_[slot] = cross_torque_[slot] = Vec3{};
           continue;
         }
-        const double dist = std::sqrt(dist2);
-        const double r_eff = s.radius[i] * s.radius[j] / range;
-        contact::PairKinematics k;
-        k.normal = d / dist;
-        k.overlap = range - dist;
-        k.radius_i = s.radius[i];
-        k.radius_j = s.radius[j];
-        k.effective_radius = r_eff;
-        k.inverse_mass_i = s.inverse_mass[i];
-        k.inverse_mass_j = s.inverse_mass[j];
-        k.velocity_i = s.velocity[i];
-        k.velocity_j = s.velocity[j];
-        k.angular_velocity_i = s.angular_velocity[i];
-        k.angular_velocity_j = s.angular_velocity[j];
-        k.drift_velocity_i = drift_velocity_[i];
-        k.drift_velocity_j = drift_velocity_[j];
-        k.drift_angular_velocity_i = drift_angular_velocity_[i];
-        k.drift_angular_velocity_j = drift_angular_velocity_[j];
-        const double e_star = e_star_[s.material[i] * material_count_ + s.material[j]];
-        k.normal_stiffness =
-            given_kn ? contact_.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
-        const auto f = law.evaluate(k, history, dt, tally);
-        s.force[i] += f.force_on_i;
-        s.torque[i] += f.torque_on_i;
-        if (slot == no_slot) {
-          s.force[j] -= f.force_on_i;
-          s.torque[j] += f.torque_on_j;
-        } else {
-          cross_force_[slot] = -f.force_on_i;
-          cross_torque_[slot] = f.torque_on_j;
-        }
+        batch.add(e, i, j, d, dist2, r_i, s.radius[j], inv_m_i, s.inverse_mass[j],
+                  given_kn ? 0.0 : e_star_[material_row + s.material[j]],
+                  s.velocity[i] - s.velocity[j],
+                  s.angular_velocity[i], s.angular_velocity[j],
+                  drift_velocity_[i] - drift_velocity_[j], drift_angular_velocity_[i],
+                  drift_angular_velocity_[j], history);
+        if (batch.full()) evaluate_and_scatter(tally);
       }
     }
+    evaluate_and_scatter(tally);
     block_tallies_[b] = tally;
   }
 #pragma omp for schedule(static)

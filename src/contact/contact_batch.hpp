@@ -1,0 +1,192 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "contact/contact_history.hpp"
+#include "contact/contact_law.hpp"
+#include "contact/contact_tally.hpp"
+#include "contact/hertz.hpp"
+#include "core/vec3.hpp"
+
+// A batch of touching pairs laid out column by column, for the contact law to run on several
+// pairs per instruction. The law is a long dependent chain (5 square roots and 5 divisions per
+// pair): one pair at a time, the core waits on it; over a batch of independent pairs in columns
+// the compiler turns the loop into vector instructions and the latency into throughput.
+// The pair loop fills a batch (gather), evaluates it, then adds its forces and tallies in the
+// order the pairs were gathered (scatter), so every sum runs in the same order as one pair at a
+// time would, whatever the vector width.
+
+// The batch loop is compiled for AVX-512 (x86-64-v4), AVX2 (v3) and the baseline, and the
+// loader picks the widest the processor has: 8, 4 or 2 pairs per instruction from one portable
+// binary. Floating-point contraction is off in every build (CMakeLists.txt), so each clone
+// performs the same roundings and gives the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define REGOLITH_VECTOR_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define REGOLITH_VECTOR_CLONES
+#endif
+
+namespace regolith::contact {
+
+struct ContactBatch {
+  static constexpr int capacity = 64;  // ~30 KB: the batch stays in the L1 cache
+  int size = 0;
+  /// k_n [N/m^1.5] of every pair when the contact law gives one; then every pair's
+  /// effective_modulus is 0. Otherwise 0, and k_n comes from each pair's E* and R*.
+  double given_stiffness = 0.0;
+
+  // Inputs: the pair's geometry and velocities (see PairKinematics), gathered from the grains.
+  alignas(64) double offset_x[capacity], offset_y[capacity], offset_z[capacity];  ///< x_j - x_i
+  alignas(64) double distance2[capacity];
+  alignas(64) double radius_i[capacity], radius_j[capacity];
+  alignas(64) double inverse_mass_i[capacity], inverse_mass_j[capacity];
+  alignas(64) double effective_modulus[capacity];
+  alignas(64) double velocity_x[capacity], velocity_y[capacity],
+      velocity_z[capacity];  ///< v_i - v_j
+  alignas(64) double spin_i_x[capacity], spin_i_y[capacity], spin_i_z[capacity];
+  alignas(64) double spin_j_x[capacity], spin_j_y[capacity], spin_j_z[capacity];
+  alignas(64) double drift_x[capacity], drift_y[capacity],
+      drift_z[capacity];  ///< mid-step v_i - v_j
+  alignas(64) double drift_spin_i_x[capacity], drift_spin_i_y[capacity], drift_spin_i_z[capacity];
+  alignas(64) double drift_spin_j_x[capacity], drift_spin_j_y[capacity], drift_spin_j_z[capacity];
+  // The contact history, read and written back in place.
+  alignas(64) double tangential_x[capacity], tangential_y[capacity], tangential_z[capacity];
+  alignas(64) double rolling_x[capacity], rolling_y[capacity], rolling_z[capacity];
+  alignas(64) double normal_damping_power[capacity], tangential_damping_power[capacity];
+  // Outputs: the forces and this pair's part of the tally.
+  alignas(64) double force_x[capacity], force_y[capacity], force_z[capacity];  ///< on i
+  alignas(64) double torque_i_x[capacity], torque_i_y[capacity], torque_i_z[capacity];
+  alignas(64) double torque_j_x[capacity], torque_j_y[capacity], torque_j_z[capacity];
+  alignas(64) double hertz_energy[capacity], cohesion_energy[capacity];
+  alignas(64) double tangential_energy[capacity], rolling_energy[capacity];
+  alignas(64) double normal_damping[capacity], tangential_damping[capacity];
+  alignas(64) double sliding[capacity], rolling_slip[capacity], overlap_ratio[capacity];
+  // Where each pair came from: its neighbour-list entry and grains, for the scatter.
+  std::uint32_t entry[capacity], grain_i[capacity], grain_j[capacity];
+
+  bool full() const { return size == capacity; }
+
+  /// Appends pair (entry, i, j): its offset and squared distance, the grains' radii, inverse masses
+  /// and effective modulus, their velocities (end of step and mid step) and the contact's history.
+  void add(std::size_t list_entry, std::size_t i, std::size_t j, const Vec3& offset, double dist2,
+           double r_i, double r_j, double inv_m_i, double inv_m_j, double e_star,
+           const Vec3& relative_velocity, const Vec3& spin_i, const Vec3& spin_j,
+           const Vec3& relative_drift, const Vec3& drift_spin_i, const Vec3& drift_spin_j,
+           const ContactHistory& history) {
+    const int c = size++;
+    entry[c] = static_cast<std::uint32_t>(list_entry);
+    grain_i[c] = static_cast<std::uint32_t>(i);
+    grain_j[c] = static_cast<std::uint32_t>(j);
+    offset_x[c] = offset.x, offset_y[c] = offset.y, offset_z[c] = offset.z;
+    distance2[c] = dist2;
+    radius_i[c] = r_i, radius_j[c] = r_j;
+    inverse_mass_i[c] = inv_m_i, inverse_mass_j[c] = inv_m_j;
+    effective_modulus[c] = e_star;
+    set(velocity_x, velocity_y, velocity_z, c, relative_velocity);
+    set(spin_i_x, spin_i_y, spin_i_z, c, spin_i);
+    set(spin_j_x, spin_j_y, spin_j_z, c, spin_j);
+    set(drift_x, drift_y, drift_z, c, relative_drift);
+    set(drift_spin_i_x, drift_spin_i_y, drift_spin_i_z, c, drift_spin_i);
+    set(drift_spin_j_x, drift_spin_j_y, drift_spin_j_z, c, drift_spin_j);
+    set(tangential_x, tangential_y, tangential_z, c, history.tangential);
+    set(rolling_x, rolling_y, rolling_z, c, history.rolling);
+    normal_damping_power[c] = history.normal_damping_power;
+    tangential_damping_power[c] = history.tangential_damping_power;
+  }
+
+  /// Pair c as the contact law sees it: unit normal, overlap, R* and k_n from the gathered
+  /// columns (inlined for the vector clones of evaluate_batch).
+  [[gnu::always_inline]] PairKinematics kinematics(int c) const {
+    const double dist = std::sqrt(distance2[c]);
+    const double range = radius_i[c] + radius_j[c];
+    PairKinematics k;
+    k.normal = get(offset_x, offset_y, offset_z, c) * (1.0 / dist);
+    k.overlap = range - dist;
+    k.radius_i = radius_i[c];
+    k.radius_j = radius_j[c];
+    k.effective_radius = radius_i[c] * radius_j[c] / range;
+    k.inverse_mass_i = inverse_mass_i[c];
+    k.inverse_mass_j = inverse_mass_j[c];
+    k.relative_velocity = get(velocity_x, velocity_y, velocity_z, c);
+    k.angular_velocity_i = get(spin_i_x, spin_i_y, spin_i_z, c);
+    k.angular_velocity_j = get(spin_j_x, spin_j_y, spin_j_z, c);
+    k.relative_drift_velocity = get(drift_x, drift_y, drift_z, c);
+    k.drift_angular_velocity_i = get(drift_spin_i_x, drift_spin_i_y, drift_spin_i_z, c);
+    k.drift_angular_velocity_j = get(drift_spin_j_x, drift_spin_j_y, drift_spin_j_z, c);
+    // One of the two terms is zero (see given_stiffness): a sum, where a select would leave a
+    // branch around the load.
+    k.normal_stiffness =
+        given_stiffness + hertz_stiffness(effective_modulus[c], k.effective_radius);
+    return k;
+  }
+
+  [[gnu::always_inline]] ContactHistory history(int c) const {
+    return {{tangential_x[c], tangential_y[c], tangential_z[c]},
+            {rolling_x[c], rolling_y[c], rolling_z[c]},
+            normal_damping_power[c],
+            tangential_damping_power[c]};
+  }
+  Vec3 force(int c) const { return {force_x[c], force_y[c], force_z[c]}; }
+  Vec3 torque_i(int c) const { return {torque_i_x[c], torque_i_y[c], torque_i_z[c]}; }
+  Vec3 torque_j(int c) const { return {torque_j_x[c], torque_j_y[c], torque_j_z[c]}; }
+
+  /// Adds pair c's part of the tally to `tally` (called in gather order).
+  void add_tally(int c, ContactTally& tally) const {
+    tally.hertz_energy += hertz_energy[c];
+    tally.cohesion_energy += cohesion_energy[c];
+    tally.tangential_energy += tangential_energy[c];
+    tally.rolling_energy += rolling_energy[c];
+    tally.normal_damping += normal_damping[c];
+    tally.tangential_damping += tangential_damping[c];
+    tally.sliding += sliding[c];
+    tally.rolling_slip += rolling_slip[c];
+    tally.max_overlap_ratio = std::max(tally.max_overlap_ratio, overlap_ratio[c]);
+    ++tally.contacts;
+  }
+
+  [[gnu::always_inline]] static void set(double* x, double* y, double* z, int c, const Vec3& v) {
+    x[c] = v.x, y[c] = v.y, z[c] = v.z;
+  }
+  [[gnu::always_inline]] static Vec3 get(const double* x, const double* y, const double* z, int c) {
+    return {x[c], y[c], z[c]};
+  }
+};
+
+/// Runs `law` on every pair of the batch: forces, torques and tallies into the output columns,
+/// histories updated in place. Each pair is computed exactly as ContactLaw::evaluate computes it
+/// alone (the same operations in the same order), so the vector width changes no bit.
+template <class Law>
+REGOLITH_VECTOR_CLONES void evaluate_batch(const Law& law, ContactBatch& b, double dt) {
+  using B = ContactBatch;
+  const int size = b.size;
+  // Every column is its own array and pair c touches only element c: no pair depends on another.
+#pragma GCC ivdep
+  for (int c = 0; c < size; ++c) {
+    const PairKinematics k = b.kinematics(c);
+    ContactHistory h = b.history(c);
+    ContactTally t;
+    const PairForces f = law.evaluate(k, h, dt, t);
+    B::set(b.tangential_x, b.tangential_y, b.tangential_z, c, h.tangential);
+    B::set(b.rolling_x, b.rolling_y, b.rolling_z, c, h.rolling);
+    b.normal_damping_power[c] = h.normal_damping_power;
+    b.tangential_damping_power[c] = h.tangential_damping_power;
+    B::set(b.force_x, b.force_y, b.force_z, c, f.force_on_i);
+    B::set(b.torque_i_x, b.torque_i_y, b.torque_i_z, c, f.torque_on_i);
+    B::set(b.torque_j_x, b.torque_j_y, b.torque_j_z, c, f.torque_on_j);
+    b.hertz_energy[c] = t.hertz_energy;
+    b.cohesion_energy[c] = t.cohesion_energy;
+    b.tangential_energy[c] = t.tangential_energy;
+    b.rolling_energy[c] = t.rolling_energy;
+    b.normal_damping[c] = t.normal_damping;
+    b.tangential_damping[c] = t.tangential_damping;
+    b.sliding[c] = t.sliding;
+    b.rolling_slip[c] = t.rolling_slip;
+    b.overlap_ratio[c] = t.max_overlap_ratio;
+  }
+}
+
+}  // namespace regolith::contact
