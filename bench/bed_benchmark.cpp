@@ -45,6 +45,7 @@ struct Timing {
   double rate;  // grain-steps/s
   std::size_t rebuilds;
   double contacts_per_grain;
+  double entries_per_grain;  // pairs on the neighbour list, touching or not
 };
 
 // Every simulation of this run re-orders its grains this often [steps] (--reorder).
@@ -58,10 +59,10 @@ Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, st
   const auto t0 = std::chrono::steady_clock::now();
   sim->run(steps);
   const double wall = seconds_since(t0);
-  return {
-      static_cast<double>(grains.owned) * static_cast<double>(steps) / wall,
-      sim->neighbors().builds() - builds,
-      2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains.owned)};
+  return {static_cast<double>(grains.owned) * static_cast<double>(steps) / wall,
+          sim->neighbors().builds() - builds,
+          2.0 * static_cast<double>(sim->last_tally().contacts) / static_cast<double>(grains.owned),
+          static_cast<double>(sim->neighbors().entries()) / static_cast<double>(grains.owned)};
 }
 
 // Resident memory now [bytes] (VmRSS).
@@ -176,8 +177,9 @@ int main(int argc, char** argv) {
       summary[fmt::format("{}", width)][std::to_string(t)] = s.median;
       fmt::print(
           "  regolith {} thread{}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
-          "{:.2f} contacts per grain, {} list rebuilds{}\n",
-          t, t > 1 ? "s" : "", s.median, s.min, s.max, last.contacts_per_grain, last.rebuilds,
+          "{:.2f} contacts per grain, {:.2f} list pairs per grain, {} list rebuilds{}\n",
+          t, t > 1 ? "s" : "", s.median, s.min, s.max, last.contacts_per_grain,
+          last.entries_per_grain, last.rebuilds,
           t > 1 && rate_1 > 0.0 ? fmt::format("; {:.2f} x one thread", s.median / rate_1)
                                 : std::string());
     }

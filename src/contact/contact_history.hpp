@@ -13,6 +13,8 @@ struct ContactHistory {
   Vec3 rolling;
   double normal_damping_power = 0.0;
   double tangential_damping_power = 0.0;
+
+  bool operator==(const ContactHistory&) const = default;
 };
 
 }  // namespace regolith::contact

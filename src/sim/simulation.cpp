@@ -235,7 +235,9 @@ void Simulation::index_cross_entries() {
   cross_slot_.assign(entries, no_slot);
   cross_offsets_.assign(s.size() + 1, 0);
   std::uint32_t slots = 0;
+  block_slot_begin_.clear();
   for (std::size_t i = 0; i < s.owned; ++i) {
+    if (i % block_rows == 0) block_slot_begin_.push_back(slots);
     for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
       const std::size_t j = neighbors_.neighbor(e);
       if (j < s.owned && j / block_rows == i / block_rows) continue;
@@ -243,6 +245,7 @@ void Simulation::index_cross_entries() {
       ++cross_offsets_[j + 1];
     }
   }
+  block_slot_begin_.push_back(slots);
   for (std::size_t g = 0; g < s.size(); ++g) cross_offsets_[g + 1] += cross_offsets_[g];
   cross_by_target_.resize(slots);
   std::vector<std::uint32_t> fill(cross_offsets_.begin(), cross_offsets_.end() - 1);
@@ -275,16 +278,30 @@ void Simulation::pair_forces(const Law& law) {
   // (contact/contact_batch.hpp) and their results added back in list order.
   contact::ContactBatch batch;  // on this thread's stack
   batch.given_stiffness = given_kn ? contact_.normal_stiffness : 0.0;
-  auto evaluate_and_scatter = [&](contact::ContactTally& tally) {
+  auto evaluate_and_scatter = [&](contact::ContactTally& block_tally) {
+    if (batch.size == 0) return;
     contact::evaluate_batch(law, batch, dt);
+    // Row i's pairs are consecutive and no other pair of the block touches grain i meanwhile
+    // (the half list's j exceeds i), so its sums run in registers, in the same order.
+    contact::ContactTally tally = block_tally;
+    std::size_t row = batch.grain_i[0];
+    Vec3 row_force = s.force[row];
+    Vec3 row_torque = s.torque[row];
     for (int c = 0; c < batch.size; ++c) {
       const std::size_t e = batch.entry[c];
       const std::size_t i = batch.grain_i[c];
       const std::size_t j = batch.grain_j[c];
+      if (i != row) {
+        s.force[row] = row_force;
+        s.torque[row] = row_torque;
+        row = i;
+        row_force = s.force[i];
+        row_torque = s.torque[i];
+      }
       neighbors_.history(e) = batch.history(c);
       const Vec3 f = batch.force(c);
-      s.force[i] += f;
-      s.torque[i] += batch.torque_i(c);
+      row_force += f;
+      row_torque += batch.torque_i(c);
       const std::uint32_t slot = cross_slot_[e];
       if (slot == no_slot) {
         s.force[j] -= f;
@@ -295,16 +312,30 @@ void Simulation::pair_forces(const Law& law) {
       }
       batch.add_tally(c, tally);
     }
+    s.force[row] = row_force;
+    s.torque[row] = row_torque;
+    block_tally = tally;
     batch.size = 0;
   };
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
+    // The block's slots are consecutive: cleared in one sweep, then written by the touching
+    // pairs only.
+    const auto slots_begin = static_cast<std::ptrdiff_t>(block_slot_begin_[b]);
+    const auto slots_end = static_cast<std::ptrdiff_t>(block_slot_begin_[b + 1]);
+    std::fill(cross_force_.begin() + slots_begin, cross_force_.begin() + slots_end, Vec3{});
+    std::fill(cross_torque_.begin() + slots_begin, cross_torque_.begin() + slots_end, Vec3{});
     const std::size_t row_end = std::min(s.owned, (b + 1) * block_rows);
     for (std::size_t i = b * block_rows; i < row_end; ++i) {
+      // Grain i's columns, read once for all its pairs (the batch's stores could alias them).
       const Vec3 x_i = s.position[i];
       const double r_i = s.radius[i];
       const double inv_m_i = s.inverse_mass[i];
+      const Vec3 v_i = s.velocity[i];
+      const Vec3 w_i = s.angular_velocity[i];
+      const Vec3 drift_v_i = drift_velocity_[i];
+      const Vec3 drift_w_i = drift_angular_velocity_[i];
       const std::size_t material_row = s.material[i] * material_count_;
       for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
         const std::size_t j = neighbors_.neighbor(e);
@@ -314,18 +345,17 @@ void Simulation::pair_forces(const Law& law) {
         contact::ContactHistory& history = neighbors_.history(e);
         if (dist2 >= range * range || inv_m_i + s.inverse_mass[j] == 0.0) {
           // The contact, if there was one, has ended: what its springs still held is lost.
-          tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
-          tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
-          history = {};
-          const std::uint32_t slot = cross_slot_[e];
-          if (slot != no_slot) cross_force_[slot] = cross_torque_[slot] = Vec3{};
+          // (Most of these pairs were not touching before either: their history is left as is.)
+          if (!(history == contact::ContactHistory{})) {
+            tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
+            tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
+            history = {};
+          }
           continue;
         }
         batch.add(e, i, j, d, dist2, r_i, s.radius[j], inv_m_i, s.inverse_mass[j],
-                  given_kn ? 0.0 : e_star_[material_row + s.material[j]],
-                  s.velocity[i] - s.velocity[j],
-                  s.angular_velocity[i], s.angular_velocity[j],
-                  drift_velocity_[i] - drift_velocity_[j], drift_angular_velocity_[i],
+                  given_kn ? 0.0 : e_star_[material_row + s.material[j]], v_i - s.velocity[j], w_i,
+                  s.angular_velocity[j], drift_v_i - drift_velocity_[j], drift_w_i,
                   drift_angular_velocity_[j], history);
         if (batch.full()) evaluate_and_scatter(tally);
       }
