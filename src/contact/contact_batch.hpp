@@ -92,10 +92,7 @@ struct ContactBatch {
     set(drift_x, drift_y, drift_z, c, relative_drift);
     set(drift_spin_i_x, drift_spin_i_y, drift_spin_i_z, c, drift_spin_i);
     set(drift_spin_j_x, drift_spin_j_y, drift_spin_j_z, c, drift_spin_j);
-    set(tangential_x, tangential_y, tangential_z, c, history.tangential);
-    set(rolling_x, rolling_y, rolling_z, c, history.rolling);
-    normal_damping_power[c] = history.normal_damping_power;
-    tangential_damping_power[c] = history.tangential_damping_power;
+    set_history(c, history);
   }
 
   /// Pair c as the contact law sees it: unit normal, overlap, R* and k_n from the gathered
@@ -130,6 +127,30 @@ struct ContactBatch {
             normal_damping_power[c],
             tangential_damping_power[c]};
   }
+  [[gnu::always_inline]] void set_history(int c, const ContactHistory& h) {
+    set(tangential_x, tangential_y, tangential_z, c, h.tangential);
+    set(rolling_x, rolling_y, rolling_z, c, h.rolling);
+    normal_damping_power[c] = h.normal_damping_power;
+    tangential_damping_power[c] = h.tangential_damping_power;
+  }
+
+  /// Stores what the law gave for pair c: its forces and its own part of the tally (a tally
+  /// that began at zero).
+  [[gnu::always_inline]] void set_result(int c, const PairForces& f, const ContactTally& t) {
+    set(force_x, force_y, force_z, c, f.force_on_i);
+    set(torque_i_x, torque_i_y, torque_i_z, c, f.torque_on_i);
+    set(torque_j_x, torque_j_y, torque_j_z, c, f.torque_on_j);
+    hertz_energy[c] = t.hertz_energy;
+    cohesion_energy[c] = t.cohesion_energy;
+    tangential_energy[c] = t.tangential_energy;
+    rolling_energy[c] = t.rolling_energy;
+    normal_damping[c] = t.normal_damping;
+    tangential_damping[c] = t.tangential_damping;
+    sliding[c] = t.sliding;
+    rolling_slip[c] = t.rolling_slip;
+    overlap_ratio[c] = t.max_overlap_ratio;
+  }
+
   Vec3 force(int c) const { return {force_x[c], force_y[c], force_z[c]}; }
   Vec3 torque_i(int c) const { return {torque_i_x[c], torque_i_y[c], torque_i_z[c]}; }
   Vec3 torque_j(int c) const { return {torque_j_x[c], torque_j_y[c], torque_j_z[c]}; }
@@ -161,7 +182,6 @@ struct ContactBatch {
 /// alone (the same operations in the same order), so the vector width changes no bit.
 template <class Law>
 REGOLITH_VECTOR_CLONES void evaluate_batch(const Law& law, ContactBatch& b, double dt) {
-  using B = ContactBatch;
   const int size = b.size;
   // Every column is its own array and pair c touches only element c: no pair depends on another.
 #pragma GCC ivdep
@@ -170,22 +190,8 @@ REGOLITH_VECTOR_CLONES void evaluate_batch(const Law& law, ContactBatch& b, doub
     ContactHistory h = b.history(c);
     ContactTally t;
     const PairForces f = law.evaluate(k, h, dt, t);
-    B::set(b.tangential_x, b.tangential_y, b.tangential_z, c, h.tangential);
-    B::set(b.rolling_x, b.rolling_y, b.rolling_z, c, h.rolling);
-    b.normal_damping_power[c] = h.normal_damping_power;
-    b.tangential_damping_power[c] = h.tangential_damping_power;
-    B::set(b.force_x, b.force_y, b.force_z, c, f.force_on_i);
-    B::set(b.torque_i_x, b.torque_i_y, b.torque_i_z, c, f.torque_on_i);
-    B::set(b.torque_j_x, b.torque_j_y, b.torque_j_z, c, f.torque_on_j);
-    b.hertz_energy[c] = t.hertz_energy;
-    b.cohesion_energy[c] = t.cohesion_energy;
-    b.tangential_energy[c] = t.tangential_energy;
-    b.rolling_energy[c] = t.rolling_energy;
-    b.normal_damping[c] = t.normal_damping;
-    b.tangential_damping[c] = t.tangential_damping;
-    b.sliding[c] = t.sliding;
-    b.rolling_slip[c] = t.rolling_slip;
-    b.overlap_ratio[c] = t.max_overlap_ratio;
+    b.set_history(c, h);
+    b.set_result(c, f, t);
   }
 }
 

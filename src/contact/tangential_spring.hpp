@@ -12,6 +12,12 @@
 
 namespace regolith::contact {
 
+/// num / den where `use`, else 1, never dividing by a den that `use` rules out: a select the
+/// vectorised contact loop computes on every lane.
+inline double ratio_or_one(bool use, double num, double den) {
+  return use ? num / (use ? den : 1.0) : 1.0;
+}
+
 /// Rotates `spring` into the plane normal to the unit vector n, keeping its length. Free of
 /// branches, so the batched contact loop runs it on several contacts at once: a spring already
 /// in the plane (or not yet stretched) gives p == spring, after == before and a scale of exactly 1.
@@ -19,8 +25,7 @@ inline Vec3 project_keep_length(const Vec3& spring, const Vec3& n) {
   const double before = norm2(spring);
   const Vec3 p = spring - dot(spring, n) * n;
   const double after = norm2(p);
-  const double scale = after > 0.0 ? std::sqrt(before / (after > 0.0 ? after : 1.0)) : 1.0;
-  return p * scale;
+  return p * std::sqrt(ratio_or_one(after > 0.0, before, after));
 }
 
 /// Updates `spring` by `increment` and sets `force` to -k spring + `damping` (the viscous part,
@@ -33,7 +38,7 @@ inline bool limited_spring(Vec3& spring, const Vec3& increment, double stiffness
   const Vec3 trial = -stiffness * spring + damping;
   const double magnitude = std::sqrt(norm2(trial));
   const bool limited = magnitude > limit;
-  force = trial * (limited ? limit / (limited ? magnitude : 1.0) : 1.0);
+  force = trial * ratio_or_one(limited, limit, magnitude);
   // Spring length consistent with the limited force; stiffness 0 means no spring at all.
   const bool reset = limited && stiffness > 0.0;
   const Vec3 consistent = (damping - force) / (reset ? stiffness : 1.0);
