@@ -4,9 +4,9 @@
 
 namespace regolith::dynamics {
 
-void UniformGravity::add_forces(const sim::ParticleState& state, double /*time*/,
+void UniformGravity::add_forces(const sim::ParticleState& state, double /*time*/, GrainRange grains,
                                 std::vector<Vec3>& force) const {
-  for (std::size_t i = 0; i < state.owned; ++i) {
+  for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (!state.fixed[i]) force[i] += state.mass[i] * g_;
   }
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -12,11 +13,19 @@
 
 namespace regolith::dynamics {
 
+/// Owned grains [begin, end): the share of one call of add_forces.
+struct GrainRange {
+  std::size_t begin;
+  std::size_t end;
+};
+
 class ExternalField {
  public:
   virtual ~ExternalField() = default;
-  /// Adds this field's force [N] on each owned grain to `force`.
-  virtual void add_forces(const sim::ParticleState& state, double time,
+  /// Adds this field's force [N] on each grain of `grains` (owned ones) to `force`. The
+  /// simulation calls it for disjoint ranges from several threads at once, so it writes only
+  /// those grains' forces and changes nothing else.
+  virtual void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
                           std::vector<Vec3>& force) const = 0;
   /// [J] potential energy of the owned grains in this field at `time` (0 if it has none).
   virtual double potential_energy(const sim::ParticleState& state, double time) const = 0;
@@ -29,7 +38,7 @@ class ExternalField {
 class UniformGravity final : public ExternalField {
  public:
   explicit UniformGravity(const Vec3& acceleration) : g_(acceleration) {}
-  void add_forces(const sim::ParticleState& state, double time,
+  void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
                   std::vector<Vec3>& force) const override;
   double potential_energy(const sim::ParticleState& state, double time) const override;
   std::string describe() const override;

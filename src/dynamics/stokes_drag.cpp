@@ -10,9 +10,9 @@ StokesDrag::StokesDrag(double relaxation_time) : tau_(relaxation_time) {
   require_positive("drag relaxation time", tau_, "s");
 }
 
-void StokesDrag::add_forces(const sim::ParticleState& state, double /*time*/,
+void StokesDrag::add_forces(const sim::ParticleState& state, double /*time*/, GrainRange grains,
                             std::vector<Vec3>& force) const {
-  for (std::size_t i = 0; i < state.owned; ++i) {
+  for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (!state.fixed[i]) force[i] -= (state.mass[i] / tau_) * state.velocity[i];
   }
 }

@@ -12,7 +12,7 @@ class StokesDrag final : public ExternalField {
  public:
   /// `relaxation_time` tau [s] > 0.
   explicit StokesDrag(double relaxation_time);
-  void add_forces(const sim::ParticleState& state, double time,
+  void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
                   std::vector<Vec3>& force) const override;
   double potential_energy(const sim::ParticleState& /*state*/, double /*time*/) const override {
     return 0.0;

@@ -35,10 +35,10 @@ class FadingGravity final : public dynamics::ExternalField {
  public:
   FadingGravity(double g, double start, double ramp) : g_(g), start_(start), ramp_(ramp) {}
   double scale(double time) const { return std::clamp(1.0 - (time - start_) / ramp_, 0.0, 1.0); }
-  void add_forces(const sim::ParticleState& s, double time,
+  void add_forces(const sim::ParticleState& s, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override {
     const double g = g_ * scale(time);
-    for (std::size_t i = 0; i < s.owned; ++i) {
+    for (std::size_t i = grains.begin; i < grains.end; ++i) {
       if (!s.fixed[i]) force[i].z -= s.mass[i] * g;
     }
   }

@@ -32,10 +32,10 @@ RotatingFrameField::RotatingFrameField(RotatingFrameOptions options, SpinSchedul
 }
 
 void RotatingFrameField::add_forces(const sim::ParticleState& s, double time,
-                                    std::vector<Vec3>& force) const {
+                                    dynamics::GrainRange grains, std::vector<Vec3>& force) const {
   const double omega = spin_.rate(time);
   const double omega_rate = spin_.acceleration(time);
-  for (std::size_t i = 0; i < s.owned; ++i) {
+  for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (s.fixed[i]) continue;
     const auto f = frame_forces(s.mass[i], s.position[i], s.velocity[i], omega, omega_rate,
                                 options_.reference_radius);

@@ -45,7 +45,7 @@ FrameForces frame_forces(double mass, const Vec3& position, const Vec3& velocity
 class RotatingFrameField final : public dynamics::ExternalField {
  public:
   RotatingFrameField(RotatingFrameOptions options, SpinSchedule spin);
-  void add_forces(const sim::ParticleState& state, double time,
+  void add_forces(const sim::ParticleState& state, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override;
   /// Centrifugal potential -m r^2 omega^2 cos^2(delta) / 2 (of the current spin). In the mapped
   /// frame the tangential term is exact only at r = R, so the ledger sees a small remainder of

@@ -36,8 +36,8 @@ double shell_potential(const ShellBody& b, double r) {
 ShellGravityField::ShellGravityField(const ShellBody& body) : body_(body) { body_.validate(); }
 
 void ShellGravityField::add_forces(const sim::ParticleState& s, double /*time*/,
-                                   std::vector<Vec3>& force) const {
-  for (std::size_t i = 0; i < s.owned; ++i) {
+                                   dynamics::GrainRange grains, std::vector<Vec3>& force) const {
+  for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (s.fixed[i]) continue;
     force[i].z -= s.mass[i] * shell_gravity(body_, body_.core_radius + s.position[i].z);
   }

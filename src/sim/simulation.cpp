@@ -450,7 +450,8 @@ void Simulation::forces_in_team() {
   wall_forces();
 #pragma omp single
   {
-    for (const auto& field : fields_) field->add_forces(state_, time_, state_.force);
+    for (const auto& field : fields_)
+      field->add_forces(state_, time_, {0, state_.owned}, state_.force);
     lap(phase_times_.walls_and_fields);
     max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
     if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {

@@ -15,8 +15,10 @@ namespace {
 class LinearDrag final : public dynamics::ExternalField {
  public:
   explicit LinearDrag(double rate) : rate_(rate) {}
-  void add_forces(const sim::ParticleState& s, double, std::vector<Vec3>& force) const override {
-    for (std::size_t i = 0; i < s.owned; ++i) force[i] -= rate_ * s.mass[i] * s.velocity[i];
+  void add_forces(const sim::ParticleState& s, double, dynamics::GrainRange grains,
+                  std::vector<Vec3>& force) const override {
+    for (std::size_t i = grains.begin; i < grains.end; ++i)
+      force[i] -= rate_ * s.mass[i] * s.velocity[i];
   }
   double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "linear drag"; }
@@ -30,8 +32,9 @@ class LinearDrag final : public dynamics::ExternalField {
 class Coriolis final : public dynamics::ExternalField {
  public:
   explicit Coriolis(double omega) : omega_{0.0, 0.0, omega} {}
-  void add_forces(const sim::ParticleState& s, double, std::vector<Vec3>& force) const override {
-    for (std::size_t i = 0; i < s.owned; ++i)
+  void add_forces(const sim::ParticleState& s, double, dynamics::GrainRange grains,
+                  std::vector<Vec3>& force) const override {
+    for (std::size_t i = grains.begin; i < grains.end; ++i)
       force[i] -= 2.0 * s.mass[i] * cross(omega_, s.velocity[i]);
   }
   double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
