@@ -196,17 +196,6 @@ void Simulation::update_ghosts() {
   }
 }
 
-void Simulation::fold_ghost_forces() {
-  ParticleState& s = state_;
-  for (std::size_t g = s.owned; g < s.size(); ++g) {
-    const std::size_t owner = s.ghost_owner[g - s.owned];
-    s.force[owner] += s.force[g];
-    s.torque[owner] += s.torque[g];
-    s.force[g] = {};
-    s.torque[g] = {};
-  }
-}
-
 void Simulation::update_neighbors(bool force_rebuild) {
   drift_velocity_.resize(state_.size());
   drift_angular_velocity_.resize(state_.size());
@@ -257,6 +246,14 @@ void Simulation::index_cross_entries() {
   }
   cross_force_.resize(slots);
   cross_torque_.resize(slots);
+  // Each owned grain's ghosts, in ghost order: their slots are added to the owner's force.
+  ghost_offsets_.assign(s.owned + 1, 0);
+  for (std::size_t k = 0; k < s.ghost_owner.size(); ++k) ++ghost_offsets_[s.ghost_owner[k] + 1];
+  for (std::size_t i = 0; i < s.owned; ++i) ghost_offsets_[i + 1] += ghost_offsets_[i];
+  ghosts_by_owner_.resize(s.ghost_owner.size());
+  fill.assign(ghost_offsets_.begin(), ghost_offsets_.end() - 1);
+  for (std::size_t k = 0; k < s.ghost_owner.size(); ++k)
+    ghosts_by_owner_[fill[s.ghost_owner[k]]++] = static_cast<std::uint32_t>(s.owned + k);
   indexed_build_ = neighbors_.builds();
 }
 
@@ -265,12 +262,7 @@ void Simulation::pair_forces(const Law& law) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const bool given_kn = contact_.normal_stiffness > 0.0;
-  const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
-#pragma omp single
-  {
-    if (indexed_build_ != neighbors_.builds()) index_cross_entries();
-    block_tallies_.assign(blocks, contact::ContactTally{});
-  }
+  const std::size_t blocks = block_count();
   // Each block of rows writes only its own grains' forces; what a pair does to a grain outside
   // the block is kept in that pair's slot and added below. Blocks do not depend on the thread
   // count, so neither does any sum: the same bits on one thread or many.
@@ -326,7 +318,11 @@ void Simulation::pair_forces(const Law& law) {
     const auto slots_end = static_cast<std::ptrdiff_t>(block_slot_begin_[b + 1]);
     std::fill(cross_force_.begin() + slots_begin, cross_force_.begin() + slots_end, Vec3{});
     std::fill(cross_torque_.begin() + slots_begin, cross_torque_.begin() + slots_end, Vec3{});
-    const std::size_t row_end = std::min(s.owned, (b + 1) * block_rows);
+    const std::size_t row_end = block_end(b);
+    for (std::size_t i = b * block_rows; i < row_end; ++i) {
+      s.force[i] = {};
+      s.torque[i] = {};
+    }
     for (std::size_t i = b * block_rows; i < row_end; ++i) {
       // Grain i's columns, read once for all its pairs (the batch's stores could alias them).
       const Vec3 x_i = s.position[i];
@@ -363,30 +359,40 @@ void Simulation::pair_forces(const Law& law) {
     evaluate_and_scatter(tally);
     block_tallies_[b] = tally;
   }
-#pragma omp for schedule(static)
-  for (std::size_t g = 0; g < s.size(); ++g) {
-    for (std::uint32_t m = cross_offsets_[g]; m < cross_offsets_[g + 1]; ++m) {
-      s.force[g] += cross_force_[cross_by_target_[m]];
-      s.torque[g] += cross_torque_[cross_by_target_[m]];
-    }
-  }
-#pragma omp single
-  for (const auto& t : block_tallies_) tally_ += t;
 }
 
-void Simulation::wall_forces() {
+// By the blocks of the pair loop (a grain's data stays with one thread), after it: what the
+// pairs did to grains outside their blocks, then walls, then fields. Each grain's force adds up
+// in the same order (pairs, slots, walls, fields) on any thread count.
+void Simulation::cross_wall_and_field_forces() {
   ParticleState& s = state_;
   const double dt = options_.time_step;
-  const std::size_t blocks = (s.owned + block_rows - 1) / block_rows;
-#pragma omp single
-  {
-    for (const auto& wall : walls_) wall->set_time(time_);
-    block_tallies_.assign(blocks, contact::ContactTally{});
-  }
+  const std::size_t blocks = block_count();
+  // A grain's own slots, then each of its ghosts' slots summed apart first, as if the ghost had
+  // a force of its own that is then added to its owner.
+  auto add_slots = [&](std::size_t g, Vec3& force, Vec3& torque) {
+    for (std::uint32_t m = cross_offsets_[g]; m < cross_offsets_[g + 1]; ++m) {
+      force += cross_force_[cross_by_target_[m]];
+      torque += cross_torque_[cross_by_target_[m]];
+    }
+  };
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t end = block_end(b);
+    for (std::size_t i = b * block_rows; i < end; ++i) {
+      Vec3 force = s.force[i];
+      Vec3 torque = s.torque[i];
+      add_slots(i, force, torque);
+      for (std::uint32_t k = ghost_offsets_[i]; k < ghost_offsets_[i + 1]; ++k) {
+        Vec3 ghost_force, ghost_torque;
+        add_slots(ghosts_by_owner_[k], ghost_force, ghost_torque);
+        force += ghost_force;
+        torque += ghost_torque;
+      }
+      s.force[i] = force;
+      s.torque[i] = torque;
+    }
     contact::ContactTally tally;
-    const std::size_t end = std::min(s.owned, (b + 1) * block_rows);
     for (std::size_t i = b * block_rows; i < end; ++i) {
       if (s.fixed[i]) continue;
       for (const auto& wall : walls_) {
@@ -408,10 +414,9 @@ void Simulation::wall_forces() {
         ++tally.wall_contacts;
       }
     }
-    block_tallies_[b] = tally;
+    for (const auto& field : fields_) field->add_forces(s, time_, {b * block_rows, end}, s.force);
+    wall_tallies_[b] = tally;
   }
-#pragma omp single
-  for (const auto& t : block_tallies_) tally_ += t;
 }
 
 void Simulation::start_phase_clock() {
@@ -428,30 +433,36 @@ void Simulation::lap(double& bucket) {
 void Simulation::compute_forces() {
   start_phase_clock();
 #pragma omp parallel num_threads(threads_)
-  forces_in_team();
+  {
+#pragma omp single
+    prepare_forces();
+    forces_in_team();
+  }
+}
+
+void Simulation::prepare_forces() {
+  if (indexed_build_ != neighbors_.builds()) index_cross_entries();
+  tally_ = {};
+  block_tallies_.assign(block_count(), contact::ContactTally{});
+  wall_tallies_.assign(block_count(), contact::ContactTally{});
+  for (const auto& wall : walls_) wall->set_time(time_);
 }
 
 // Run by every thread of a team: the loops are shared out (the same contiguous share of grains
 // to a thread in each), the serial parts run on one thread between the loops' barriers.
 void Simulation::forces_in_team() {
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < state_.size(); ++i) {
-    state_.force[i] = {};
-    state_.torque[i] = {};
-  }
-#pragma omp single
-  tally_ = {};
   std::visit([&](const auto& law) { pair_forces(law); }, law_);
+  if (options_.time_phases) {  // the same on every thread, so all or none meet the barrier
 #pragma omp single
-  {
-    fold_ghost_forces();
     lap(phase_times_.pair_forces);
   }
-  wall_forces();
-#pragma omp single
+  cross_wall_and_field_forces();
+  // Only the tally and the clock here: the team goes on without waiting (nothing after this
+  // reads them before the team's next barrier).
+#pragma omp single nowait
   {
-    for (const auto& field : fields_)
-      field->add_forces(state_, time_, {0, state_.owned}, state_.force);
+    for (const auto& t : block_tallies_) tally_ += t;
+    for (const auto& t : wall_tallies_) tally_ += t;
     lap(phase_times_.walls_and_fields);
     max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
     if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
@@ -485,6 +496,7 @@ void Simulation::step() {
   lap(phase_times_.neighbors);
   accel_old.resize(s.owned);
   alpha_old.resize(s.owned);
+  const std::size_t blocks = block_count();
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
@@ -494,17 +506,19 @@ void Simulation::step() {
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < s.owned; ++i) {
-      accel_old[i] = s.force[i] * s.inverse_mass[i];
-      alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
-      // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
-      s.velocity[i] += half * accel_old[i];
-      s.angular_velocity[i] += half * alpha_old[i];
-      s.position[i] += dt * s.velocity[i];
-      drift_velocity_[i] = s.velocity[i];
-      drift_angular_velocity_[i] = s.angular_velocity[i];
-      s.velocity[i] += half * accel_old[i];
-      s.angular_velocity[i] += half * alpha_old[i];
+    for (std::size_t b = 0; b < blocks; ++b) {
+      for (std::size_t i = b * block_rows, end = block_end(b); i < end; ++i) {
+        accel_old[i] = s.force[i] * s.inverse_mass[i];
+        alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
+        // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
+        s.velocity[i] += half * accel_old[i];
+        s.angular_velocity[i] += half * alpha_old[i];
+        s.position[i] += dt * s.velocity[i];
+        drift_velocity_[i] = s.velocity[i];
+        drift_angular_velocity_[i] = s.angular_velocity[i];
+        s.velocity[i] += half * accel_old[i];
+        s.angular_velocity[i] += half * alpha_old[i];
+      }
     }
 #pragma omp single
     {
@@ -513,13 +527,16 @@ void Simulation::step() {
       update_neighbors(reorder);
       lap(phase_times_.neighbors);
       for (const auto& field : fields_) field_power += field->dissipated_power(s);
+      prepare_forces();
     }
     forces_in_team();
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < s.owned; ++i) {
-      // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
-      s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
-      s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      for (std::size_t i = b * block_rows, end = block_end(b); i < end; ++i) {
+        // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
+        s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
+        s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
+      }
     }
   }
   lap(phase_times_.integration);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -153,6 +154,9 @@ class Simulation {
   static LawVariant law_for(const contact::ContactParameters& p, double damping);
 
   void compute_forces();
+  /// Serial, before forces_in_team: the slots after a list rebuild, cleared tallies, the walls
+  /// moved to the current time.
+  void prepare_forces();
   void forces_in_team();
   void start_phase_clock();
   void lap(double& bucket);  // adds the time since the last lap to bucket (time_phases only)
@@ -165,8 +169,6 @@ class Simulation {
   void make_ghosts();
   /// Moves the ghosts with their owners (between neighbour-list builds).
   void update_ghosts();
-  /// Adds the forces and torques on ghosts to their owners, in ghost order.
-  void fold_ghost_forces();
   /// Wraps, refreshes ghosts and the neighbour list as needed, before a force evaluation.
   void update_neighbors(bool force_rebuild);
   void reorder_grains();
@@ -174,7 +176,7 @@ class Simulation {
   void pair_forces(const Law& law);
   /// After a list rebuild: the slots of the entries that reach outside their row's block.
   void index_cross_entries();
-  void wall_forces();
+  void cross_wall_and_field_forces();
 
   ParticleState state_;
   contact::ContactParameters contact_;
@@ -207,6 +209,11 @@ class Simulation {
   // contiguous share of the index range at every step, so a grain's data stays in one core's
   // cache; the threads then scale as far as a share of indices is a region of space.
   static constexpr std::size_t block_rows = 256;
+  std::size_t block_count() const { return (state_.owned + block_rows - 1) / block_rows; }
+  /// One past the last row of block b.
+  std::size_t block_end(std::size_t b) const {
+    return std::min(state_.owned, (b + 1) * block_rows);
+  }
   static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
   int threads_ = 1;
   std::size_t indexed_build_ = 0;                 ///< the list build the slots were made for
@@ -215,7 +222,10 @@ class Simulation {
   std::vector<std::uint32_t> cross_by_target_;    ///< slots grouped by target grain
   std::vector<std::uint32_t> block_slot_begin_;   ///< per block (and one past): its first slot
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target
-  std::vector<contact::ContactTally> block_tallies_;
+  std::vector<std::uint32_t> ghost_offsets_;      ///< per owned grain: where its ghosts are listed
+  std::vector<std::uint32_t> ghosts_by_owner_;    ///< ghost indices grouped by owner
+  std::vector<contact::ContactTally> block_tallies_;  ///< per block: its pairs' tally
+  std::vector<contact::ContactTally> wall_tallies_;   ///< per block: its walls' tally
 };
 
 }  // namespace regolith::sim
