@@ -44,9 +44,8 @@ NeighborList::NeighborList(double skin) : skin_(skin) {
 
 bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
   if (state.owned != owned_at_build_ || state.size() != size_at_build_) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
   for (std::size_t i = 0; i < state.size(); ++i) {
-    if (norm2(state.position[i] - positions_at_build_[i]) > limit2) return true;
+    if (moved_too_far(i, state.position[i])) return true;
   }
   return false;
 }

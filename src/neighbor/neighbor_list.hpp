@@ -36,6 +36,16 @@ class NeighborList {
 
   /// True when some grain has moved more than half the skin since the last build.
   bool needs_rebuild(const sim::ParticleState& state) const;
+  /// Whether the list has been built for as many owned grains and ghosts as `state` has (if not,
+  /// it must be rebuilt whatever the grains did).
+  bool built_for(const sim::ParticleState& state) const {
+    return builds_ > 0 && state.owned == owned_at_build_ && state.size() == size_at_build_;
+  }
+  /// Whether grain i, now at x, has moved more than half the skin since the last build (needs
+  /// built_for): needs_rebuild one grain at a time, for loops that visit the grains anyway.
+  bool moved_too_far(std::size_t i, const Vec3& x) const {
+    return norm2(x - positions_at_build_[i]) > 0.25 * skin_ * skin_;
+  }
 
   /// Non-zero contact histories keyed by (smaller id, larger id), for checkpoints and tests.
   struct StoredHistory {

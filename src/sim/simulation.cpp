@@ -128,6 +128,15 @@ double Simulation::interaction_range() const {
   return 2.0 * r_max + neighbors_.skin();
 }
 
+bool Simulation::outside_periodic_box(const Vec3& x) const {
+  const double c[] = {x.x, x.y, x.z};
+  const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
+  const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
+  bool outside = false;
+  for (int a = 0; a < 3; ++a) outside |= options_.periodic[a] && !(c[a] >= lo[a] && c[a] < hi[a]);
+  return outside;
+}
+
 bool Simulation::wrap_positions() {
   ParticleState& s = state_;
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
@@ -183,9 +192,11 @@ void Simulation::make_ghosts() {
   update_ghosts();
 }
 
-void Simulation::update_ghosts() {
+void Simulation::update_ghosts() { update_ghosts(state_.owned, state_.size()); }
+
+void Simulation::update_ghosts(std::size_t begin, std::size_t end) {
   ParticleState& s = state_;
-  for (std::size_t g = s.owned; g < s.size(); ++g) {
+  for (std::size_t g = begin; g < end; ++g) {
     const std::size_t k = g - s.owned;
     const std::size_t owner = s.ghost_owner[k];
     s.position[g] = s.position[owner] + s.ghost_shift[k];
@@ -496,7 +507,15 @@ void Simulation::step() {
   lap(phase_times_.neighbors);
   accel_old.resize(s.owned);
   alpha_old.resize(s.owned);
+  drift_velocity_.resize(s.size());
+  drift_angular_velocity_.resize(s.size());
   const std::size_t blocks = block_count();
+  // Whether the list can be kept is found by the drift loop and the ghosts' update, each
+  // block noting whether a grain of it left the periodic box or moved too far.
+  const bool check_moves = !reorder && neighbors_.built_for(s);
+  block_moves_.assign(blocks, 0);
+  const std::size_t ghost_blocks = (s.size() - s.owned + block_rows - 1) / block_rows;
+  ghost_moves_.assign(ghost_blocks, 0);
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
@@ -518,13 +537,42 @@ void Simulation::step() {
         drift_angular_velocity_[i] = s.angular_velocity[i];
         s.velocity[i] += half * accel_old[i];
         s.angular_velocity[i] += half * alpha_old[i];
+        if (periodic_ && outside_periodic_box(s.position[i])) block_moves_[b] |= left_box;
+        if (check_moves && neighbors_.moved_too_far(i, s.position[i])) block_moves_[b] |= moved_far;
+      }
+    }
+    // Every thread reads the same flags after the loop's barrier: all or none update the ghosts.
+    const bool any_left = std::any_of(block_moves_.begin(), block_moves_.end(),
+                                      [](unsigned char m) { return (m & left_box) != 0; });
+    if (periodic_ && check_moves && !any_left) {
+#pragma omp for schedule(static)
+      for (std::size_t gb = 0; gb < ghost_blocks; ++gb) {
+        const std::size_t begin = s.owned + gb * block_rows;
+        const std::size_t end = std::min(s.size(), begin + block_rows);
+        update_ghosts(begin, end);
+        for (std::size_t g = begin; g < end; ++g) {
+          if (neighbors_.moved_too_far(g, s.position[g])) ghost_moves_[gb] = moved_far;
+        }
       }
     }
 #pragma omp single
     {
       time_ += dt;
       lap(phase_times_.integration);
-      update_neighbors(reorder);
+      const bool moved = std::any_of(block_moves_.begin(), block_moves_.end(),
+                                     [](unsigned char m) { return m != 0; }) ||
+                         std::any_of(ghost_moves_.begin(), ghost_moves_.end(),
+                                     [](unsigned char m) { return m != 0; });
+      if (!check_moves || moved) {
+        // As update_neighbors(true), but wrapping only when a grain left the box.
+        if (periodic_) {
+          if (any_left) wrap_positions();
+          make_ghosts();
+        }
+        drift_velocity_.resize(s.size());
+        drift_angular_velocity_.resize(s.size());
+        neighbors_.update(s, true);
+      }
       lap(phase_times_.neighbors);
       for (const auto& field : fields_) field_power += field->dissipated_power(s);
       prepare_forces();

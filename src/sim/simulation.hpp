@@ -165,10 +165,13 @@ class Simulation {
   double interaction_range() const;
   /// Wraps owned grains that left the periodic box back into it; true if any did.
   bool wrap_positions();
+  /// Whether x lies outside the box along a periodic axis (wrap_positions would move it).
+  bool outside_periodic_box(const Vec3& x) const;
   /// Makes the ghost images of the grains near the periodic faces.
   void make_ghosts();
   /// Moves the ghosts with their owners (between neighbour-list builds).
   void update_ghosts();
+  void update_ghosts(std::size_t begin, std::size_t end);  ///< ghosts [begin, end) only
   /// Wraps, refreshes ghosts and the neighbour list as needed, before a force evaluation.
   void update_neighbors(bool force_rebuild);
   void reorder_grains();
@@ -225,7 +228,11 @@ class Simulation {
   std::vector<std::uint32_t> ghost_offsets_;      ///< per owned grain: where its ghosts are listed
   std::vector<std::uint32_t> ghosts_by_owner_;    ///< ghost indices grouped by owner
   std::vector<contact::ContactTally> block_tallies_;  ///< per block: its pairs' tally
-  std::vector<contact::ContactTally> wall_tallies_;   ///< per block: its walls' tally
+  // Per block of owned grains and of ghosts, during a step: whether one left the periodic box
+  // (left_box) or moved more than half the skin (moved_far) since the list was built.
+  static constexpr unsigned char left_box = 1, moved_far = 2;
+  std::vector<unsigned char> block_moves_, ghost_moves_;
+  std::vector<contact::ContactTally> wall_tallies_;  ///< per block: its walls' tally
 };
 
 }  // namespace regolith::sim
