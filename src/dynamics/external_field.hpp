@@ -24,7 +24,8 @@ class ExternalField {
   virtual ~ExternalField() = default;
   /// Adds this field's force [N] on each grain of `grains` (owned ones) to `force`. The
   /// simulation calls it for disjoint ranges from several threads at once, so it writes only
-  /// those grains' forces and changes nothing else.
+  /// those grains' forces, changes nothing else, and reads no other grain's velocity (a
+  /// finished range's grains get their closing kick meanwhile).
   virtual void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
                           std::vector<Vec3>& force) const = 0;
   /// [J] potential energy of the owned grains in this field at `time` (0 if it has none).

@@ -374,8 +374,9 @@ void Simulation::pair_forces(const Law& law) {
 
 // By the blocks of the pair loop (a grain's data stays with one thread), after it: what the
 // pairs did to grains outside their blocks, then walls, then fields. Each grain's force adds up
-// in the same order (pairs, slots, walls, fields) on any thread count.
-void Simulation::cross_wall_and_field_forces() {
+// in the same order (pairs, slots, walls, fields) on any thread count. A block's forces are then
+// complete, so a step's closing kick runs here too, while the block is in cache.
+void Simulation::cross_wall_and_field_forces(bool closing_kick) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const std::size_t blocks = block_count();
@@ -427,6 +428,13 @@ void Simulation::cross_wall_and_field_forces() {
     }
     for (const auto& field : fields_) field->add_forces(s, time_, {b * block_rows, end}, s.force);
     wall_tallies_[b] = tally;
+    if (!closing_kick) continue;
+    const double half = 0.5 * dt;
+    for (std::size_t i = b * block_rows; i < end; ++i) {
+      // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
+      s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old_[i]);
+      s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old_[i]);
+    }
   }
 }
 
@@ -447,7 +455,7 @@ void Simulation::compute_forces() {
   {
 #pragma omp single
     prepare_forces();
-    forces_in_team();
+    forces_in_team(false);
   }
 }
 
@@ -461,13 +469,13 @@ void Simulation::prepare_forces() {
 
 // Run by every thread of a team: the loops are shared out (the same contiguous share of grains
 // to a thread in each), the serial parts run on one thread between the loops' barriers.
-void Simulation::forces_in_team() {
+void Simulation::forces_in_team(bool closing_kick) {
   std::visit([&](const auto& law) { pair_forces(law); }, law_);
   if (options_.time_phases) {  // the same on every thread, so all or none meet the barrier
 #pragma omp single
     lap(phase_times_.pair_forces);
   }
-  cross_wall_and_field_forces();
+  cross_wall_and_field_forces(closing_kick);
   // Only the tally and the clock here: the team goes on without waiting (nothing after this
   // reads them before the team's next barrier).
 #pragma omp single nowait
@@ -577,15 +585,7 @@ void Simulation::step() {
       for (const auto& field : fields_) field_power += field->dissipated_power(s);
       prepare_forces();
     }
-    forces_in_team();
-#pragma omp for schedule(static)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      for (std::size_t i = b * block_rows, end = block_end(b); i < end; ++i) {
-        // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
-        s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old[i]);
-        s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old[i]);
-      }
-    }
+    forces_in_team(true);  // with the closing kick
   }
   lap(phase_times_.integration);
   dissipated_.dissipated_normal_damping += tally_.normal_damping;

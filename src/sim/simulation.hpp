@@ -54,10 +54,10 @@ struct SimulationOptions {
 
 /// Wall-clock seconds spent in each phase of the steps taken with time_phases on.
 struct PhaseTimes {
-  double integration = 0.0;  ///< the two kicks and the drift
-  double neighbors = 0.0;    ///< wrapping, ghosts, list checks and rebuilds
-  double pair_forces = 0.0;  ///< the contact law over the list, ghost forces folded
-  double walls_and_fields = 0.0;
+  double integration = 0.0;  ///< the first kick and the drift, with the list check and ghost moves
+  double neighbors = 0.0;    ///< wrapping, making ghosts, list rebuilds
+  double pair_forces = 0.0;  ///< the contact law over the list
+  double walls_and_fields = 0.0;  ///< other blocks' and ghosts' shares, walls, fields, last kick
   double total() const { return integration + neighbors + pair_forces + walls_and_fields; }
 };
 
@@ -157,7 +157,9 @@ class Simulation {
   /// Serial, before forces_in_team: the slots after a list rebuild, cleared tallies, the walls
   /// moved to the current time.
   void prepare_forces();
-  void forces_in_team();
+  /// closing_kick: also the step's last half kick, block by block as the forces are complete
+  /// (step() only; the fields must then read no other block's velocities).
+  void forces_in_team(bool closing_kick);
   void start_phase_clock();
   void lap(double& bucket);  // adds the time since the last lap to bucket (time_phases only)
   bool is_periodic() const { return periodic_; }
@@ -179,7 +181,7 @@ class Simulation {
   void pair_forces(const Law& law);
   /// After a list rebuild: the slots of the entries that reach outside their row's block.
   void index_cross_entries();
-  void cross_wall_and_field_forces();
+  void cross_wall_and_field_forces(bool closing_kick);
 
   ParticleState state_;
   contact::ContactParameters contact_;
@@ -208,9 +210,9 @@ class Simulation {
   std::vector<Vec3> drift_velocity_;  // v(t + dt/2) of the current step, for the springs
   std::vector<Vec3> drift_angular_velocity_;
   // Threads: rows are cut into fixed blocks (independent of the thread count) that each write
-  // only their own grains; see pair_forces(). Every loop over grains gives each thread the same
-  // contiguous share of the index range at every step, so a grain's data stays in one core's
-  // cache; the threads then scale as far as a share of indices is a region of space.
+  // only their own grains; see pair_forces(). Every loop over grains walks these blocks, so each
+  // thread gets the same contiguous share of the index range at every step: a grain's data stays in
+  // one core's cache; the threads then scale as far as a share of indices is a region of space.
   static constexpr std::size_t block_rows = 256;
   std::size_t block_count() const { return (state_.owned + block_rows - 1) / block_rows; }
   /// One past the last row of block b.
