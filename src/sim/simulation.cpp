@@ -431,9 +431,11 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
     if (!closing_kick) continue;
     const double half = 0.5 * dt;
     for (std::size_t i = b * block_rows; i < end; ++i) {
-      // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 = v* + (a(t+dt) - a(t)) dt/2
-      s.velocity[i] += half * (s.force[i] * s.inverse_mass[i] - accel_old_[i]);
-      s.angular_velocity[i] += half * (s.torque[i] * s.inverse_inertia[i] - alpha_old_[i]);
+      // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, from the drift's velocity (not by correcting the
+      // prediction v*: that would need a(t) kept per grain, 48 bytes more to write and read).
+      s.velocity[i] = drift_velocity_[i] + half * (s.force[i] * s.inverse_mass[i]);
+      s.angular_velocity[i] =
+          drift_angular_velocity_[i] + half * (s.torque[i] * s.inverse_inertia[i]);
     }
   }
 }
@@ -505,16 +507,12 @@ void Simulation::step() {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const double half = 0.5 * dt;
-  std::vector<Vec3>& accel_old = accel_old_;
-  std::vector<Vec3>& alpha_old = alpha_old_;
   start_phase_clock();
   // The contact histories follow the grains by id through the forced rebuild.
   const bool reorder =
       options_.reorder_interval > 0 && steps_ % options_.reorder_interval == 0 && s.owned > 0;
   if (reorder) reorder_grains();
   lap(phase_times_.neighbors);
-  accel_old.resize(s.owned);
-  alpha_old.resize(s.owned);
   drift_velocity_.resize(s.size());
   drift_angular_velocity_.resize(s.size());
   const std::size_t blocks = block_count();
@@ -535,16 +533,16 @@ void Simulation::step() {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < blocks; ++b) {
       for (std::size_t i = b * block_rows, end = block_end(b); i < end; ++i) {
-        accel_old[i] = s.force[i] * s.inverse_mass[i];
-        alpha_old[i] = s.torque[i] * s.inverse_inertia[i];
+        const Vec3 accel = s.force[i] * s.inverse_mass[i];
+        const Vec3 alpha = s.torque[i] * s.inverse_inertia[i];
         // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
-        s.velocity[i] += half * accel_old[i];
-        s.angular_velocity[i] += half * alpha_old[i];
+        s.velocity[i] += half * accel;
+        s.angular_velocity[i] += half * alpha;
         s.position[i] += dt * s.velocity[i];
         drift_velocity_[i] = s.velocity[i];
         drift_angular_velocity_[i] = s.angular_velocity[i];
-        s.velocity[i] += half * accel_old[i];
-        s.angular_velocity[i] += half * alpha_old[i];
+        s.velocity[i] += half * accel;
+        s.angular_velocity[i] += half * alpha;
         if (periodic_ && outside_periodic_box(s.position[i])) block_moves_[b] |= left_box;
         if (check_moves && neighbors_.moved_too_far(i, s.position[i])) block_moves_[b] |= moved_far;
       }

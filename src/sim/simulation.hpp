@@ -202,8 +202,6 @@ class Simulation {
   bool overlap_warned_ = false;
   std::vector<std::string> warnings_;
   std::size_t reorders_ = 0;
-  std::vector<Vec3> accel_old_;  // scratch of step(), kept to avoid an allocation per step
-  std::vector<Vec3> alpha_old_;
   bool periodic_ = false;
   PhaseTimes phase_times_;
   std::chrono::steady_clock::time_point phase_mark_;
