@@ -128,15 +128,6 @@ double Simulation::interaction_range() const {
   return 2.0 * r_max + neighbors_.skin();
 }
 
-bool Simulation::outside_periodic_box(const Vec3& x) const {
-  const double c[] = {x.x, x.y, x.z};
-  const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
-  const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
-  bool outside = false;
-  for (int a = 0; a < 3; ++a) outside |= options_.periodic[a] && !(c[a] >= lo[a] && c[a] < hi[a]);
-  return outside;
-}
-
 bool Simulation::wrap_positions() {
   ParticleState& s = state_;
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
