@@ -118,7 +118,7 @@ Simulation::Simulation(SimulationSetup setup)
     }
   }
   state_.clear_ghosts();
-  update_neighbors(true);
+  rebuild_neighbors();
   compute_forces();
 }
 
@@ -128,21 +128,20 @@ double Simulation::interaction_range() const {
   return 2.0 * r_max + neighbors_.skin();
 }
 
-bool Simulation::wrap_positions() {
+void Simulation::wrap_positions() {
   ParticleState& s = state_;
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
   const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
-  bool wrapped = false;
   for (std::size_t i = 0; i < s.owned; ++i) {
+    if (!outside_periodic_box(s.position[i])) continue;
     double* x[] = {&s.position[i].x, &s.position[i].y, &s.position[i].z};
     for (int a = 0; a < 3; ++a) {
-      if (!options_.periodic[a] || (*x[a] >= lo[a] && *x[a] < hi[a])) continue;
+      // An axis already inside the box gets floor(...) = 0: it is left as it is.
+      if (!options_.periodic[a]) continue;
       const double length = hi[a] - lo[a];
       *x[a] -= length * std::floor((*x[a] - lo[a]) / length);
-      wrapped = true;
     }
   }
-  return wrapped;
 }
 
 void Simulation::make_ghosts() {
@@ -198,21 +197,13 @@ void Simulation::update_ghosts(std::size_t begin, std::size_t end) {
   }
 }
 
-void Simulation::update_neighbors(bool force_rebuild) {
+void Simulation::rebuild_neighbors() {
+  if (periodic_) {
+    wrap_positions();
+    make_ghosts();
+  }
   drift_velocity_.resize(state_.size());
   drift_angular_velocity_.resize(state_.size());
-  if (!periodic_) {
-    neighbors_.update(state_, force_rebuild);
-    return;
-  }
-  // Wrapping as soon as a grain crosses a face (not at list builds) keeps the trajectory
-  // independent of when the list happens to be rebuilt, so a resumed run matches bit for bit.
-  const bool wrapped = wrap_positions();
-  if (!force_rebuild && !wrapped) {
-    update_ghosts();
-    if (!neighbors_.needs_rebuild(state_)) return;
-  }
-  make_ghosts();
   neighbors_.update(state_, true);
 }
 
@@ -418,7 +409,7 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
       }
     }
     for (const auto& field : fields_) field->add_forces(s, time_, {b * block_rows, end}, s.force);
-    wall_tallies_[b] = tally;
+    block_tallies_[b] += tally;  // the walls' entries of a pair tally are zero: no bit moves
     if (!closing_kick) continue;
     const double half = 0.5 * dt;
     for (std::size_t i = b * block_rows; i < end; ++i) {
@@ -456,7 +447,6 @@ void Simulation::prepare_forces() {
   if (indexed_build_ != neighbors_.builds()) index_cross_entries();
   tally_ = {};
   block_tallies_.assign(block_count(), contact::ContactTally{});
-  wall_tallies_.assign(block_count(), contact::ContactTally{});
   for (const auto& wall : walls_) wall->set_time(time_);
 }
 
@@ -474,7 +464,6 @@ void Simulation::forces_in_team(bool closing_kick) {
 #pragma omp single nowait
   {
     for (const auto& t : block_tallies_) tally_ += t;
-    for (const auto& t : wall_tallies_) tally_ += t;
     lap(phase_times_.walls_and_fields);
     max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
     if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
@@ -507,12 +496,11 @@ void Simulation::step() {
   drift_velocity_.resize(s.size());
   drift_angular_velocity_.resize(s.size());
   const std::size_t blocks = block_count();
-  // Whether the list can be kept is found by the drift loop and the ghosts' update, each
-  // block noting whether a grain of it left the periodic box or moved too far.
+  // Whether the list can be kept is found by the drift loop, each block noting whether a grain
+  // of it left the periodic box or moved too far.
   const bool check_moves = !reorder && neighbors_.built_for(s);
   block_moves_.assign(blocks, 0);
   const std::size_t ghost_blocks = (s.size() - s.owned + block_rows - 1) / block_rows;
-  ghost_moves_.assign(ghost_blocks, 0);
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
@@ -534,42 +522,30 @@ void Simulation::step() {
         drift_angular_velocity_[i] = s.angular_velocity[i];
         s.velocity[i] += half * accel;
         s.angular_velocity[i] += half * alpha;
-        if (periodic_ && outside_periodic_box(s.position[i])) block_moves_[b] |= left_box;
-        if (check_moves && neighbors_.moved_too_far(i, s.position[i])) block_moves_[b] |= moved_far;
+        // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the
+        // trajectory independent of when the list happens to be rebuilt, so a resumed run
+        // matches bit for bit: a grain out of the box asks for a rebuild, which wraps it.
+        if (periodic_ && outside_periodic_box(s.position[i])) block_moves_[b] = true;
+        if (check_moves && neighbors_.moved_too_far(i, s.position[i])) block_moves_[b] = true;
       }
     }
-    // Every thread reads the same flags after the loop's barrier: all or none update the ghosts.
-    const bool any_left = std::any_of(block_moves_.begin(), block_moves_.end(),
-                                      [](unsigned char m) { return (m & left_box) != 0; });
-    if (periodic_ && check_moves && !any_left) {
+    // Every thread reads the same flags after the loop's barrier: all or none move the ghosts
+    // (a rebuild remakes them). A ghost moves with its owner by a fixed shift, so the owners'
+    // flags speak for it.
+    const bool rebuild = !check_moves || std::any_of(block_moves_.begin(), block_moves_.end(),
+                                                     [](unsigned char m) { return m != 0; });
+    if (periodic_ && !rebuild) {
 #pragma omp for schedule(static)
       for (std::size_t gb = 0; gb < ghost_blocks; ++gb) {
         const std::size_t begin = s.owned + gb * block_rows;
-        const std::size_t end = std::min(s.size(), begin + block_rows);
-        update_ghosts(begin, end);
-        for (std::size_t g = begin; g < end; ++g) {
-          if (neighbors_.moved_too_far(g, s.position[g])) ghost_moves_[gb] = moved_far;
-        }
+        update_ghosts(begin, std::min(s.size(), begin + block_rows));
       }
     }
 #pragma omp single
     {
       time_ += dt;
       lap(phase_times_.integration);
-      const bool moved = std::any_of(block_moves_.begin(), block_moves_.end(),
-                                     [](unsigned char m) { return m != 0; }) ||
-                         std::any_of(ghost_moves_.begin(), ghost_moves_.end(),
-                                     [](unsigned char m) { return m != 0; });
-      if (!check_moves || moved) {
-        // As update_neighbors(true), but wrapping only when a grain left the box.
-        if (periodic_) {
-          if (any_left) wrap_positions();
-          make_ghosts();
-        }
-        drift_velocity_.resize(s.size());
-        drift_angular_velocity_.resize(s.size());
-        neighbors_.update(s, true);
-      }
+      if (rebuild) rebuild_neighbors();
       lap(phase_times_.neighbors);
       for (const auto& field : fields_) field_power += field->dissipated_power(s);
       prepare_forces();
@@ -647,7 +623,7 @@ void Simulation::restore(const Snapshot& snapshot) {
   overlap_warned_ = snapshot.overlap_warned;
   // The forces stored with the grains are those of the interrupted step (evaluated with its
   // predicted velocities); they must not be recomputed, or the continuation would differ.
-  update_neighbors(true);
+  rebuild_neighbors();
   neighbors_.restore_histories(state_, snapshot.histories);
 }
 
@@ -679,7 +655,7 @@ ParticleState Simulation::remove_grains(const std::vector<std::uint8_t>& remove)
   }
   for (const auto& field : fields_)
     dissipated_.carried_off += field->potential_energy(removed, time_);
-  update_neighbors(true);
+  rebuild_neighbors();
   neighbors_.restore_histories(state_, histories);
   return removed;
 }

@@ -165,8 +165,8 @@ class Simulation {
   bool is_periodic() const { return periodic_; }
   /// [m] the largest pair's contact range plus the skin: the neighbour cell and ghost margin.
   double interaction_range() const;
-  /// Wraps owned grains that left the periodic box back into it; true if any did.
-  bool wrap_positions();
+  /// Wraps owned grains that left the periodic box back into it.
+  void wrap_positions();
   /// Whether x lies outside the box along a periodic axis (wrap_positions would move it).
   bool outside_periodic_box(const Vec3& x) const {  // inline: the drift loop calls it per grain
     const auto out = [&](int axis, double c, double lo, double hi) {
@@ -181,8 +181,8 @@ class Simulation {
   /// Moves the ghosts with their owners (between neighbour-list builds).
   void update_ghosts();
   void update_ghosts(std::size_t begin, std::size_t end);  ///< ghosts [begin, end) only
-  /// Wraps, refreshes ghosts and the neighbour list as needed, before a force evaluation.
-  void update_neighbors(bool force_rebuild);
+  /// Wraps, makes the ghosts and rebuilds the neighbour list.
+  void rebuild_neighbors();
   void reorder_grains();
   template <class Law>
   void pair_forces(const Law& law);
@@ -234,12 +234,10 @@ class Simulation {
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target
   std::vector<std::uint32_t> ghost_offsets_;      ///< per owned grain: where its ghosts are listed
   std::vector<std::uint32_t> ghosts_by_owner_;    ///< ghost indices grouped by owner
-  std::vector<contact::ContactTally> block_tallies_;  ///< per block: its pairs' tally
-  // Per block of owned grains and of ghosts, during a step: whether one left the periodic box
-  // (left_box) or moved more than half the skin (moved_far) since the list was built.
-  static constexpr unsigned char left_box = 1, moved_far = 2;
-  std::vector<unsigned char> block_moves_, ghost_moves_;
-  std::vector<contact::ContactTally> wall_tallies_;  ///< per block: its walls' tally
+  std::vector<contact::ContactTally> block_tallies_;  ///< per block: its pairs' and walls' tally
+  // Per block of owned grains, during a step: whether one left the periodic box or moved more
+  // than half the skin since the list was built (either asks for a rebuild).
+  std::vector<unsigned char> block_moves_;
 };
 
 }  // namespace regolith::sim
