@@ -43,7 +43,7 @@ NeighborList::NeighborList(double skin) : skin_(skin) {
 }
 
 bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
-  if (state.owned != owned_at_build_ || state.size() != size_at_build_) return true;
+  if (!built_for(state)) return true;
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (moved_too_far(i, state.position[i])) return true;
   }
