@@ -208,6 +208,7 @@ int main(int argc, char** argv) {
       for (const int t : threads) {
         std::vector<double> rates;
         double memory = 0.0;
+        double engine = 0.0;
         for (int r = 0; r < repeats; ++r) {
           auto sim = bench::make_bed_simulation(big, big_box, false, t, reorder_interval);
           sim->run(10);
@@ -216,13 +217,14 @@ int main(int argc, char** argv) {
           rates.push_back(static_cast<double>(n) * static_cast<double>(big_steps) /
                           seconds_since(t0) / t);
           memory = std::max(memory, (resident_bytes() - rss_before) / static_cast<double>(n));
+          engine = static_cast<double>(sim->heap_bytes()) / static_cast<double>(n);
         }
         const Spread s = spread(rates);
         fmt::print(
             "  {:>8} grains, {} thread{}: {:.4g} per core (min {:.4g}, max {:.4g}), "
-            "ratio {:.2f}; {:.0f} bytes per grain resident; {} steps\n",
-            n, t, t > 1 ? "s" : "", s.median, s.min, s.max, s.median / one_thread_rate, memory,
-            big_steps);
+            "ratio {:.2f}; bytes per grain: {:.0f} held by the engine, {:.0f} resident; {} steps\n",
+            n, t, t > 1 ? "s" : "", s.median, s.min, s.max, s.median / one_thread_rate, engine,
+            memory, big_steps);
       }
     }
   }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/heap_bytes.hpp"
+
 namespace regolith::neighbor {
 
 namespace {
@@ -48,6 +50,11 @@ bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
     if (moved_too_far(i, state.position[i])) return true;
   }
   return false;
+}
+
+std::size_t NeighborList::heap_bytes() const {
+  return regolith::heap_bytes(offsets_, neighbors_, histories_, positions_at_build_, ids_at_build_,
+                              cell_of_, cell_start_, sorted_);
 }
 
 bool NeighborList::update(const sim::ParticleState& state, bool force_rebuild) {

@@ -33,6 +33,8 @@ class NeighborList {
   std::size_t entries() const { return neighbors_.size(); }
   std::size_t builds() const { return builds_; }
   double skin() const { return skin_; }
+  /// Bytes the list, its histories and its scratch hold on the heap.
+  std::size_t heap_bytes() const;
 
   /// True when some grain has moved more than half the skin since the last build.
   bool needs_rebuild(const sim::ParticleState& state) const;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/constants.hpp"
+#include "core/heap_bytes.hpp"
 
 namespace regolith::sim {
 
@@ -152,6 +153,12 @@ void ParticleState::set_fixed(std::size_t i, bool is_fixed) {
     velocity[i] = {};
     angular_velocity[i] = {};
   }
+}
+
+std::size_t ParticleState::heap_bytes() const {
+  return regolith::heap_bytes(id, position, velocity, angular_velocity, force, torque, radius, mass,
+                              inverse_mass, inverse_inertia, fixed, material, tag, ghost_owner,
+                              ghost_shift);
 }
 
 }  // namespace regolith::sim

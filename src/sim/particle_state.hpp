@@ -58,6 +58,9 @@ struct ParticleState {
 
   /// Makes grain i fixed (kinematic, zero velocity and spin) or free.
   void set_fixed(std::size_t i, bool is_fixed);
+
+  /// Bytes the columns hold on the heap (ghosts included).
+  std::size_t heap_bytes() const;
 };
 
 }  // namespace regolith::sim

@@ -11,6 +11,7 @@
 
 #include "contact/contact_batch.hpp"
 #include "contact/hertz.hpp"
+#include "core/heap_bytes.hpp"
 #include "core/input_error.hpp"
 #include "sim/spatial_order.hpp"
 
@@ -120,6 +121,14 @@ Simulation::Simulation(SimulationSetup setup)
   state_.clear_ghosts();
   rebuild_neighbors();
   compute_forces();
+}
+
+std::size_t Simulation::heap_bytes() const {
+  return state_.heap_bytes() + neighbors_.heap_bytes() +
+         regolith::heap_bytes(e_star_, e_star_wall_, drift_velocity_, drift_angular_velocity_,
+                              cross_slot_, cross_offsets_, cross_by_target_, block_slot_begin_,
+                              cross_force_, cross_torque_, ghost_offsets_, ghosts_by_owner_,
+                              block_tallies_, block_moves_);
 }
 
 double Simulation::interaction_range() const {

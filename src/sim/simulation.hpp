@@ -109,6 +109,9 @@ class Simulation {
   const contact::ContactTally& last_tally() const { return tally_; }
   EnergyLedger energy() const;
   const neighbor::NeighborList& neighbors() const { return neighbors_; }
+  /// Bytes the engine holds on the heap for its grains: their state, the neighbour list with
+  /// its contact histories, and the step's per-grain and per-pair arrays.
+  std::size_t heap_bytes() const;
   /// Largest overlap / radius seen so far in the run.
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   const PhaseTimes& phase_times() const { return phase_times_; }
