@@ -4,7 +4,7 @@
 //   - contacts per grain and neighbour-list rebuilds,
 //   - where a step's time goes (pair forces, walls and fields, neighbour list, integration),
 //   - the bare contact kernel's cost per step and the whole step's ratio to it,
-// and with --scaling the rate per core of the same bed made 10, 100 and 200 times longer
+// and with --scaling the rate per core of the same bed made 10, 100 and 200 times wider
 // (5e4, 5e5, 1e6 grains) with the memory per grain. Settled beds are written as CSV for
 // bench/compare_lammps.py, which bench/run_bed_benchmark.sh runs in the same invocation.
 
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
                  "the bed's own order along x)")
       ->capture_default_str();
   app.add_flag("--scaling", scaling,
-               "Also time the 0.3 m bed made 10, 100 and 200 times longer (5e4, 5e5, 1e6 "
+               "Also time the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 "
                "grains) and report memory per grain");
   CLI11_PARSE(app, argc, argv);
 
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
   if (scaling && first_bed.owned > 0) {
     const bench::BedBox box{bench::bed_length, widths.front()};
     fmt::print(
-        "scaling ({} m bed made longer; per core, ratio to the {}-grain 1-thread rate "
+        "scaling ({} m bed made wider; per core, ratio to the {}-grain 1-thread rate "
         "{:.4g}):\n",
         widths.front(), grains, one_thread_rate);
     for (const std::size_t copies : {std::size_t{10}, std::size_t{100}, std::size_t{200}}) {

@@ -91,12 +91,12 @@ std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed
                                                    std::size_t copies) {
   sim::ParticleState s;
   for (std::size_t c = 0; c < copies; ++c) {
-    const Vec3 shift{static_cast<double>(c) * box.length, 0.0, 0.0};
+    const Vec3 shift{0.0, static_cast<double>(c) * box.width, 0.0};
     for (std::size_t i = 0; i < bed.owned; ++i) {
       s.add_grain(s.owned, bed.position[i] + shift, {}, {}, bed.radius[i], 3200.0, false);
     }
   }
-  return {std::move(s), BedBox{static_cast<double>(copies) * box.length, box.width}};
+  return {std::move(s), BedBox{box.length, static_cast<double>(copies) * box.width}};
 }
 
 }  // namespace regolith::bench

@@ -42,7 +42,8 @@ sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed
 /// them; the bed is also written to `csv` (a grain CSV, for the LAMMPS run).
 sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv);
 
-/// `copies` of a settled bed side by side along x, in a box `copies` times longer.
+/// `copies` of a settled bed side by side across it (along y), in a box `copies` times wider:
+/// the bed of issue 4's scaling target, as thick and as dense as the original.
 std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed, const BedBox& box,
                                                    std::size_t copies);
 

@@ -3,7 +3,7 @@
 # settled beds, model and step count:
 #   1-2. grain-steps/s on 1 and 2 threads (regolith) and 1 and 2 MPI ranks (LAMMPS), both beds,
 #        with the ratios;
-#   3.   the 0.3 m bed made 10, 100 and 200 times longer (5e4, 5e5, 1e6 grains): rate per core
+#   3.   the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 grains): rate per core
 #        and memory per grain;
 #   4.   the step's breakdown and its ratio to the bare contact kernel, and the kernel alone
 #        under Google Benchmark.
