@@ -227,13 +227,17 @@ void Simulation::index_cross_entries() {
   cross_offsets_.assign(s.size() + 1, 0);
   std::uint32_t slots = 0;
   block_slot_begin_.clear();
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    if (i % block_rows == 0) block_slot_begin_.push_back(slots);
-    for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
-      const std::size_t j = neighbors_.neighbor(e);
-      if (j < s.owned && j / block_rows == i / block_rows) continue;
-      cross_slot_[e] = slots++;
-      ++cross_offsets_[j + 1];
+  for (std::size_t b = 0, blocks = block_count(); b < blocks; ++b) {
+    block_slot_begin_.push_back(slots);
+    const std::size_t begin = block_begin(b);
+    const std::size_t end = block_end(b);
+    for (std::size_t i = begin; i < end; ++i) {
+      for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
+        const std::size_t j = neighbors_.neighbor(e);
+        if (j >= begin && j < end) continue;  // (a ghost's index is past every block's)
+        cross_slot_[e] = slots++;
+        ++cross_offsets_[j + 1];
+      }
     }
   }
   block_slot_begin_.push_back(slots);
@@ -321,11 +325,11 @@ void Simulation::pair_forces(const Law& law) {
     std::fill(cross_force_.begin() + slots_begin, cross_force_.begin() + slots_end, Vec3{});
     std::fill(cross_torque_.begin() + slots_begin, cross_torque_.begin() + slots_end, Vec3{});
     const std::size_t row_end = block_end(b);
-    for (std::size_t i = b * block_rows; i < row_end; ++i) {
+    for (std::size_t i = block_begin(b); i < row_end; ++i) {
       s.force[i] = {};
       s.torque[i] = {};
     }
-    for (std::size_t i = b * block_rows; i < row_end; ++i) {
+    for (std::size_t i = block_begin(b); i < row_end; ++i) {
       // Grain i's columns, read once for all its pairs (the batch's stores could alias them).
       const Vec3 x_i = s.position[i];
       const double r_i = s.radius[i];
@@ -382,7 +386,7 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t end = block_end(b);
-    for (std::size_t i = b * block_rows; i < end; ++i) {
+    for (std::size_t i = block_begin(b); i < end; ++i) {
       Vec3 force = s.force[i];
       Vec3 torque = s.torque[i];
       add_slots(i, force, torque);
@@ -396,7 +400,7 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
       s.torque[i] = torque;
     }
     contact::ContactTally tally;
-    for (std::size_t i = b * block_rows; i < end; ++i) {
+    for (std::size_t i = block_begin(b); i < end; ++i) {
       if (s.fixed[i]) continue;
       for (const auto& wall : walls_) {
         if (!wall->may_touch(s.position[i], s.radius[i])) continue;
@@ -417,11 +421,11 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
         ++tally.wall_contacts;
       }
     }
-    for (const auto& field : fields_) field->add_forces(s, time_, {b * block_rows, end}, s.force);
+    for (const auto& field : fields_) field->add_forces(s, time_, {block_begin(b), end}, s.force);
     block_tallies_[b] += tally;  // the walls' entries of a pair tally are zero: no bit moves
     if (!closing_kick) continue;
     const double half = 0.5 * dt;
-    for (std::size_t i = b * block_rows; i < end; ++i) {
+    for (std::size_t i = block_begin(b); i < end; ++i) {
       // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, from the drift's velocity (not by correcting the
       // prediction v*: that would need a(t) kept per grain, 48 bytes more to write and read).
       s.velocity[i] = drift_velocity_[i] + half * (s.force[i] * s.inverse_mass[i]);
@@ -520,7 +524,7 @@ void Simulation::step() {
   {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < blocks; ++b) {
-      for (std::size_t i = b * block_rows, end = block_end(b); i < end; ++i) {
+      for (std::size_t i = block_begin(b), end = block_end(b); i < end; ++i) {
         const Vec3 accel = s.force[i] * s.inverse_mass[i];
         const Vec3 alpha = s.torque[i] * s.inverse_inertia[i];
         // Half kick, drift, then predict the end-of-step velocity for the force evaluation.

@@ -221,12 +221,18 @@ class Simulation {
   // only their own grains; see pair_forces(). Every loop over grains walks these blocks, so each
   // thread gets the same contiguous share of the index range at every step: a grain's data stays in
   // one core's cache; the threads then scale as far as a share of indices is a region of space.
+  // The blocks are of equal size (to a row) and, beyond one, even in number, about block_rows
+  // each: two threads get equal shares (256-row blocks left 2560 and 2440 of 5000 rows).
   static constexpr std::size_t block_rows = 256;
-  std::size_t block_count() const { return (state_.owned + block_rows - 1) / block_rows; }
-  /// One past the last row of block b.
-  std::size_t block_end(std::size_t b) const {
-    return std::min(state_.owned, (b + 1) * block_rows);
+  std::size_t block_count() const {
+    const std::size_t blocks = (state_.owned + block_rows - 1) / block_rows;
+    return blocks > 1 ? blocks + blocks % 2 : blocks;
   }
+  /// First row of block b; block_begin(block_count()) is one past the last row.
+  std::size_t block_begin(std::size_t b) const {
+    return b == 0 ? 0 : b * state_.owned / block_count();
+  }
+  std::size_t block_end(std::size_t b) const { return block_begin(b + 1); }
   static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
   int threads_ = 1;
   std::size_t indexed_build_ = 0;                 ///< the list build the slots were made for
