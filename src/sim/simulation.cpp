@@ -512,7 +512,7 @@ void Simulation::step() {
   // Whether the list can be kept is found by the drift loop, each block noting whether a grain
   // of it left the periodic box or moved too far.
   const bool check_moves = !reorder && neighbors_.built_for(s);
-  block_moves_.assign(blocks, 0);
+  block_moves_.resize(blocks);  // each block writes its own flag
   const std::size_t ghost_blocks = (s.size() - s.owned + block_rows - 1) / block_rows;
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
@@ -524,6 +524,7 @@ void Simulation::step() {
   {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < blocks; ++b) {
+      bool moves = false;  // written to the shared flags once per block, not per grain
       for (std::size_t i = block_begin(b), end = block_end(b); i < end; ++i) {
         const Vec3 accel = s.force[i] * s.inverse_mass[i];
         const Vec3 alpha = s.torque[i] * s.inverse_inertia[i];
@@ -538,9 +539,10 @@ void Simulation::step() {
         // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the
         // trajectory independent of when the list happens to be rebuilt, so a resumed run
         // matches bit for bit: a grain out of the box asks for a rebuild, which wraps it.
-        if (periodic_ && outside_periodic_box(s.position[i])) block_moves_[b] = true;
-        if (check_moves && neighbors_.moved_too_far(i, s.position[i])) block_moves_[b] = true;
+        if (periodic_ && outside_periodic_box(s.position[i])) moves = true;
+        if (check_moves && neighbors_.moved_too_far(i, s.position[i])) moves = true;
       }
+      block_moves_[b] = moves ? 1 : 0;
     }
     // Every thread reads the same flags after the loop's barrier: all or none move the ghosts
     // (a rebuild remakes them). A ghost moves with its owner by a fixed shift, so the owners'

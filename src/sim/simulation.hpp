@@ -228,7 +228,8 @@ class Simulation {
     const std::size_t blocks = (state_.owned + block_rows - 1) / block_rows;
     return blocks > 1 ? blocks + blocks % 2 : blocks;
   }
-  /// First row of block b; block_begin(block_count()) is one past the last row.
+  /// First row of block b; block_begin(block_count()) is one past the last row. (b = 0 is
+  /// answered apart: with no grains there are no blocks to divide by.)
   std::size_t block_begin(std::size_t b) const {
     return b == 0 ? 0 : b * state_.owned / block_count();
   }

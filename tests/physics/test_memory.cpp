@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <cstdint>
+#include <cstddef>
 
 #include "contact/contact_history.hpp"
 #include "shaken_bed.hpp"
