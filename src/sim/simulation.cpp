@@ -126,7 +126,7 @@ Simulation::Simulation(SimulationSetup setup)
 std::size_t Simulation::heap_bytes() const {
   return state_.heap_bytes() + neighbors_.heap_bytes() +
          regolith::heap_bytes(e_star_, e_star_wall_, drift_velocity_, drift_angular_velocity_,
-                              cross_slot_, cross_offsets_, cross_by_target_, block_slot_begin_,
+                              cross_slot_, cross_offsets_,
                               cross_force_, cross_torque_, ghost_offsets_, ghosts_by_owner_,
                               block_tallies_, block_moves_);
 }
@@ -218,40 +218,35 @@ void Simulation::rebuild_neighbors() {
 
 void Simulation::index_cross_entries() {
   // Which list entries reach outside their row's block (a grain of another block, or a ghost):
-  // each gets a slot, in entry order (so a block writes its slots one after another, apart
-  // from other threads'), and each target grain lists its slots in entry order, so it adds
-  // them in one fixed order.
+  // each gets a slot. A target's slots are consecutive, in entry order: the reduction after the
+  // pair loop then reads them in one sweep and adds them in one fixed order, and the pair loop's
+  // scattered writes are the cheap side (a store does not wait; a load in a sum does).
   const ParticleState& s = state_;
   const std::size_t entries = neighbors_.entries();
   cross_slot_.assign(entries, no_slot);
   cross_offsets_.assign(s.size() + 1, 0);
-  std::uint32_t slots = 0;
-  block_slot_begin_.clear();
   for (std::size_t b = 0, blocks = block_count(); b < blocks; ++b) {
-    block_slot_begin_.push_back(slots);
     const std::size_t begin = block_begin(b);
     const std::size_t end = block_end(b);
     for (std::size_t i = begin; i < end; ++i) {
       for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
         const std::size_t j = neighbors_.neighbor(e);
         if (j >= begin && j < end) continue;  // (a ghost's index is past every block's)
-        cross_slot_[e] = slots++;
+        cross_slot_[e] = 0;                   // numbered below
         ++cross_offsets_[j + 1];
       }
     }
   }
-  block_slot_begin_.push_back(slots);
   for (std::size_t g = 0; g < s.size(); ++g) cross_offsets_[g + 1] += cross_offsets_[g];
-  cross_by_target_.resize(slots);
+  const std::uint32_t slots = cross_offsets_.back();
   std::vector<std::uint32_t> fill(cross_offsets_.begin(), cross_offsets_.end() - 1);
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
-      if (cross_slot_[e] != no_slot)
-        cross_by_target_[fill[neighbors_.neighbor(e)]++] = cross_slot_[e];
-    }
+  for (std::size_t e = 0; e < entries; ++e) {
+    if (cross_slot_[e] != no_slot) cross_slot_[e] = fill[neighbors_.neighbor(e)]++;
   }
-  cross_force_.resize(slots);
-  cross_torque_.resize(slots);
+  // Zero from here on: the pair loop writes the touching pairs' slots, and the reduction clears
+  // each slot as it reads it, ready for the next step.
+  cross_force_.assign(slots, Vec3{});
+  cross_torque_.assign(slots, Vec3{});
   // Each owned grain's ghosts, in ghost order: their slots are added to the owner's force.
   ghost_offsets_.assign(s.owned + 1, 0);
   for (std::size_t k = 0; k < s.ghost_owner.size(); ++k) ++ghost_offsets_[s.ghost_owner[k] + 1];
@@ -318,12 +313,7 @@ void Simulation::pair_forces(const Law& law) {
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
-    // The block's slots are consecutive: cleared in one sweep, then written by the touching
-    // pairs only.
-    const auto slots_begin = static_cast<std::ptrdiff_t>(block_slot_begin_[b]);
-    const auto slots_end = static_cast<std::ptrdiff_t>(block_slot_begin_[b + 1]);
-    std::fill(cross_force_.begin() + slots_begin, cross_force_.begin() + slots_end, Vec3{});
-    std::fill(cross_torque_.begin() + slots_begin, cross_torque_.begin() + slots_end, Vec3{});
+    // Every slot is zero here (the last reduction cleared it): only the touching pairs write.
     const std::size_t row_end = block_end(b);
     for (std::size_t i = block_begin(b); i < row_end; ++i) {
       s.force[i] = {};
@@ -377,10 +367,13 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
   const std::size_t blocks = block_count();
   // A grain's own slots, then each of its ghosts' slots summed apart first, as if the ghost had
   // a force of its own that is then added to its owner.
+  // Every slot has one target, so each is read once per step, and cleared then.
   auto add_slots = [&](std::size_t g, Vec3& force, Vec3& torque) {
     for (std::uint32_t m = cross_offsets_[g]; m < cross_offsets_[g + 1]; ++m) {
-      force += cross_force_[cross_by_target_[m]];
-      torque += cross_torque_[cross_by_target_[m]];
+      force += cross_force_[m];
+      torque += cross_torque_[m];
+      cross_force_[m] = {};
+      cross_torque_[m] = {};
     }
   };
 #pragma omp for schedule(static)

@@ -238,9 +238,7 @@ class Simulation {
   int threads_ = 1;
   std::size_t indexed_build_ = 0;                 ///< the list build the slots were made for
   std::vector<std::uint32_t> cross_slot_;         ///< per list entry: its slot, or no_slot
-  std::vector<std::uint32_t> cross_offsets_;      ///< per grain: where its slots are listed
-  std::vector<std::uint32_t> cross_by_target_;    ///< slots grouped by target grain
-  std::vector<std::uint32_t> block_slot_begin_;   ///< per block (and one past): its first slot
+  std::vector<std::uint32_t> cross_offsets_;      ///< per grain (and one past): its first slot
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target
   std::vector<std::uint32_t> ghost_offsets_;      ///< per owned grain: where its ghosts are listed
   std::vector<std::uint32_t> ghosts_by_owner_;    ///< ghost indices grouped by owner
