@@ -226,6 +226,8 @@ int main(int argc, char** argv) {
             n, t, t > 1 ? "s" : "", s.median, s.min, s.max, s.median / one_thread_rate, engine,
             memory, big_steps);
       }
+      // Where the extra time per grain goes, beside the 5000-grain breakdown above.
+      breakdown(big, big_box, big_steps, 1);
     }
   }
   if (!json_path.empty()) std::ofstream(json_path) << summary.dump(2) << "\n";
