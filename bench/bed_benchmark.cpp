@@ -119,7 +119,7 @@ double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBo
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_benchmark(int argc, char** argv) {
   CLI::App app{"DEM engine benchmark on the settled periodic bed of bench/bed_workload.hpp"};
   std::size_t grains = 5000;
   std::size_t steps = 20000;
@@ -129,6 +129,8 @@ int main(int argc, char** argv) {
   std::string out = "bench-out";
   std::string json_path;
   bool scaling = false;
+  bool reuse_beds = false;
+  bool rates_only = false;
   app.add_option("--grains", grains, "Grains in the bed")->capture_default_str();
   app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
   app.add_option("--repeats", repeats, "Repeats (median, min and max reported)")
@@ -144,6 +146,12 @@ int main(int argc, char** argv) {
                  "Re-order the grains along a Morton curve every this many steps (0: never, "
                  "the bed's own order along x)")
       ->capture_default_str();
+  app.add_flag("--reuse-beds", reuse_beds,
+               "Read the settled beds from --out where an earlier run wrote them, instead of "
+               "settling again (the same beds, bit for bit)");
+  app.add_flag("--rates-only", rates_only,
+               "Time the rates only: no step breakdown, no bare kernel (for rounds alternating "
+               "with LAMMPS, bench/compare_lammps.py --regolith)");
   app.add_flag("--scaling", scaling,
                "Also time the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 "
                "grains) and report memory per grain");
@@ -161,7 +169,16 @@ int main(int argc, char** argv) {
   for (const double width : widths) {
     const bench::BedBox box{bench::bed_length, width};
     const auto csv = std::filesystem::path(out) / fmt::format("bed_{}.csv", width);
-    const sim::ParticleState bed = bench::settled_bed(grains, box, csv);
+    const sim::ParticleState bed = reuse_beds && std::filesystem::exists(csv)
+                                       ? bench::read_bed(csv)
+                                       : bench::settled_bed(grains, box, csv);
+    if (bed.owned != grains) {
+      fmt::print(stderr,
+                 "{}: {} grains, not the {} asked for (--grains); remove it or run without "
+                 "--reuse-beds\n",
+                 csv.string(), bed.owned, grains);
+      return 1;
+    }
     if (first_bed.owned == 0) first_bed = bed;
     fmt::print("bed {} m wide ({}):\n", width, csv.string());
     double rate_1 = 0.0;
@@ -184,6 +201,7 @@ int main(int argc, char** argv) {
                                 : std::string());
     }
     if (width == widths.front()) one_thread_rate = rate_1;
+    if (rates_only) continue;
     for (const int t : threads) breakdown(bed, box, std::min<std::size_t>(steps, 5000), t);
     const double kernel = kernel_seconds_per_step(bed, box, repeats);
     if (rate_1 > 0.0) {
@@ -232,4 +250,13 @@ int main(int argc, char** argv) {
   }
   if (!json_path.empty()) std::ofstream(json_path) << summary.dump(2) << "\n";
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run_benchmark(argc, argv);
+  } catch (const std::exception& e) {  // a bed that cannot be read, a full disk
+    fmt::print(stderr, "regolith_bed_benchmark: {}\n", e.what());
+    return 1;
+  }
 }

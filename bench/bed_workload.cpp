@@ -2,10 +2,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <random>
+#include <string>
 
+#include <fmt/format.h>
+
+#include "core/input_error.hpp"
 #include "dynamics/external_field.hpp"
 #include "dynamics/wall.hpp"
+#include "io/csv_reader.hpp"
 #include "io/run_output.hpp"
 
 namespace regolith::bench {
@@ -84,6 +90,41 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
     s.add_grain(settled.id[i], settled.position[i], {}, {}, settled.radius[i], 3200.0, false);
   }
   io::write_grain_csv(csv, s);
+  return s;
+}
+
+sim::ParticleState read_bed(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw InputError(fmt::format("{}: cannot open the bed", csv.string()));
+  io::CsvReader reader(in, csv.string());
+  reader.read_header();
+  const char* names[] = {"id", "x_m", "y_m", "z_m", "radius_m"};
+  std::size_t col[5];
+  for (std::size_t k = 0; k < 5; ++k) {
+    const auto c = reader.column(names[k]);
+    if (!c) throw InputError(fmt::format("{}: the bed has no '{}' column", csv.string(), names[k]));
+    col[k] = *c;
+  }
+  sim::ParticleState s;
+  while (auto row = reader.next()) {
+    double value[5];
+    for (std::size_t k = 0; k < 5; ++k) {
+      const std::string& text = (*row)[col[k]];
+      std::size_t used = 0;
+      try {
+        value[k] = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != text.size()) {
+        throw InputError(fmt::format("{}:{}: {} = '{}' is not a number", csv.string(),
+                                     reader.line_number(), names[k], text));
+      }
+    }
+    // The density as settled_bed gave it, not its CSV echo (mass over volume, rounded).
+    s.add_grain(static_cast<std::uint64_t>(value[0]), {value[1], value[2], value[3]}, {}, {},
+                value[4], 3200.0, false);
+  }
   return s;
 }
 

@@ -42,6 +42,10 @@ sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed
 /// them; the bed is also written to `csv` (a grain CSV, for the LAMMPS run).
 sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv);
 
+/// The bed settled_bed wrote to `csv`, read back bit for bit (the CSV holds 17 significant
+/// digits). Throws InputError naming the file and line when a column is missing or unreadable.
+sim::ParticleState read_bed(const std::filesystem::path& csv);
+
 /// `copies` of a settled bed side by side across it (along y), in a box `copies` times wider:
 /// the bed of issue 4's scaling target, as thick and as dense as the original.
 std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed, const BedBox& box,

@@ -10,6 +10,11 @@ model, frictionless as ours (LAMMPS' wall stiffness differs from ours by its own
 contact is a small part of a step's work in both codes).
 
 Usage: python3 bench/compare_lammps.py BED.csv --width W --steps N --repeats R [--ranks K]
+       [--regolith build/bench/regolith_bed_benchmark]
+
+With --regolith the two codes run in alternating rounds (regolith on K threads, then LAMMPS on K
+ranks, REPEATS times) on the same bed, and each round's ratio is taken from the two figures of
+that round: a slow stretch of a shared machine then weighs on both codes, not on one of them.
 """
 
 import argparse
@@ -66,6 +71,23 @@ def run_once(lmp, workdir, ranks):
     return float(loops[-1])  # the timed run, after the warm-up
 
 
+def regolith_rate(binary, bed, width, steps, threads):
+    """One timing of regolith_bed_benchmark on the bed in BED's folder [grain-steps/s]."""
+    with tempfile.TemporaryDirectory() as scratch:
+        summary = os.path.join(scratch, "rate.json")
+        subprocess.run([binary, "--out", os.path.dirname(os.path.abspath(bed)), "--reuse-beds",
+                        "--rates-only", "--steps", str(steps), "--repeats", "1", "--threads",
+                        str(threads), "--widths", f"{width:g}", "--json", summary],
+                       check=True, stdout=subprocess.DEVNULL)
+        return json.load(open(summary))[f"{width:g}"][str(threads)]
+
+
+def spread(values, form=".4g"):
+    values = sorted(values)
+    return (f"median {statistics.median(values):{form}} (min {values[0]:{form}}, "
+            f"max {values[-1]:{form}})")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -74,6 +96,8 @@ def main():
     parser.add_argument("--steps", type=int, default=20000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--ranks", type=int, default=1)
+    parser.add_argument("--regolith", help="regolith_bed_benchmark: time it in rounds "
+                        "alternating with LAMMPS and print the ratio of each round's pair")
     parser.add_argument("--ours", help="regolith_bed_benchmark --json output: print the ratio of "
                         "its median on as many threads as ranks, for this width")
     args = parser.parse_args()
@@ -81,11 +105,25 @@ def main():
     if lmp is None:
         print("lammps: not installed (apt-get install lammps); skipped")
         return 0
+    ranks = f"{args.ranks} rank{'s' if args.ranks > 1 else ''}"
+    threads = f"{args.ranks} thread{'s' if args.ranks > 1 else ''}"
+    ours_rates = []
     with tempfile.TemporaryDirectory() as workdir:
         n = write_inputs(args.bed, workdir, args.steps, args.width)
-        rates = sorted(n * args.steps / run_once(lmp, workdir, args.ranks)
-                       for _ in range(args.repeats))
-    print(f"lammps {args.ranks} rank{'s' if args.ranks > 1 else ''}: grain-steps/s median "
+        rates = []
+        for _ in range(args.repeats):
+            if args.regolith:
+                ours_rates.append(regolith_rate(args.regolith, args.bed, args.width, args.steps,
+                                                args.ranks))
+            rates.append(n * args.steps / run_once(lmp, workdir, args.ranks))
+    if ours_rates:
+        ratios = [a / b for a, b in zip(ours_rates, rates)]
+        print(f"alternating rounds, {args.width:g} m bed, {args.steps} steps x {args.repeats}: "
+              f"regolith {threads} {spread(ours_rates)}; lammps {ranks} {spread(rates)}; "
+              f"regolith / lammps per round {spread(ratios, '.2f')}")
+        return 0
+    rates.sort()
+    print(f"lammps {ranks}: grain-steps/s median "
           f"{statistics.median(rates):.4g} (min {rates[0]:.4g}, max {rates[-1]:.4g})")
     if args.ours:
         ours = json.load(open(args.ours)).get(f"{args.width:g}", {}).get(str(args.ranks))

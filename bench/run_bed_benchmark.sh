@@ -2,7 +2,7 @@
 # Issue 4's four measurements in one invocation, regolith and (where installed) LAMMPS on the same
 # settled beds, model and step count:
 #   1-2. grain-steps/s on 1 and 2 threads (regolith) and 1 and 2 MPI ranks (LAMMPS), both beds,
-#        with the ratios;
+#        with the ratios, from rounds that alternate the two codes;
 #   3.   the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 grains): rate per core
 #        and memory per grain;
 #   4.   the step's breakdown and its ratio to the bare contact kernel, and the kernel alone
@@ -18,11 +18,13 @@ repeats="${2:-3}"
 out="$root/build/bench-out"
 mkdir -p "$out"
 "$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" \
-  --threads 1 2 --widths 0.3 0.1 --scaling --json "$out/regolith.json"
+  --threads 1 2 --widths 0.3 0.1 --scaling
+# The ratios to LAMMPS from rounds that alternate the two codes on the beds settled above.
 for width in 0.3 0.1; do
   for ranks in 1 2; do
     /usr/bin/python3 "$root/bench/compare_lammps.py" "$out/bed_$width.csv" --width "$width" \
-      --steps "$steps" --repeats "$repeats" --ranks "$ranks" --ours "$out/regolith.json"
+      --steps "$steps" --repeats "$repeats" --ranks "$ranks" \
+      --regolith "$root/build/bench/regolith_bed_benchmark"
   done
 done
 "$root/build/bench/regolith_kernel_benchmark" --benchmark_repetitions="$repeats" \
