@@ -26,6 +26,7 @@ add_library(regolith_io
 target_link_libraries(regolith_io PUBLIC regolith_core nlohmann_json::nlohmann_json PRIVATE regolith_warnings)
 
 add_library(regolith_dem
+  contact/batch_gather.cpp
   contact/contact_parameters.cpp
   contact/normal_damping.cpp
   dynamics/external_field.cpp

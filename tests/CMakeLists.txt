@@ -20,6 +20,7 @@ target_compile_definitions(regolith_unit_tests PRIVATE REGOLITH_DATA_DIR="${PROJ
 gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(regolith_physics_tests
+  physics/test_batch_gather.cpp
   physics/test_box_energy.cpp
   physics/test_checkpoint.cpp
   physics/test_cohesive_pair.cpp

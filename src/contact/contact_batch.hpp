@@ -70,6 +70,16 @@ struct ContactBatch {
 
   bool full() const { return size == capacity; }
 
+  /// Appends touching pair (entry, i, j) with its E* (0 when given_stiffness is set): the rest
+  /// of its columns come from gather_columns (contact/batch_gather.hpp) before the batch runs.
+  void add_pair(std::size_t list_entry, std::size_t i, std::size_t j, double e_star) {
+    const int c = size++;
+    entry[c] = static_cast<std::uint32_t>(list_entry);
+    grain_i[c] = static_cast<std::uint32_t>(i);
+    grain_j[c] = static_cast<std::uint32_t>(j);
+    effective_modulus[c] = e_star;
+  }
+
   /// Appends pair (entry, i, j): its offset and squared distance, the grains' radii, inverse masses
   /// and effective modulus, their velocities (end of step and mid step) and the contact's history.
   void add(std::size_t list_entry, std::size_t i, std::size_t j, const Vec3& offset, double dist2,

@@ -30,6 +30,9 @@ class NeighborList {
   std::uint32_t neighbor(std::size_t entry) const { return neighbors_[entry]; }
   contact::ContactHistory& history(std::size_t entry) { return histories_[entry]; }
   const contact::ContactHistory& history(std::size_t entry) const { return histories_[entry]; }
+  /// Every entry's history, by entry (for gathering a batch).
+  const contact::ContactHistory* histories() const { return histories_.data(); }
+  contact::ContactHistory* histories() { return histories_.data(); }
   std::size_t entries() const { return neighbors_.size(); }
   std::size_t builds() const { return builds_; }
   double skin() const { return skin_; }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "contact/batch_gather.hpp"
 #include "contact/contact_batch.hpp"
 #include "contact/hertz.hpp"
 #include "core/heap_bytes.hpp"
@@ -268,11 +269,21 @@ void Simulation::pair_forces(const Law& law) {
   // the block is kept in that pair's slot and added below. Blocks do not depend on the thread
   // count, so neither does any sum: the same bits on one thread or many.
   // Within a block the touching pairs are gathered into batches for the contact law
-  // (contact/contact_batch.hpp) and their results added back in list order.
+  // (contact/contact_batch.hpp, filled by contact/batch_gather.hpp) and their results added
+  // back in list order.
   contact::ContactBatch batch;  // on this thread's stack
   batch.given_stiffness = given_kn ? contact_.normal_stiffness : 0.0;
+  const contact::GrainColumns grains{s.position.data(),
+                                     s.velocity.data(),
+                                     s.angular_velocity.data(),
+                                     drift_velocity_.data(),
+                                     drift_angular_velocity_.data(),
+                                     s.radius.data(),
+                                     s.inverse_mass.data(),
+                                     neighbors_.histories()};
   auto evaluate_and_scatter = [&](contact::ContactTally& block_tally) {
     if (batch.size == 0) return;
+    contact::gather_columns(batch, grains);
     contact::evaluate_batch(law, batch, dt);
     // Row i's pairs are consecutive and no other pair of the block touches grain i meanwhile
     // (the half list's j exceeds i), so its sums run in registers, in the same order.
@@ -324,10 +335,6 @@ void Simulation::pair_forces(const Law& law) {
       const Vec3 x_i = s.position[i];
       const double r_i = s.radius[i];
       const double inv_m_i = s.inverse_mass[i];
-      const Vec3 v_i = s.velocity[i];
-      const Vec3 w_i = s.angular_velocity[i];
-      const Vec3 drift_v_i = drift_velocity_[i];
-      const Vec3 drift_w_i = drift_angular_velocity_[i];
       const std::size_t material_row = s.material[i] * material_count_;
       for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
         const std::size_t j = neighbors_.neighbor(e);
@@ -345,10 +352,9 @@ void Simulation::pair_forces(const Law& law) {
           }
           continue;
         }
-        batch.add(e, i, j, d, dist2, r_i, s.radius[j], inv_m_i, s.inverse_mass[j],
-                  given_kn ? 0.0 : e_star_[material_row + s.material[j]], v_i - s.velocity[j], w_i,
-                  s.angular_velocity[j], drift_v_i - drift_velocity_[j], drift_w_i,
-                  drift_angular_velocity_[j], history);
+        // Only which pairs touch, here: their columns are filled four at a time before the
+        // batch runs (contact/batch_gather.hpp).
+        batch.add_pair(e, i, j, given_kn ? 0.0 : e_star_[material_row + s.material[j]]);
         if (batch.full()) evaluate_and_scatter(tally);
       }
     }

@@ -1,0 +1,143 @@
+#include "contact/batch_gather.hpp"
+
+#include <cstddef>
+#include <cstring>
+
+namespace regolith::contact {
+
+namespace {
+
+// GCC's generic vectors: the same source becomes AVX-512, AVX2 or SSE2 code in the clones of
+// gather_columns, with no intrinsics and no processor test of our own. GCC warns that passing
+// 32-byte vectors by value differs between the baseline and AVX ABIs; these helpers are
+// internal and always inlined, so no such call exists.
+#pragma GCC diagnostic ignored "-Wpsabi"
+using Double2 = double __attribute__((vector_size(16)));
+using Double4 = double __attribute__((vector_size(32)));
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+static_assert(sizeof(ContactHistory) == 8 * sizeof(double),
+              "ContactHistory must be eight packed doubles");
+static_assert(ContactBatch::capacity % 4 == 0, "the batch is filled four pairs at a time");
+
+[[gnu::always_inline]] inline Double2 load2(const void* p) {
+  Double2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+[[gnu::always_inline]] inline Double4 load4(const void* p) {
+  Double4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+[[gnu::always_inline]] inline void store(double* column, int c, Double4 v) {
+  std::memcpy(column + c, &v, sizeof v);
+}
+
+[[gnu::always_inline]] inline Double4 join(Double2 low, Double2 high) {
+  return __builtin_shufflevector(low, high, 0, 1, 2, 3);
+}
+
+struct Columns {
+  Double4 x, y, z;
+};
+
+// a[k[0]], ..., a[k[3]] as three columns. Each vector is read as (x, y) and (y, z), two loads
+// that stay inside it.
+[[gnu::always_inline]] inline Columns columns(const Vec3* a, const std::uint32_t* k) {
+  const auto* p0 = reinterpret_cast<const char*>(a + k[0]);
+  const auto* p1 = reinterpret_cast<const char*>(a + k[1]);
+  const auto* p2 = reinterpret_cast<const char*>(a + k[2]);
+  const auto* p3 = reinterpret_cast<const char*>(a + k[3]);
+  constexpr std::size_t y = sizeof(double);
+  const Double4 xy02 = join(load2(p0), load2(p2));  // x0 y0 x2 y2
+  const Double4 xy13 = join(load2(p1), load2(p3));  // x1 y1 x3 y3
+  const Double4 yz02 = join(load2(p0 + y), load2(p2 + y));
+  const Double4 yz13 = join(load2(p1 + y), load2(p3 + y));
+  return {__builtin_shufflevector(xy02, xy13, 0, 4, 2, 6),
+          __builtin_shufflevector(xy02, xy13, 1, 5, 3, 7),
+          __builtin_shufflevector(yz02, yz13, 1, 5, 3, 7)};
+}
+
+[[gnu::always_inline]] inline Double4 scalars(const double* a, const std::uint32_t* k) {
+  return Double4{a[k[0]], a[k[1]], a[k[2]], a[k[3]]};
+}
+
+[[gnu::always_inline]] inline void store(double* x, double* y, double* z, int c,
+                                         const Columns& v) {
+  store(x, c, v.x);
+  store(y, c, v.y);
+  store(z, c, v.z);
+}
+
+// Rows r[0..3] of four doubles each as four columns.
+[[gnu::always_inline]] inline void transpose(const Double4* r, Double4* out) {
+  const Double4 even01 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6);
+  const Double4 odd01 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
+  const Double4 even23 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6);
+  const Double4 odd23 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
+  out[0] = __builtin_shufflevector(even01, even23, 0, 1, 4, 5);
+  out[1] = __builtin_shufflevector(odd01, odd23, 0, 1, 4, 5);
+  out[2] = __builtin_shufflevector(even01, even23, 2, 3, 6, 7);
+  out[3] = __builtin_shufflevector(odd01, odd23, 2, 3, 6, 7);
+}
+
+[[gnu::always_inline]] inline Columns minus(const Columns& a, const Columns& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+
+}  // namespace
+
+REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& g) {
+  if (b.size == 0) return;
+  const int padded = (b.size + 3) / 4 * 4;
+  for (int c = b.size; c < padded; ++c) {
+    b.entry[c] = b.entry[b.size - 1];
+    b.grain_i[c] = b.grain_i[b.size - 1];
+    b.grain_j[c] = b.grain_j[b.size - 1];
+  }
+  for (int c = 0; c < padded; c += 4) {
+    const std::uint32_t* i = b.grain_i + c;
+    const std::uint32_t* j = b.grain_j + c;
+    const Columns offset = minus(columns(g.position, j), columns(g.position, i));
+    store(b.offset_x, b.offset_y, b.offset_z, c, offset);
+    // norm2's order of operations: the touch test's squared distance, to the bit.
+    store(b.distance2, c, offset.x * offset.x + offset.y * offset.y + offset.z * offset.z);
+    store(b.radius_i, c, scalars(g.radius, i));
+    store(b.radius_j, c, scalars(g.radius, j));
+    store(b.inverse_mass_i, c, scalars(g.inverse_mass, i));
+    store(b.inverse_mass_j, c, scalars(g.inverse_mass, j));
+    store(b.velocity_x, b.velocity_y, b.velocity_z, c,
+          minus(columns(g.velocity, i), columns(g.velocity, j)));
+    store(b.spin_i_x, b.spin_i_y, b.spin_i_z, c, columns(g.angular_velocity, i));
+    store(b.spin_j_x, b.spin_j_y, b.spin_j_z, c, columns(g.angular_velocity, j));
+    store(b.drift_x, b.drift_y, b.drift_z, c,
+          minus(columns(g.drift_velocity, i), columns(g.drift_velocity, j)));
+    store(b.drift_spin_i_x, b.drift_spin_i_y, b.drift_spin_i_z, c,
+          columns(g.drift_angular_velocity, i));
+    store(b.drift_spin_j_x, b.drift_spin_j_y, b.drift_spin_j_z, c,
+          columns(g.drift_angular_velocity, j));
+    // The four histories, two halves of four doubles each, transposed into the eight columns.
+    Double4 low[4], high[4];
+    for (int l = 0; l < 4; ++l) {
+      const auto* h = reinterpret_cast<const char*>(g.history + b.entry[c + l]);
+      low[l] = load4(h);                        // t_x t_y t_z r_x
+      high[l] = load4(h + 4 * sizeof(double));  // r_y r_z p_n p_t
+    }
+    Double4 first[4], second[4];
+    transpose(low, first);
+    transpose(high, second);
+    store(b.tangential_x, c, first[0]);
+    store(b.tangential_y, c, first[1]);
+    store(b.tangential_z, c, first[2]);
+    store(b.rolling_x, c, first[3]);
+    store(b.rolling_y, c, second[0]);
+    store(b.rolling_z, c, second[1]);
+    store(b.normal_damping_power, c, second[2]);
+    store(b.tangential_damping_power, c, second[3]);
+  }
+}
+
+}  // namespace regolith::contact

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstdint>
+
+#include "contact/contact_batch.hpp"
+#include "contact/contact_history.hpp"
+#include "core/vec3.hpp"
+
+// Filling a batch's input columns from the grains, four pairs at a time. The pair loop first
+// notes only which pairs touch (their list entry, grains and E*); this then reads each grain's
+// vectors with two 16-byte loads and turns four of them into three column vectors with a few
+// shuffles, so a vector takes one store where a pair at a time took one store per component.
+// The values are the same as ContactBatch::add's, to the bit (the same subtractions and the same
+// sum for the squared distance), so the results do not change.
+
+namespace regolith::contact {
+
+/// The engine's columns the pairs are gathered from: grains by index, histories by list entry.
+struct GrainColumns {
+  const Vec3* position;
+  const Vec3* velocity;          ///< predicted end-of-step velocity
+  const Vec3* angular_velocity;  ///< the same for the spin
+  const Vec3* drift_velocity;    ///< mid-step velocity (the drift's)
+  const Vec3* drift_angular_velocity;
+  const double* radius;
+  const double* inverse_mass;
+  const ContactHistory* history;
+};
+
+/// Fills every input column of the batch's pairs but effective_modulus from their entry, grain_i
+/// and grain_j (see ContactBatch::add_pair). Lanes past `size`, up to the next multiple of four,
+/// repeat the last pair: evaluate_batch never reads them.
+void gather_columns(ContactBatch& batch, const GrainColumns& grains);
+
+}  // namespace regolith::contact

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "contact/batch_gather.hpp"
+#include "contact/contact_batch.hpp"
+#include "core/random.hpp"
+
+// gather_columns (contact/batch_gather.hpp) fills a batch four pairs at a time with shuffles;
+// the pair loop used to fill it one pair at a time with ContactBatch::add. Both must give every
+// input column the same bits, for any batch size (a partial last group of four included), so
+// the engine's results do not depend on which fills the batch.
+
+namespace regolith::testing {
+namespace {
+
+Vec3 random_vector(RandomStream& random, double scale) {
+  return {random.uniform(-scale, scale), random.uniform(-scale, scale),
+          random.uniform(-scale, scale)};
+}
+
+struct Grains {
+  std::vector<Vec3> position, velocity, spin, drift_velocity, drift_spin;
+  std::vector<double> radius, inverse_mass;
+  std::vector<contact::ContactHistory> history;
+
+  contact::GrainColumns columns() const {
+    return {position.data(),   velocity.data(),     spin.data(),
+            drift_velocity.data(), drift_spin.data(), radius.data(),
+            inverse_mass.data(), history.data()};
+  }
+};
+
+Grains random_grains(std::size_t n, std::size_t entries, std::uint64_t seed) {
+  RandomStream random(seed);
+  Grains g;
+  for (std::size_t k = 0; k < n; ++k) {
+    g.position.push_back(random_vector(random, 1.0));
+    g.velocity.push_back(random_vector(random, 0.1));
+    g.spin.push_back(random_vector(random, 5.0));
+    g.drift_velocity.push_back(random_vector(random, 0.1));
+    g.drift_spin.push_back(random_vector(random, 5.0));
+    g.radius.push_back(random.uniform(0.01, 0.015));
+    g.inverse_mass.push_back(k % 5 == 0 ? 0.0 : 1.0 / random.uniform(0.01, 0.05));
+  }
+  for (std::size_t e = 0; e < entries; ++e) {
+    g.history.push_back({random_vector(random, 1e-4), random_vector(random, 1e-2),
+                         random.uniform(-1e-3, 1e-3), random.uniform(0.0, 1e-3)});
+  }
+  return g;
+}
+
+// Each input column of the first `size` pairs, as raw bytes.
+bool same_inputs(const contact::ContactBatch& a, const contact::ContactBatch& b, int size) {
+  const double* const columns_a[] = {
+      a.offset_x,       a.offset_y,       a.offset_z,       a.distance2,      a.radius_i,
+      a.radius_j,       a.inverse_mass_i, a.inverse_mass_j, a.effective_modulus,
+      a.velocity_x,     a.velocity_y,     a.velocity_z,     a.spin_i_x,       a.spin_i_y,
+      a.spin_i_z,       a.spin_j_x,       a.spin_j_y,       a.spin_j_z,       a.drift_x,
+      a.drift_y,        a.drift_z,        a.drift_spin_i_x, a.drift_spin_i_y, a.drift_spin_i_z,
+      a.drift_spin_j_x, a.drift_spin_j_y, a.drift_spin_j_z, a.tangential_x,   a.tangential_y,
+      a.tangential_z,   a.rolling_x,      a.rolling_y,      a.rolling_z,
+      a.normal_damping_power, a.tangential_damping_power};
+  const double* const columns_b[] = {
+      b.offset_x,       b.offset_y,       b.offset_z,       b.distance2,      b.radius_i,
+      b.radius_j,       b.inverse_mass_i, b.inverse_mass_j, b.effective_modulus,
+      b.velocity_x,     b.velocity_y,     b.velocity_z,     b.spin_i_x,       b.spin_i_y,
+      b.spin_i_z,       b.spin_j_x,       b.spin_j_y,       b.spin_j_z,       b.drift_x,
+      b.drift_y,        b.drift_z,        b.drift_spin_i_x, b.drift_spin_i_y, b.drift_spin_i_z,
+      b.drift_spin_j_x, b.drift_spin_j_y, b.drift_spin_j_z, b.tangential_x,   b.tangential_y,
+      b.tangential_z,   b.rolling_x,      b.rolling_y,      b.rolling_z,
+      b.normal_damping_power, b.tangential_damping_power};
+  static_assert(sizeof columns_a == 35 * sizeof(double*), "every input column");
+  for (std::size_t k = 0; k < std::size(columns_a); ++k) {
+    if (std::memcmp(columns_a[k], columns_b[k], sizeof(double) * static_cast<std::size_t>(size)))
+      return false;
+  }
+  return std::memcmp(a.entry, b.entry, sizeof(std::uint32_t) * size) == 0 &&
+         std::memcmp(a.grain_i, b.grain_i, sizeof(std::uint32_t) * size) == 0 &&
+         std::memcmp(a.grain_j, b.grain_j, sizeof(std::uint32_t) * size) == 0;
+}
+
+TEST(BatchGather, FillsEveryColumnAsAddDoesForAnyBatchSize) {
+  const std::size_t n = 300, entries = 900;
+  const Grains g = random_grains(n, entries, 3);
+  RandomStream random(11);
+  for (const int size : {1, 2, 3, 4, 5, 7, 33, contact::ContactBatch::capacity}) {
+    contact::ContactBatch one_by_one, gathered;
+    for (int c = 0; c < size; ++c) {
+      const std::size_t i = static_cast<std::size_t>(random.next() % n);
+      const std::size_t j = static_cast<std::size_t>(random.next() % n);
+      const std::size_t e = static_cast<std::size_t>(random.next() % entries);
+      const double e_star = random.uniform(1e6, 1e7);
+      const Vec3 d = g.position[j] - g.position[i];
+      one_by_one.add(e, i, j, d, norm2(d), g.radius[i], g.radius[j], g.inverse_mass[i],
+                     g.inverse_mass[j], e_star, g.velocity[i] - g.velocity[j], g.spin[i],
+                     g.spin[j], g.drift_velocity[i] - g.drift_velocity[j], g.drift_spin[i],
+                     g.drift_spin[j], g.history[e]);
+      gathered.add_pair(e, i, j, e_star);
+    }
+    contact::gather_columns(gathered, g.columns());
+    EXPECT_EQ(gathered.size, size);
+    EXPECT_TRUE(same_inputs(one_by_one, gathered, size)) << size << " pairs";
+  }
+}
+
+TEST(BatchGather, LeavesAnEmptyBatchAlone) {
+  const Grains g = random_grains(4, 4, 5);
+  contact::ContactBatch batch;
+  contact::gather_columns(batch, g.columns());
+  EXPECT_EQ(batch.size, 0);
+}
+
+}  // namespace
+}  // namespace regolith::testing
