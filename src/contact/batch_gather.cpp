@@ -1,6 +1,7 @@
 #include "contact/batch_gather.hpp"
 
 #include <cstddef>
+#include <algorithm>
 #include <cstring>
 
 namespace regolith::contact {
@@ -138,6 +139,34 @@ REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& 
     store(b.normal_damping_power, c, second[2]);
     store(b.tangential_damping_power, c, second[3]);
   }
+}
+
+REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tally) {
+  const double* const column[] = {b.hertz_energy,   b.cohesion_energy, b.tangential_energy,
+                                  b.rolling_energy, b.normal_damping,  b.tangential_damping,
+                                  b.sliding,        b.rolling_slip};
+  constexpr int quantities = sizeof column / sizeof column[0];
+  Double4 sum[quantities] = {};
+  Double4 max_ratio = {};
+  const int full = b.size / 4 * 4;
+  for (int c = 0; c < full; c += 4) {
+    for (int q = 0; q < quantities; ++q) sum[q] += load4(column[q] + c);
+    const Double4 ratio = load4(b.overlap_ratio + c);
+    max_ratio = max_ratio > ratio ? max_ratio : ratio;
+  }
+  for (int c = full; c < b.size; ++c) {
+    for (int q = 0; q < quantities; ++q) sum[q][c - full] += column[q][c];
+    max_ratio[c - full] = std::max(max_ratio[c - full], b.overlap_ratio[c]);
+  }
+  double* const total[quantities] = {&tally.hertz_energy,      &tally.cohesion_energy,
+                                     &tally.tangential_energy, &tally.rolling_energy,
+                                     &tally.normal_damping,    &tally.tangential_damping,
+                                     &tally.sliding,           &tally.rolling_slip};
+  for (int q = 0; q < quantities; ++q)
+    *total[q] += (sum[q][0] + sum[q][1]) + (sum[q][2] + sum[q][3]);
+  tally.max_overlap_ratio = std::max(
+      {tally.max_overlap_ratio, max_ratio[0], max_ratio[1], max_ratio[2], max_ratio[3]});
+  tally.contacts += static_cast<std::size_t>(b.size);
 }
 
 }  // namespace regolith::contact

@@ -4,6 +4,7 @@
 
 #include "contact/contact_batch.hpp"
 #include "contact/contact_history.hpp"
+#include "contact/contact_tally.hpp"
 #include "core/vec3.hpp"
 
 // Filling a batch's input columns from the grains, four pairs at a time. The pair loop first
@@ -11,7 +12,8 @@
 // vectors with two 16-byte loads and turns four of them into three column vectors with a few
 // shuffles, so a vector takes one store where a pair at a time took one store per component.
 // The values are the same as ContactBatch::add's, to the bit (the same subtractions and the same
-// sum for the squared distance), so the results do not change.
+// sum for the squared distance), so the results do not change. The batch's energy tallies are
+// summed here too, four pairs per vector.
 
 namespace regolith::contact {
 
@@ -31,5 +33,10 @@ struct GrainColumns {
 /// and grain_j (see ContactBatch::add_pair). Lanes past `size`, up to the next multiple of four,
 /// repeat the last pair: evaluate_batch never reads them.
 void gather_columns(ContactBatch& batch, const GrainColumns& grains);
+
+/// Adds the tally of the batch's pairs to `tally`, each quantity in four partial sums (pair c
+/// into sum c % 4, one vector add per four pairs) combined as (s0 + s1) + (s2 + s3): a fixed
+/// order for a given batch, and batches do not depend on the thread count.
+void add_tallies(const ContactBatch& batch, ContactTally& tally);
 
 }  // namespace regolith::contact

@@ -15,9 +15,10 @@
 // pairs per instruction. The law is a long dependent chain (5 square roots and 5 divisions per
 // pair): one pair at a time, the core waits on it; over a batch of independent pairs in columns
 // the compiler turns the loop into vector instructions and the latency into throughput.
-// The pair loop fills a batch (gather), evaluates it, then adds its forces and tallies in the
-// order the pairs were gathered (scatter), so every sum runs in the same order as one pair at a
-// time would, whatever the vector width.
+// The pair loop fills a batch (gather, contact/batch_gather.hpp), evaluates it, then adds its
+// forces in the order the pairs were gathered (scatter), so every force sums in the same order
+// as one pair at a time would, whatever the vector width; the batch's tallies are summed in a
+// fixed order of their own (add_tallies).
 
 // The batch loop is compiled for AVX-512 (x86-64-v4), AVX2 (v3) and the baseline, and the
 // loader picks the widest the processor has: 8, 4 or 2 pairs per instruction from one portable
@@ -164,20 +165,6 @@ struct ContactBatch {
   Vec3 force(int c) const { return {force_x[c], force_y[c], force_z[c]}; }
   Vec3 torque_i(int c) const { return {torque_i_x[c], torque_i_y[c], torque_i_z[c]}; }
   Vec3 torque_j(int c) const { return {torque_j_x[c], torque_j_y[c], torque_j_z[c]}; }
-
-  /// Adds pair c's part of the tally to `tally` (called in gather order).
-  void add_tally(int c, ContactTally& tally) const {
-    tally.hertz_energy += hertz_energy[c];
-    tally.cohesion_energy += cohesion_energy[c];
-    tally.tangential_energy += tangential_energy[c];
-    tally.rolling_energy += rolling_energy[c];
-    tally.normal_damping += normal_damping[c];
-    tally.tangential_damping += tangential_damping[c];
-    tally.sliding += sliding[c];
-    tally.rolling_slip += rolling_slip[c];
-    tally.max_overlap_ratio = std::max(tally.max_overlap_ratio, overlap_ratio[c]);
-    ++tally.contacts;
-  }
 
   [[gnu::always_inline]] static void set(double* x, double* y, double* z, int c, const Vec3& v) {
     x[c] = v.x, y[c] = v.y, z[c] = v.z;

@@ -287,7 +287,7 @@ void Simulation::pair_forces(const Law& law) {
     contact::evaluate_batch(law, batch, dt);
     // Row i's pairs are consecutive and no other pair of the block touches grain i meanwhile
     // (the half list's j exceeds i), so its sums run in registers, in the same order.
-    contact::ContactTally tally = block_tally;
+    contact::add_tallies(batch, block_tally);
     std::size_t row = batch.grain_i[0];
     Vec3 row_force = s.force[row];
     Vec3 row_torque = s.torque[row];
@@ -314,11 +314,9 @@ void Simulation::pair_forces(const Law& law) {
         cross_force_[slot] = -f;
         cross_torque_[slot] = batch.torque_j(c);
       }
-      batch.add_tally(c, tally);
     }
     s.force[row] = row_force;
     s.torque[row] = row_torque;
-    block_tally = tally;
     batch.size = 0;
   };
 #pragma omp for schedule(static)

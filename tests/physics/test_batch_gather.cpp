@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "contact/batch_gather.hpp"
@@ -102,6 +104,49 @@ TEST(BatchGather, FillsEveryColumnAsAddDoesForAnyBatchSize) {
     contact::gather_columns(gathered, g.columns());
     EXPECT_EQ(gathered.size, size);
     EXPECT_TRUE(same_inputs(one_by_one, gathered, size)) << size << " pairs";
+  }
+}
+
+// add_tallies sums in four interleaved partial sums instead of pair by pair: the same sums to
+// rounding (a few ulps of the largest term over 64 terms), the same maximum and count exactly.
+TEST(BatchGather, TalliesMatchThePairByPairSumsForAnyBatchSize) {
+  RandomStream random(23);
+  for (const int size : {1, 3, 4, 6, 29, contact::ContactBatch::capacity}) {
+    contact::ContactBatch batch;
+    batch.size = size;
+    contact::ContactTally pair_by_pair;
+    pair_by_pair.hertz_energy = 0.5;  // what the block held before this batch
+    for (int c = 0; c < size; ++c) {
+      contact::ContactTally t;
+      t.hertz_energy = random.uniform(0.0, 1e-3);
+      t.cohesion_energy = -random.uniform(0.0, 1e-4);
+      t.tangential_energy = random.uniform(0.0, 1e-5);
+      t.rolling_energy = random.uniform(0.0, 1e-6);
+      t.normal_damping = random.uniform(-1e-6, 1e-6);
+      t.tangential_damping = random.uniform(0.0, 1e-7);
+      t.sliding = random.uniform() < 0.3 ? random.uniform(0.0, 1e-7) : 0.0;
+      t.rolling_slip = random.uniform() < 0.3 ? random.uniform(0.0, 1e-8) : 0.0;
+      t.max_overlap_ratio = random.uniform(0.0, 0.02);
+      t.contacts = 1;
+      batch.set_result(c, contact::PairForces{}, t);
+      pair_by_pair += t;
+    }
+    contact::ContactTally vectorised;
+    vectorised.hertz_energy = 0.5;
+    contact::add_tallies(batch, vectorised);
+    const double tolerance = 64 * 4 * std::numeric_limits<double>::epsilon();
+    auto close = [&](double a, double b) { return std::abs(a - b) <= tolerance * std::abs(b); };
+    EXPECT_TRUE(close(vectorised.hertz_energy, pair_by_pair.hertz_energy)) << size;
+    EXPECT_TRUE(close(vectorised.cohesion_energy, pair_by_pair.cohesion_energy)) << size;
+    EXPECT_TRUE(close(vectorised.tangential_energy, pair_by_pair.tangential_energy)) << size;
+    EXPECT_TRUE(close(vectorised.rolling_energy, pair_by_pair.rolling_energy)) << size;
+    EXPECT_NEAR(vectorised.normal_damping, pair_by_pair.normal_damping, 64 * 1e-6 * tolerance)
+        << size;
+    EXPECT_TRUE(close(vectorised.tangential_damping, pair_by_pair.tangential_damping)) << size;
+    EXPECT_TRUE(close(vectorised.sliding, pair_by_pair.sliding)) << size;
+    EXPECT_TRUE(close(vectorised.rolling_slip, pair_by_pair.rolling_slip)) << size;
+    EXPECT_EQ(vectorised.max_overlap_ratio, pair_by_pair.max_overlap_ratio) << size;
+    EXPECT_EQ(vectorised.contacts, pair_by_pair.contacts) << size;
   }
 }
 
