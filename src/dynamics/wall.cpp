@@ -12,9 +12,29 @@ PlaneWall::PlaneWall(const Vec3& point, const Vec3& normal) : point_(point) {
   normal_ = normal / length;
 }
 
+void Wall::signed_distances(const Vec3* x, const double* radius, std::size_t n,
+                            double* distance, Vec3* normal) const {
+  for (std::size_t k = 0; k < n; ++k) {
+    if (may_touch(x[k], radius[k])) {
+      distance[k] = signed_distance(x[k], normal[k]);
+    } else {
+      distance[k] = radius[k];
+      normal[k] = {};
+    }
+  }
+}
+
 double PlaneWall::signed_distance(const Vec3& x, Vec3& normal) const {
   normal = normal_;
   return dot(x - point_, normal_);
+}
+
+void PlaneWall::signed_distances(const Vec3* x, const double* /*radius*/, std::size_t n,
+                                 double* distance, Vec3* normal) const {
+  for (std::size_t k = 0; k < n; ++k) {
+    normal[k] = normal_;
+    distance[k] = dot(x[k] - point_, normal_);
+  }
 }
 
 std::string PlaneWall::describe() const {

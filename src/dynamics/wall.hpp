@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -7,8 +8,9 @@
 
 // Frictionless analytic walls. A wall is a surface given by its signed distance: positive on the
 // side where grains live, with the unit normal pointing there. A grain of radius r touches the
-// wall when its distance d < r, with overlap r - d. Walls are looked up once per grain and step
-// (not per pair), so a virtual call here costs nothing measurable.
+// wall when its distance d < r, with overlap r - d. The force loop asks a wall for a block of
+// grains at once (signed_distances): two virtual calls per grain and wall were a sixth of the
+// wall loop's time on a settled bed (2026-12-15).
 
 namespace regolith::dynamics {
 
@@ -24,6 +26,10 @@ class Wall {
   /// False only when a grain of radius r at x certainly does not touch the wall: a cheap bound
   /// that lets the force loop skip an expensive signed distance (the lune's trigonometry).
   virtual bool may_touch(const Vec3& /*x*/, double /*radius*/) const { return true; }
+  /// signed_distance of n grains at x[0..n) with radii radius[0..n), into distance and normal;
+  /// a grain that may_touch rules out gets its radius as distance (no overlap) and a zero normal.
+  virtual void signed_distances(const Vec3* x, const double* radius, std::size_t n,
+                                double* distance, Vec3* normal) const;
 };
 
 /// The plane through `point` with unit `normal` pointing into the domain.
@@ -31,6 +37,8 @@ class PlaneWall final : public Wall {
  public:
   PlaneWall(const Vec3& point, const Vec3& normal);
   double signed_distance(const Vec3& x, Vec3& normal) const override;
+  void signed_distances(const Vec3* x, const double* radius, std::size_t n, double* distance,
+                        Vec3* normal) const override;
   std::string describe() const override;
 
  private:

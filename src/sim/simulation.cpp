@@ -397,27 +397,7 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
       s.torque[i] = torque;
     }
     contact::ContactTally tally;
-    for (std::size_t i = block_begin(b); i < end; ++i) {
-      if (s.fixed[i]) continue;
-      for (const auto& wall : walls_) {
-        if (!wall->may_touch(s.position[i], s.radius[i])) continue;
-        Vec3 n;
-        const double distance = wall->signed_distance(s.position[i], n);
-        const double xi = s.radius[i] - distance;
-        if (xi <= 0.0) continue;
-        const double kn = wall_.normal_stiffness > 0.0
-                              ? wall_.normal_stiffness
-                              : contact::hertz_stiffness(e_star_wall_[s.material[i]], s.radius[i]);
-        const double rate = -dot(s.velocity[i], n);
-        const double f_hertz = contact::hertz_force(xi, kn);
-        const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
-        s.force[i] += f * n;
-        tally.wall_energy += contact::hertz_energy(xi, kn);
-        tally.wall_damping += (f - f_hertz) * rate * dt;
-        tally.max_overlap_ratio = std::max(tally.max_overlap_ratio, xi / s.radius[i]);
-        ++tally.wall_contacts;
-      }
-    }
+    for (const auto& wall : walls_) add_wall_forces(*wall, block_begin(b), end, tally);
     for (const auto& field : fields_) field->add_forces(s, time_, {block_begin(b), end}, s.force);
     block_tallies_[b] += tally;  // the walls' entries of a pair tally are zero: no bit moves
     if (!closing_kick) continue;
@@ -429,6 +409,38 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
       s.angular_velocity[i] =
           drift_angular_velocity_[i] + half * (s.torque[i] * s.inverse_inertia[i]);
     }
+  }
+}
+
+// One wall on grains [begin, end) of a block: the distances of the whole block in one call
+// (one virtual call per block, not two per grain), then the force on the grains that touch.
+// (Computing it branch-free for every grain, touching or not, measured slower: two square roots
+// and a division per grain, in a loop the compiler leaves scalar.)
+void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
+                                 contact::ContactTally& tally) {
+  ParticleState& s = state_;
+  const double dt = options_.time_step;
+  const std::size_t rows = end - begin;  // at most block_rows (see block_count)
+  double distance[block_rows];
+  Vec3 normal[block_rows];
+  wall.signed_distances(s.position.data() + begin, s.radius.data() + begin, rows, distance,
+                        normal);
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::size_t i = begin + k;
+    const double xi = s.radius[i] - distance[k];
+    if (xi <= 0.0 || s.fixed[i]) continue;
+    const Vec3& n = normal[k];
+    const double kn = wall_.normal_stiffness > 0.0
+                          ? wall_.normal_stiffness
+                          : contact::hertz_stiffness(e_star_wall_[s.material[i]], s.radius[i]);
+    const double rate = -dot(s.velocity[i], n);
+    const double f_hertz = contact::hertz_force(xi, kn);
+    const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
+    s.force[i] += f * n;
+    tally.wall_energy += contact::hertz_energy(xi, kn);
+    tally.wall_damping += (f - f_hertz) * rate * dt;
+    tally.max_overlap_ratio = std::max(tally.max_overlap_ratio, xi / s.radius[i]);
+    ++tally.wall_contacts;
   }
 }
 

@@ -191,6 +191,8 @@ class Simulation {
   void pair_forces(const Law& law);
   /// After a list rebuild: the slots of the entries that reach outside their row's block.
   void index_cross_entries();
+  void add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
+                       contact::ContactTally& tally);
   void cross_wall_and_field_forces(bool closing_kick);
 
   ParticleState state_;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "dynamics/external_field.hpp"
 #include "dynamics/wall.hpp"
@@ -21,6 +23,43 @@ std::unique_ptr<sim::Simulation> falling_grain(std::unique_ptr<dynamics::Wall> w
 
 // A general surface given by its signed distance must act exactly like the analytic plane
 // it describes.
+// A wall that rules grains out by a bound first, as the lune's side walls do.
+class BoundedPlane final : public dynamics::Wall {
+ public:
+  double signed_distance(const Vec3& x, Vec3& normal) const override {
+    normal = {0.0, 0.0, 1.0};
+    return x.z;
+  }
+  std::string describe() const override { return "bounded plane z = 0"; }
+  bool may_touch(const Vec3& x, double radius) const override { return x.z < 2.0 * radius; }
+};
+
+// The force loop asks a wall for a block of grains at once: the same distance and normal as one
+// grain at a time, and for a grain that may_touch rules out its radius (no overlap).
+TEST(Walls, DistancesOfABlockMatchOneGrainAtATime) {
+  const dynamics::PlaneWall plane({0.1, -0.2, 0.3}, {1.0, 2.0, -0.5});
+  const BoundedPlane bounded;
+  const std::vector<Vec3> x{{0.0, 0.0, 0.005}, {0.3, -1.0, 2.0}, {1.0, 0.5, -0.01}};
+  const std::vector<double> radius{0.01, 0.02, 0.015};
+  for (const dynamics::Wall* wall : {static_cast<const dynamics::Wall*>(&plane),
+                                     static_cast<const dynamics::Wall*>(&bounded)}) {
+    double distance[3];
+    Vec3 normal[3];
+    wall->signed_distances(x.data(), radius.data(), x.size(), distance, normal);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (!wall->may_touch(x[k], radius[k])) {
+        EXPECT_EQ(distance[k], radius[k]) << wall->describe() << ", grain " << k;
+        continue;
+      }
+      Vec3 n;
+      EXPECT_EQ(distance[k], wall->signed_distance(x[k], n)) << wall->describe() << ", grain " << k;
+      EXPECT_EQ(normal[k], n) << wall->describe() << ", grain " << k;
+    }
+  }
+  // The bounded wall does rule the far grain out, so both branches above ran.
+  EXPECT_FALSE(bounded.may_touch(x[1], radius[1]));
+}
+
 TEST(Walls, SurfaceWallOfAPlaneMatchesThePlaneWallBitForBit) {
   auto plane = falling_grain(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}),
                              {0, 0, 0.05});
