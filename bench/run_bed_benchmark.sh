@@ -8,7 +8,7 @@
 #   4.   the step's breakdown and its ratio to the bare contact kernel, and the kernel alone
 #        under Google Benchmark.
 # Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]  (default 20000 steps, 3 repeats; about
-# 25 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 5)
+# 15-25 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 5)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 steps="${1:-20000}"
@@ -18,7 +18,7 @@ repeats="${2:-3}"
 out="$root/build/bench-out"
 mkdir -p "$out"
 "$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" \
-  --threads 1 2 --widths 0.3 0.1 --scaling
+  --threads 1 2 --widths 0.3 0.1 --scaling --json "$out/regolith.json"
 # The ratios to LAMMPS from rounds that alternate the two codes on the beds settled above.
 for width in 0.3 0.1; do
   for ranks in 1 2; do
