@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -110,16 +111,12 @@ sim::ParticleState read_bed(const std::filesystem::path& csv) {
     double value[5];
     for (std::size_t k = 0; k < 5; ++k) {
       const std::string& text = (*row)[col[k]];
-      std::size_t used = 0;
-      try {
-        value[k] = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != text.size()) {
+      const std::optional<double> number = io::parse_finite_number(text);
+      if (!number) {
         throw InputError(fmt::format("{}:{}: {} = '{}' is not a number", csv.string(),
                                      reader.line_number(), names[k], text));
       }
+      value[k] = *number;
     }
     // The density as settled_bed gave it, not its CSV echo (mass over volume, rounded).
     s.add_grain(static_cast<std::uint64_t>(value[0]), {value[1], value[2], value[3]}, {}, {},

@@ -13,6 +13,10 @@
 
 namespace regolith::io {
 
+/// A whole field read as a finite number ("1e-3", "-2.5"), or nullopt for anything else: empty,
+/// trailing characters, "nan", "inf", out of range.
+std::optional<double> parse_finite_number(const std::string& text);
+
 class CsvReader {
  public:
   /// `source` names the input in error messages (a file path).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -63,15 +64,11 @@ std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
     double value[12];
     for (std::size_t k = 0; k < 12; ++k) {
       const std::string& text = (*row)[col[k]];
-      std::size_t used = 0;
-      try {
-        value[k] = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != text.size() || !std::isfinite(value[k])) {
+      const std::optional<double> number = parse_finite_number(text);
+      if (!number) {
         throw InputError(fmt::format("{}: {} = '{}' is not a number", where, names[k], text));
       }
+      value[k] = *number;
     }
     std::size_t material = 0;
     if (material_col) {

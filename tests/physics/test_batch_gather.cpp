@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -53,34 +54,29 @@ Grains random_grains(std::size_t n, std::size_t entries, std::uint64_t seed) {
   return g;
 }
 
+// Every input column of a batch.
+std::array<const double*, 35> inputs(const contact::ContactBatch& b) {
+  return {b.offset_x,       b.offset_y,       b.offset_z,       b.distance2,      b.radius_i,
+          b.radius_j,       b.inverse_mass_i, b.inverse_mass_j, b.effective_modulus,
+          b.velocity_x,     b.velocity_y,     b.velocity_z,     b.spin_i_x,       b.spin_i_y,
+          b.spin_i_z,       b.spin_j_x,       b.spin_j_y,       b.spin_j_z,       b.drift_x,
+          b.drift_y,        b.drift_z,        b.drift_spin_i_x, b.drift_spin_i_y, b.drift_spin_i_z,
+          b.drift_spin_j_x, b.drift_spin_j_y, b.drift_spin_j_z, b.tangential_x,   b.tangential_y,
+          b.tangential_z,   b.rolling_x,      b.rolling_y,      b.rolling_z,
+          b.normal_damping_power, b.tangential_damping_power};
+}
+
 // Each input column of the first `size` pairs, as raw bytes.
 bool same_inputs(const contact::ContactBatch& a, const contact::ContactBatch& b, int size) {
-  const double* const columns_a[] = {
-      a.offset_x,       a.offset_y,       a.offset_z,       a.distance2,      a.radius_i,
-      a.radius_j,       a.inverse_mass_i, a.inverse_mass_j, a.effective_modulus,
-      a.velocity_x,     a.velocity_y,     a.velocity_z,     a.spin_i_x,       a.spin_i_y,
-      a.spin_i_z,       a.spin_j_x,       a.spin_j_y,       a.spin_j_z,       a.drift_x,
-      a.drift_y,        a.drift_z,        a.drift_spin_i_x, a.drift_spin_i_y, a.drift_spin_i_z,
-      a.drift_spin_j_x, a.drift_spin_j_y, a.drift_spin_j_z, a.tangential_x,   a.tangential_y,
-      a.tangential_z,   a.rolling_x,      a.rolling_y,      a.rolling_z,
-      a.normal_damping_power, a.tangential_damping_power};
-  const double* const columns_b[] = {
-      b.offset_x,       b.offset_y,       b.offset_z,       b.distance2,      b.radius_i,
-      b.radius_j,       b.inverse_mass_i, b.inverse_mass_j, b.effective_modulus,
-      b.velocity_x,     b.velocity_y,     b.velocity_z,     b.spin_i_x,       b.spin_i_y,
-      b.spin_i_z,       b.spin_j_x,       b.spin_j_y,       b.spin_j_z,       b.drift_x,
-      b.drift_y,        b.drift_z,        b.drift_spin_i_x, b.drift_spin_i_y, b.drift_spin_i_z,
-      b.drift_spin_j_x, b.drift_spin_j_y, b.drift_spin_j_z, b.tangential_x,   b.tangential_y,
-      b.tangential_z,   b.rolling_x,      b.rolling_y,      b.rolling_z,
-      b.normal_damping_power, b.tangential_damping_power};
-  static_assert(sizeof columns_a == 35 * sizeof(double*), "every input column");
-  for (std::size_t k = 0; k < std::size(columns_a); ++k) {
-    if (std::memcmp(columns_a[k], columns_b[k], sizeof(double) * static_cast<std::size_t>(size)))
-      return false;
+  const auto columns_a = inputs(a);
+  const auto columns_b = inputs(b);
+  const auto n = static_cast<std::size_t>(size);
+  for (std::size_t k = 0; k < columns_a.size(); ++k) {
+    if (std::memcmp(columns_a[k], columns_b[k], sizeof(double) * n) != 0) return false;
   }
-  return std::memcmp(a.entry, b.entry, sizeof(std::uint32_t) * size) == 0 &&
-         std::memcmp(a.grain_i, b.grain_i, sizeof(std::uint32_t) * size) == 0 &&
-         std::memcmp(a.grain_j, b.grain_j, sizeof(std::uint32_t) * size) == 0;
+  return std::memcmp(a.entry, b.entry, sizeof(std::uint32_t) * n) == 0 &&
+         std::memcmp(a.grain_i, b.grain_i, sizeof(std::uint32_t) * n) == 0 &&
+         std::memcmp(a.grain_j, b.grain_j, sizeof(std::uint32_t) * n) == 0;
 }
 
 TEST(BatchGather, FillsEveryColumnAsAddDoesForAnyBatchSize) {

@@ -8,6 +8,15 @@
 namespace regolith::io {
 namespace {
 
+TEST(CsvReader, ParsesWholeFiniteNumbersOnly) {
+  EXPECT_EQ(parse_finite_number("1e-3"), 1e-3);
+  EXPECT_EQ(parse_finite_number("-2.5"), -2.5);
+  // 17 significant digits read back exactly
+  EXPECT_EQ(parse_finite_number("0.011619496528362723"), 0.011619496528362723);
+  for (const char* bad : {"", "abc", "1.5m", "1,5", "nan", "inf", "1e999"})
+    EXPECT_FALSE(parse_finite_number(bad).has_value()) << "'" << bad << "'";
+}
+
 TEST(CsvReader, ReadsQuotedFieldsAndSkipsComments) {
   std::istringstream in("# comment\nname,value\n\"Smith, J.\",\"say \"\"hi\"\"\"\nplain,2\r\n");
   CsvReader reader(in, "test.csv");
