@@ -127,9 +127,8 @@ Simulation::Simulation(SimulationSetup setup)
 std::size_t Simulation::heap_bytes() const {
   return state_.heap_bytes() + neighbors_.heap_bytes() +
          regolith::heap_bytes(e_star_, e_star_wall_, drift_velocity_, drift_angular_velocity_,
-                              cross_slot_, cross_offsets_,
-                              cross_force_, cross_torque_, ghost_offsets_, ghosts_by_owner_,
-                              block_tallies_, block_moves_);
+                              cross_slot_, cross_offsets_, cross_force_, cross_torque_,
+                              ghost_offsets_, ghosts_by_owner_, block_tallies_, block_moves_);
 }
 
 double Simulation::interaction_range() const {
@@ -285,9 +284,9 @@ void Simulation::pair_forces(const Law& law) {
     if (batch.size == 0) return;
     contact::gather_columns(batch, grains);
     contact::evaluate_batch(law, batch, dt);
+    contact::add_tallies(batch, block_tally);
     // Row i's pairs are consecutive and no other pair of the block touches grain i meanwhile
     // (the half list's j exceeds i), so its sums run in registers, in the same order.
-    contact::add_tallies(batch, block_tally);
     std::size_t row = batch.grain_i[0];
     Vec3 row_force = s.force[row];
     Vec3 row_torque = s.torque[row];
