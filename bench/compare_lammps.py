@@ -98,8 +98,6 @@ def main():
     parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--regolith", help="regolith_bed_benchmark: time it in rounds "
                         "alternating with LAMMPS and print the ratio of each round's pair")
-    parser.add_argument("--ours", help="regolith_bed_benchmark --json output: print the ratio of "
-                        "its median on as many threads as ranks, for this width")
     args = parser.parse_args()
     lmp = shutil.which("lmp")
     if lmp is None:
@@ -122,17 +120,8 @@ def main():
               f"regolith {threads} {spread(ours_rates)}; lammps {ranks} {spread(rates)}; "
               f"regolith / lammps per round {spread(ratios, '.2f')}")
         return 0
-    rates.sort()
-    print(f"lammps {ranks}: grain-steps/s median "
-          f"{statistics.median(rates):.4g} (min {rates[0]:.4g}, max {rates[-1]:.4g})")
-    if args.ours:
-        ours = json.load(open(args.ours)).get(f"{args.width:g}", {}).get(str(args.ranks))
-        if ours is not None:
-            print(f"ratio regolith {args.ranks} thread{'s' if args.ranks > 1 else ''} / lammps "
-                  f"{args.ranks} rank{'s' if args.ranks > 1 else ''} ({args.width:g} m bed): "
-                  f"{ours / statistics.median(rates):.2f}")
+    print(f"lammps {ranks}: grain-steps/s {spread(rates)}")
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -1,7 +1,7 @@
 #include "contact/batch_gather.hpp"
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 namespace regolith::contact {

@@ -130,6 +130,10 @@ TEST(BatchGather, TalliesMatchThePairByPairSumsForAnyBatchSize) {
     contact::ContactTally vectorised;
     vectorised.hertz_energy = 0.5;
     contact::add_tallies(batch, vectorised);
+    // Two orders of summing n terms differ by at most about 2 n eps sum|x| (each order's error
+    // is below n eps sum|x|); n = 64 plus the starting value, and 4 n eps leaves a margin of 2.
+    // Terms of one sign: sum|x| is |sum|, a relative bound. normal_damping has both signs:
+    // sum|x| < 64 x 1e-6, an absolute bound.
     const double tolerance = 64 * 4 * std::numeric_limits<double>::epsilon();
     auto close = [&](double a, double b) { return std::abs(a - b) <= tolerance * std::abs(b); };
     EXPECT_TRUE(close(vectorised.hertz_energy, pair_by_pair.hertz_energy)) << size;
