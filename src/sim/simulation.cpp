@@ -14,6 +14,7 @@
 #include "contact/hertz.hpp"
 #include "core/heap_bytes.hpp"
 #include "core/input_error.hpp"
+#include "core/prefetch.hpp"
 #include "sim/spatial_order.hpp"
 
 namespace regolith::sim {
@@ -191,19 +192,35 @@ void Simulation::make_ghosts() {
   update_ghosts();
 }
 
-void Simulation::update_ghosts() { update_ghosts(state_.owned, state_.size()); }
-
-void Simulation::update_ghosts(std::size_t begin, std::size_t end) {
+void Simulation::move_ghost(std::size_t g) {
   ParticleState& s = state_;
-  for (std::size_t g = begin; g < end; ++g) {
-    const std::size_t k = g - s.owned;
-    const std::size_t owner = s.ghost_owner[k];
-    s.position[g] = s.position[owner] + s.ghost_shift[k];
-    s.velocity[g] = s.velocity[owner];
-    s.angular_velocity[g] = s.angular_velocity[owner];
-    drift_velocity_[g] = drift_velocity_[owner];
-    drift_angular_velocity_[g] = drift_angular_velocity_[owner];
-  }
+  const std::size_t k = g - s.owned;
+  const std::size_t owner = s.ghost_owner[k];
+  s.position[g] = s.position[owner] + s.ghost_shift[k];
+  s.velocity[g] = s.velocity[owner];
+  s.angular_velocity[g] = s.angular_velocity[owner];
+  drift_velocity_[g] = drift_velocity_[owner];
+  drift_angular_velocity_[g] = drift_angular_velocity_[owner];
+}
+
+void Simulation::update_ghosts() {
+  for (std::size_t g = state_.owned; g < state_.size(); ++g) move_ghost(g);
+}
+
+void Simulation::update_ghosts_of(std::size_t begin, std::size_t end) {
+  for (std::size_t k = ghost_offsets_[begin]; k < ghost_offsets_[end]; ++k)
+    move_ghost(ghosts_by_owner_[k]);
+}
+
+void Simulation::index_ghosts() {
+  const ParticleState& s = state_;
+  ghost_offsets_.assign(s.owned + 1, 0);
+  for (std::size_t k = 0; k < s.ghost_owner.size(); ++k) ++ghost_offsets_[s.ghost_owner[k] + 1];
+  for (std::size_t i = 0; i < s.owned; ++i) ghost_offsets_[i + 1] += ghost_offsets_[i];
+  ghosts_by_owner_.resize(s.ghost_owner.size());
+  std::vector<std::uint32_t> fill(ghost_offsets_.begin(), ghost_offsets_.end() - 1);
+  for (std::size_t k = 0; k < s.ghost_owner.size(); ++k)
+    ghosts_by_owner_[fill[s.ghost_owner[k]]++] = static_cast<std::uint32_t>(s.owned + k);
 }
 
 void Simulation::rebuild_neighbors() {
@@ -213,6 +230,7 @@ void Simulation::rebuild_neighbors() {
   }
   drift_velocity_.resize(state_.size());
   drift_angular_velocity_.resize(state_.size());
+  index_ghosts();  // (no ghosts: every grain's range is empty)
   neighbors_.update(state_, true);
 }
 
@@ -247,14 +265,6 @@ void Simulation::index_cross_entries() {
   // each slot as it reads it, ready for the next step.
   cross_force_.assign(slots, Vec3{});
   cross_torque_.assign(slots, Vec3{});
-  // Each owned grain's ghosts, in ghost order: their slots are added to the owner's force.
-  ghost_offsets_.assign(s.owned + 1, 0);
-  for (std::size_t k = 0; k < s.ghost_owner.size(); ++k) ++ghost_offsets_[s.ghost_owner[k] + 1];
-  for (std::size_t i = 0; i < s.owned; ++i) ghost_offsets_[i + 1] += ghost_offsets_[i];
-  ghosts_by_owner_.resize(s.ghost_owner.size());
-  fill.assign(ghost_offsets_.begin(), ghost_offsets_.end() - 1);
-  for (std::size_t k = 0; k < s.ghost_owner.size(); ++k)
-    ghosts_by_owner_[fill[s.ghost_owner[k]]++] = static_cast<std::uint32_t>(s.owned + k);
   indexed_build_ = neighbors_.builds();
 }
 
@@ -520,8 +530,8 @@ void Simulation::step() {
   // Whether the list can be kept is found by the drift loop, each block noting whether a grain
   // of it left the periodic box or moved too far.
   const bool check_moves = !reorder && neighbors_.built_for(s);
-  block_moves_.resize(blocks);  // each block writes its own flag
-  const std::size_t ghost_blocks = (s.size() - s.owned + block_rows - 1) / block_rows;
+  block_moves_.resize(blocks);            // each block writes its own flag
+  const bool shared_rows = threads_ > 1;  // (on one thread the write asks would only cost)
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
@@ -534,6 +544,13 @@ void Simulation::step() {
     for (std::size_t b = 0; b < blocks; ++b) {
       bool moves = false;  // written to the shared flags once per block, not per grain
       for (std::size_t i = block_begin(b), end = block_end(b); i < end; ++i) {
+        // The block's rows are some other block's neighbours: a thread before this one has
+        // read them in the pair loop (core/prefetch.hpp).
+        if (shared_rows) {
+          WriteAhead<Vec3>::at(i, block_begin(b), end, s.position.data(), s.velocity.data(),
+                               s.angular_velocity.data(), drift_velocity_.data(),
+                               drift_angular_velocity_.data());
+        }
         const Vec3 accel = s.force[i] * s.inverse_mass[i];
         const Vec3 alpha = s.torque[i] * s.inverse_inertia[i];
         // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
@@ -551,19 +568,15 @@ void Simulation::step() {
         if (check_moves && neighbors_.moved_too_far(i, s.position[i])) moves = true;
       }
       block_moves_[b] = moves ? 1 : 0;
+      // The block's ghosts move with it, on its thread: a grain's periodic images mostly
+      // touch grains of its own patch, so the thread that reads them in the pair loop is the
+      // one that wrote them. (A rebuild remakes them; the work is then lost, nothing else. A
+      // ghost moves with its owner by a fixed shift, so the owners' flags speak for it.)
+      if (periodic_ && check_moves) update_ghosts_of(block_begin(b), block_end(b));
     }
-    // Every thread reads the same flags after the loop's barrier: all or none move the ghosts
-    // (a rebuild remakes them). A ghost moves with its owner by a fixed shift, so the owners'
-    // flags speak for it.
+    // The flags are read after the loop's barrier.
     const bool rebuild = !check_moves || std::any_of(block_moves_.begin(), block_moves_.end(),
                                                      [](unsigned char m) { return m != 0; });
-    if (periodic_ && !rebuild) {
-#pragma omp for schedule(static)
-      for (std::size_t gb = 0; gb < ghost_blocks; ++gb) {
-        const std::size_t begin = s.owned + gb * block_rows;
-        update_ghosts(begin, std::min(s.size(), begin + block_rows));
-      }
-    }
 #pragma omp single
     {
       time_ += dt;

@@ -181,9 +181,14 @@ class Simulation {
   }
   /// Makes the ghost images of the grains near the periodic faces.
   void make_ghosts();
+  /// Moves ghost g with its owner.
+  void move_ghost(std::size_t g);
   /// Moves the ghosts with their owners (between neighbour-list builds).
   void update_ghosts();
-  void update_ghosts(std::size_t begin, std::size_t end);  ///< ghosts [begin, end) only
+  /// Moves the ghosts of the owned grains [begin, end) (needs index_ghosts for these ghosts).
+  void update_ghosts_of(std::size_t begin, std::size_t end);
+  /// Which ghosts each owned grain has (ghost_offsets_, ghosts_by_owner_), after make_ghosts.
+  void index_ghosts();
   /// Wraps, makes the ghosts and rebuilds the neighbour list.
   void rebuild_neighbors();
   void reorder_grains();
