@@ -29,6 +29,7 @@ add_executable(regolith_physics_tests
   physics/test_lune_building_blocks.cpp
   physics/test_lune_scenario.cpp
   physics/test_memory.cpp
+  physics/test_neighbor_list.cpp
   physics/test_periodic.cpp
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp

@@ -104,6 +104,64 @@ void NeighborList::restore_histories(const sim::ParticleState& state,
   }
 }
 
+// A pair's history follows its grains by id, as it was at the last build, so a re-ordered or
+// resized state keeps every contact's memory. The last list held the pair in the row of one
+// of its two grains (as seen from that grain): a new entry looks for its partner's id in its
+// own grain's last row, then for its own id in the partner's (the ghost's owner's) last row.
+// Rows are short (a few entries), so this costs a few loads per entry where a table keyed by
+// id pairs cost an insertion per contact and a lookup per entry (most of a rebuild's time).
+void NeighborList::carry_histories(const sim::ParticleState& state, const LastBuild& last) {
+  if (last.offsets.size() < 2) return;  // the first build, or no grain at the last one
+  const std::size_t owned = state.owned;
+  const std::size_t last_owned = last.offsets.size() - 1;
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  // Each owned grain's row in the last list (none for a grain that was not there).
+  std::vector<std::uint32_t> last_row(owned, none);
+  if (owned == last_owned &&
+      std::equal(state.id.begin(), state.id.begin() + static_cast<std::ptrdiff_t>(owned),
+                 ids_at_build_.begin())) {
+    for (std::size_t i = 0; i < owned; ++i) last_row[i] = static_cast<std::uint32_t>(i);
+  } else if (const std::uint64_t top =
+                 *std::max_element(ids_at_build_.begin(), ids_at_build_.begin() + last_owned);
+             top < 4 * static_cast<std::uint64_t>(last_owned) + 1024) {
+    // Ids numbered from zero, as scenes number them: a table by id.
+    std::vector<std::uint32_t> row_of_id(top + 1, none);
+    for (std::size_t r = 0; r < last_owned; ++r)
+      row_of_id[ids_at_build_[r]] = static_cast<std::uint32_t>(r);
+    for (std::size_t i = 0; i < owned; ++i)
+      if (state.id[i] <= top) last_row[i] = row_of_id[state.id[i]];
+  } else {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> by_id(last_owned);
+    for (std::size_t r = 0; r < last_owned; ++r)
+      by_id[r] = {ids_at_build_[r], static_cast<std::uint32_t>(r)};
+    std::sort(by_id.begin(), by_id.end());
+    for (std::size_t i = 0; i < owned; ++i) {
+      const auto it = std::lower_bound(by_id.begin(), by_id.end(),
+                                       std::pair<std::uint64_t, std::uint32_t>{state.id[i], 0});
+      if (it != by_id.end() && it->first == state.id[i]) last_row[i] = it->second;
+    }
+  }
+  // The history the last list held for the pair (row's grain, grain with id `partner`).
+  auto held = [&](std::uint32_t row, std::uint64_t partner) -> const contact::ContactHistory* {
+    if (row == none) return nullptr;
+    for (std::size_t e = last.offsets[row]; e < last.offsets[row + 1]; ++e) {
+      if (ids_at_build_[last.neighbors[e]] == partner) return &last.histories[e];
+    }
+    return nullptr;
+  };
+  for (std::size_t i = 0; i < owned; ++i) {
+    for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
+      const std::uint32_t j = neighbors_[e];
+      const std::size_t owner_j = j < owned ? j : state.ghost_owner[j - owned];
+      if (const auto* h = held(last_row[i], state.id[j])) {
+        histories_[e] = *h;
+      } else if (const auto* h2 = held(last_row[owner_j], state.id[i])) {
+        histories_[e] = oriented(*h2, true);
+      }
+    }
+  }
+}
+
 void NeighborList::rebuild(const sim::ParticleState& state) {
   const std::size_t n = state.size();
   const std::size_t owned = state.owned;
@@ -111,10 +169,9 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     throw std::length_error("neighbour list: more than 2^32 grains on one process");
   }
 
-  // Carry the histories of pairs in contact over by their grain ids, as they were at the last
-  // build, so a reordered or resized state keeps every contact's memory.
-  std::unordered_map<PairKey, contact::ContactHistory, PairKeyHash> carried;
-  for (const auto& s : stored_histories_by_id(ids_at_build_)) carried[{s.id_a, s.id_b}] = s.history;
+  // The last build's list, kept until its histories are carried over (below).
+  const LastBuild last{std::move(offsets_), std::move(neighbors_), std::move(histories_)};
+  neighbors_.reserve(last.neighbors.size() + last.neighbors.size() / 8);
 
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
           std::numeric_limits<double>::max()};
@@ -169,19 +226,20 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
       const std::size_t c = cell_of_[i];
       const std::size_t cx = c % d[0], cy = (c / d[0]) % d[1], cz = c / (d[0] * d[1]);
       const std::size_t first = neighbors_.size();
+      const std::size_t x_lo = cx > 0 ? cx - 1 : 0;
+      const std::size_t x_hi = std::min(cx + 1, d[0] - 1);
       for (std::size_t z = cz > 0 ? cz - 1 : 0; z <= std::min(cz + 1, d[2] - 1); ++z) {
         for (std::size_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, d[1] - 1); ++y) {
-          for (std::size_t x = cx > 0 ? cx - 1 : 0; x <= std::min(cx + 1, d[0] - 1); ++x) {
-            const std::size_t cc = (z * d[1] + y) * d[0] + x;
-            for (std::uint32_t s = cell_start_[cc]; s < cell_start_[cc + 1]; ++s) {
-              const std::uint32_t j = sorted_[s];
-              // Each pair once: owned pairs by index; a grain and a ghost (a copy of a grain
-              // owned elsewhere, with that grain's id) only from the side of the smaller id,
-              // since the partner sees a ghost of this grain too. A grain's own image is skipped.
-              if (j < owned ? j <= i : state.id[j] <= state.id[i]) continue;
-              const double range = state.radius[i] + state.radius[j] + skin_;
-              if (norm2(state.position[j] - xi) < range * range) neighbors_.push_back(j);
-            }
+          // Cells along x are consecutive: their grains are one run of the sorted grains.
+          const std::size_t row = (z * d[1] + y) * d[0];
+          for (std::uint32_t s = cell_start_[row + x_lo]; s < cell_start_[row + x_hi + 1]; ++s) {
+            const std::uint32_t j = sorted_[s];
+            // Each pair once: owned pairs by index; a grain and a ghost (a copy of a grain
+            // owned elsewhere, with that grain's id) only from the side of the smaller id,
+            // since the partner sees a ghost of this grain too. A grain's own image is skipped.
+            if (j < owned ? j <= i : state.id[j] <= state.id[i]) continue;
+            const double range = state.radius[i] + state.radius[j] + skin_;
+            if (norm2(state.position[j] - xi) < range * range) neighbors_.push_back(j);
           }
         }
       }
@@ -191,17 +249,7 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
       offsets_[i + 1] = neighbors_.size();
     }
     histories_.assign(neighbors_.size(), contact::ContactHistory{});
-    if (!carried.empty()) {
-      for (std::size_t i = 0; i < owned; ++i) {
-        for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
-          const auto id_i = state.id[i];
-          const auto id_j = state.id[neighbors_[e]];
-          const bool flip = id_i > id_j;
-          const auto it = carried.find({std::min(id_i, id_j), std::max(id_i, id_j)});
-          if (it != carried.end()) histories_[e] = oriented(it->second, flip);
-        }
-      }
-    }
+    carry_histories(state, last);
   }
   positions_at_build_ = state.position;
   ids_at_build_ = state.id;

@@ -64,7 +64,13 @@ class NeighborList {
   void restore_histories(const sim::ParticleState& state, const std::vector<StoredHistory>& stored);
 
  private:
+  struct LastBuild {
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint32_t> neighbors;
+    std::vector<contact::ContactHistory> histories;
+  };
   void rebuild(const sim::ParticleState& state);
+  void carry_histories(const sim::ParticleState& state, const LastBuild& last);
   std::vector<StoredHistory> stored_histories_by_id(const std::vector<std::uint64_t>& ids) const;
 
   double skin_;
