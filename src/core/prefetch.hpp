@@ -2,10 +2,10 @@
 
 #include <cstddef>
 
-// Asking for cache lines ahead of a loop that writes them.
+// Asking for cache lines ahead of the loops that need them.
 //
-// A grain's lines are written by the thread that owns its block, but the other threads read
-// some of them (a row's neighbours in the pair loop, the owners of ghosts): when the owner
+// Writing: a grain's lines are written by the thread that owns its block, but the other threads
+// read some of them (a row's neighbours in the pair loop, the owners of ghosts): when the owner
 // writes them next, each such line has to be taken back from another core first. A plain loop
 // waits for those round trips one after another; asking for the lines some rows ahead, in the
 // state for writing, overlaps them.
@@ -20,6 +20,16 @@ inline void prefetch_for_write(const void* p) {
 #else
   __builtin_prefetch(p, 1);
 #endif
+}
+
+/// Asks for the cache line holding `p`, to be read. Never faults.
+inline void prefetch_for_read(const void* p) { __builtin_prefetch(p, 0, 3); }
+
+/// Asks for the lines of [p, p + bytes) to be read, one ask per 64 bytes (a range that does not
+/// start on a line leaves its last part to the range after it).
+inline void prefetch_range_for_read(const void* p, std::size_t bytes) {
+  for (std::size_t offset = 0; offset < bytes; offset += 64)
+    prefetch_for_read(static_cast<const char*>(p) + offset);
 }
 
 /// For a loop writing rows [begin, end) of arrays of T: called at each row, it asks at every

@@ -268,6 +268,15 @@ void Simulation::index_cross_entries() {
   indexed_build_ = neighbors_.builds();
 }
 
+namespace {
+// Grains above which the pair loop asks for its rows ahead (13 MB at the engine's 670 bytes
+// per grain): between the 5000-grain bed (3.3 MB), which the caches hold, and the 5e4-grain
+// one (34 MB), whose pair loop cost twice as much per grain without the asks.
+constexpr std::size_t rows_in_cache = 20000;
+constexpr std::size_t ask_rows = 8;    // eight 24-byte vectors: three cache lines
+constexpr std::size_t ask_ahead = 96;  // [rows]
+}  // namespace
+
 template <class Law>
 void Simulation::pair_forces(const Law& law) {
   ParticleState& s = state_;
@@ -328,6 +337,12 @@ void Simulation::pair_forces(const Law& law) {
     s.torque[row] = row_torque;
     batch.size = 0;
   };
+  // A bed larger than the caches has its rows' columns and histories come from memory, in a
+  // dozen streams the hardware's prefetcher does not keep ahead of: they are asked for
+  // ask_ahead rows on, ask_rows rows (three lines of each vector column) at a time. On the
+  // 5e4- and 5e5-grain benchmark beds that made a step 13-21 % and 24 % faster (one thread);
+  // on a bed that fits (the 5000-grain one, 3.3 MB) the asks only cost (3 % of the loop).
+  const bool read_ahead = s.owned > rows_in_cache;
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
@@ -338,6 +353,17 @@ void Simulation::pair_forces(const Law& law) {
       s.torque[i] = {};
     }
     for (std::size_t i = block_begin(b); i < row_end; ++i) {
+      if (read_ahead && i % ask_rows == 0 && i + ask_ahead + ask_rows <= s.owned) {
+        const std::size_t k = i + ask_ahead;
+        for (const Vec3* column : {s.position.data(), s.velocity.data(), s.angular_velocity.data(),
+                                   drift_velocity_.data(), drift_angular_velocity_.data()})
+          prefetch_range_for_read(column + k, ask_rows * sizeof(Vec3));
+        prefetch_range_for_read(&s.radius[k], ask_rows * sizeof(double));
+        prefetch_range_for_read(&s.inverse_mass[k], ask_rows * sizeof(double));
+        const std::size_t e = neighbors_.begin(k);
+        prefetch_range_for_read(neighbors_.histories() + e, (neighbors_.begin(k + ask_rows) - e) *
+                                                                sizeof(contact::ContactHistory));
+      }
       // Grain i's columns, read once for all its pairs (the batch's stores could alias them).
       const Vec3 x_i = s.position[i];
       const double r_i = s.radius[i];
