@@ -9,6 +9,9 @@
 // writes them next, each such line has to be taken back from another core first. A plain loop
 // waits for those round trips one after another; asking for the lines some rows ahead, in the
 // state for writing, overlaps them.
+//
+// Reading: on a bed larger than the caches a loop that reads a dozen columns at once gets
+// ahead of the hardware's prefetcher, which then leaves it waiting on memory.
 
 namespace regolith {
 
