@@ -570,8 +570,9 @@ void Simulation::step() {
     for (std::size_t b = 0; b < blocks; ++b) {
       bool moves = false;  // written to the shared flags once per block, not per grain
       for (std::size_t i = block_begin(b), end = block_end(b); i < end; ++i) {
-        // The block's rows are some other block's neighbours: a thread before this one has
-        // read them in the pair loop (core/prefetch.hpp).
+        // A thread's first blocks are neighbours of the previous thread's last ones, read
+        // there in the pair loop: their lines are asked for ahead, in every block since the
+        // schedule decides which blocks those are (core/prefetch.hpp).
         if (shared_rows) {
           WriteAhead<Vec3>::at(i, block_begin(b), end, s.position.data(), s.velocity.data(),
                                s.angular_velocity.data(), drift_velocity_.data(),
@@ -594,10 +595,11 @@ void Simulation::step() {
         if (check_moves && neighbors_.moved_too_far(i, s.position[i])) moves = true;
       }
       block_moves_[b] = moves ? 1 : 0;
-      // The block's ghosts move with it, on its thread: a grain's periodic images mostly
-      // touch grains of its own patch, so the thread that reads them in the pair loop is the
-      // one that wrote them. (A rebuild remakes them; the work is then lost, nothing else. A
-      // ghost moves with its owner by a fixed shift, so the owners' flags speak for it.)
+      // The block's ghosts move with it, on its thread, from the owners it has just written:
+      // no loop and barrier of their own, and on a narrow bed (images across y touching the
+      // same stretch of x) the thread that reads the images in the pair loop is the one that
+      // wrote them. (A rebuild remakes them; the work is then lost, nothing else. A ghost
+      // moves with its owner by a fixed shift, so the owners' flags speak for it.)
       if (periodic_ && check_moves) update_ghosts_of(block_begin(b), block_end(b));
     }
     // The flags are read after the loop's barrier.
