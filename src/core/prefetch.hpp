@@ -28,11 +28,15 @@ inline void prefetch_for_write(const void* p) {
 /// Asks for the cache line holding `p`, to be read. Never faults.
 inline void prefetch_for_read(const void* p) { __builtin_prefetch(p, 0, 3); }
 
-/// Asks for the lines of [p, p + bytes) to be read, one ask per 64 bytes (a range that does not
-/// start on a line leaves its last part to the range after it).
+/// Asks for the lines of [p, p + bytes), one ask per 64 bytes (a range that does not start on
+/// a line leaves its last part to the range after it).
 inline void prefetch_range_for_read(const void* p, std::size_t bytes) {
   for (std::size_t offset = 0; offset < bytes; offset += 64)
     prefetch_for_read(static_cast<const char*>(p) + offset);
+}
+inline void prefetch_range_for_write(const void* p, std::size_t bytes) {
+  for (std::size_t offset = 0; offset < bytes; offset += 64)
+    prefetch_for_write(static_cast<const char*>(p) + offset);
 }
 
 /// For a loop writing rows [begin, end) of arrays of T: called at each row, it asks at every
@@ -59,8 +63,7 @@ struct WriteAhead {
  private:
   template <class... Array>
   static void ask(std::size_t row, Array*... columns) {
-    for (std::size_t k = 0; k < 3; ++k)
-      (prefetch_for_write(reinterpret_cast<const char*>(columns + row) + k * line), ...);
+    (prefetch_range_for_write(columns + row, rows_per_ask * sizeof(T)), ...);
   }
 };
 

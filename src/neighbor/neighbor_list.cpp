@@ -65,11 +65,7 @@ bool NeighborList::update(const sim::ParticleState& state, bool force_rebuild) {
 
 std::vector<NeighborList::StoredHistory> NeighborList::stored_histories(
     const sim::ParticleState& state) const {
-  return stored_histories_by_id(state.id);
-}
-
-std::vector<NeighborList::StoredHistory> NeighborList::stored_histories_by_id(
-    const std::vector<std::uint64_t>& ids) const {
+  const std::vector<std::uint64_t>& ids = state.id;
   std::vector<StoredHistory> out;
   for (std::size_t i = 0; i < grains(); ++i) {
     for (std::size_t e = begin(i); e < end(i); ++e) {

@@ -71,7 +71,6 @@ class NeighborList {
   };
   void rebuild(const sim::ParticleState& state);
   void carry_histories(const sim::ParticleState& state, const LastBuild& last);
-  std::vector<StoredHistory> stored_histories_by_id(const std::vector<std::uint64_t>& ids) const;
 
   double skin_;
   std::vector<std::size_t> offsets_;
