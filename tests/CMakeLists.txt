@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # the neighbour list's test builds it in a team
 include(GoogleTest)
 
 add_executable(regolith_unit_tests
@@ -40,7 +41,7 @@ add_executable(regolith_physics_tests
   physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
-target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io regolith_scenario regolith_lune GTest::gtest_main regolith_warnings)
+target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io regolith_scenario regolith_lune GTest::gtest_main OpenMP::OpenMP_CXX regolith_warnings)
 gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVERY_TIMEOUT 60)
 
 # Longer validation runs (tens of seconds each): in the default test run, left out of the

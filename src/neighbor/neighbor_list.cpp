@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include <omp.h>
+
 #include "core/heap_bytes.hpp"
 
 namespace regolith::neighbor {
@@ -24,6 +26,8 @@ struct PairKeyHash {
     return std::hash<std::uint64_t>()(k.a * 0x9E3779B97F4A7C15ULL ^ (k.b + 0x632BE59BD9B4E019ULL));
   }
 };
+
+constexpr std::uint32_t no_row = std::numeric_limits<std::uint32_t>::max();
 
 bool is_zero(const contact::ContactHistory& h) {
   return h.tangential == Vec3{} && h.rolling == Vec3{} && h.normal_damping_power == 0.0 &&
@@ -53,8 +57,12 @@ bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
 }
 
 std::size_t NeighborList::heap_bytes() const {
-  return regolith::heap_bytes(offsets_, neighbors_, histories_, positions_at_build_, ids_at_build_,
-                              cell_of_, cell_start_, sorted_);
+  std::size_t found = regolith::heap_bytes(found_, first_row_);
+  for (const auto& rows : found_) found += regolith::heap_bytes(rows);
+  return found + regolith::heap_bytes(offsets_, neighbors_, histories_, last_.offsets,
+                                      last_.neighbors, last_.histories, positions_at_build_,
+                                      ids_at_build_, last_row_, cell_of_, cell_start_, sorted_,
+                                      candidates_);
 }
 
 bool NeighborList::update(const sim::ParticleState& state, bool force_rebuild) {
@@ -106,26 +114,25 @@ void NeighborList::restore_histories(const sim::ParticleState& state,
 // own grain's last row, then for its own id in the partner's (the ghost's owner's) last row.
 // Rows are short (a few entries), so this costs a few loads per entry where a table keyed by
 // id pairs cost an insertion per contact and a lookup per entry (most of a rebuild's time).
-void NeighborList::carry_histories(const sim::ParticleState& state, const LastBuild& last) {
-  if (last.offsets.size() < 2) return;  // the first build, or no grain at the last one
+void NeighborList::find_last_rows(const sim::ParticleState& state) {
+  last_row_.clear();
+  if (last_.offsets.size() < 2) return;  // the first build, or no grain at the last one
   const std::size_t owned = state.owned;
-  const std::size_t last_owned = last.offsets.size() - 1;
-  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-  // Each owned grain's row in the last list (none for a grain that was not there).
-  std::vector<std::uint32_t> last_row(owned, none);
+  const std::size_t last_owned = last_.offsets.size() - 1;
+  last_row_.assign(owned, no_row);
   if (owned == last_owned &&
       std::equal(state.id.begin(), state.id.begin() + static_cast<std::ptrdiff_t>(owned),
                  ids_at_build_.begin())) {
-    for (std::size_t i = 0; i < owned; ++i) last_row[i] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < owned; ++i) last_row_[i] = static_cast<std::uint32_t>(i);
   } else if (const std::uint64_t top =
                  *std::max_element(ids_at_build_.begin(), ids_at_build_.begin() + last_owned);
              top < 4 * static_cast<std::uint64_t>(last_owned) + 1024) {
     // Ids numbered from zero, as scenes number them: a table by id.
-    std::vector<std::uint32_t> row_of_id(top + 1, none);
+    std::vector<std::uint32_t> row_of_id(top + 1, no_row);
     for (std::size_t r = 0; r < last_owned; ++r)
       row_of_id[ids_at_build_[r]] = static_cast<std::uint32_t>(r);
     for (std::size_t i = 0; i < owned; ++i)
-      if (state.id[i] <= top) last_row[i] = row_of_id[state.id[i]];
+      if (state.id[i] <= top) last_row_[i] = row_of_id[state.id[i]];
   } else {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> by_id(last_owned);
     for (std::size_t r = 0; r < last_owned; ++r)
@@ -134,41 +141,40 @@ void NeighborList::carry_histories(const sim::ParticleState& state, const LastBu
     for (std::size_t i = 0; i < owned; ++i) {
       const auto it = std::lower_bound(by_id.begin(), by_id.end(),
                                        std::pair<std::uint64_t, std::uint32_t>{state.id[i], 0});
-      if (it != by_id.end() && it->first == state.id[i]) last_row[i] = it->second;
+      if (it != by_id.end() && it->first == state.id[i]) last_row_[i] = it->second;
     }
   }
+}
+
+void NeighborList::carry_histories(const sim::ParticleState& state, std::size_t begin,
+                                   std::size_t end) {
+  if (last_row_.empty()) return;
+  const std::size_t owned = state.owned;
   // The history the last list held for the pair (row's grain, grain with id `partner`).
   auto held = [&](std::uint32_t row, std::uint64_t partner) -> const contact::ContactHistory* {
-    if (row == none) return nullptr;
-    for (std::size_t e = last.offsets[row]; e < last.offsets[row + 1]; ++e) {
-      if (ids_at_build_[last.neighbors[e]] == partner) return &last.histories[e];
+    if (row == no_row) return nullptr;
+    for (std::size_t e = last_.offsets[row]; e < last_.offsets[row + 1]; ++e) {
+      if (ids_at_build_[last_.neighbors[e]] == partner) return &last_.histories[e];
     }
     return nullptr;
   };
-  for (std::size_t i = 0; i < owned; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
       const std::uint32_t j = neighbors_[e];
       const std::size_t owner_j = j < owned ? j : state.ghost_owner[j - owned];
-      if (const auto* h = held(last_row[i], state.id[j])) {
+      if (const auto* h = held(last_row_[i], state.id[j])) {
         histories_[e] = *h;
-      } else if (const auto* h2 = held(last_row[owner_j], state.id[i])) {
+      } else if (const auto* h2 = held(last_row_[owner_j], state.id[i])) {
         histories_[e] = oriented(*h2, true);
       }
     }
   }
 }
 
-void NeighborList::rebuild(const sim::ParticleState& state) {
+// Linked cells, no smaller than the largest interaction range, and the grains sorted by cell
+// (a counting sort, so the order within a cell is the grains' order).
+void NeighborList::bin_grains(const sim::ParticleState& state) {
   const std::size_t n = state.size();
-  const std::size_t owned = state.owned;
-  if (n > std::numeric_limits<std::uint32_t>::max()) {
-    throw std::length_error("neighbour list: more than 2^32 grains on one process");
-  }
-
-  // The last build's list, kept until its histories are carried over (below).
-  const LastBuild last{std::move(offsets_), std::move(neighbors_), std::move(histories_)};
-  neighbors_.reserve(last.neighbors.size() + last.neighbors.size() / 8);
-
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
           std::numeric_limits<double>::max()};
   Vec3 hi = -lo;
@@ -179,79 +185,143 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
     r_max = std::max(r_max, state.radius[i]);
   }
-  offsets_.assign(owned + 1, 0);
-  neighbors_.clear();
-  histories_.clear();
-  if (n > 0) {
-    // Cells no smaller than the largest interaction range, and no more cells than ~8 per grain
-    // so a sparse or widely spread scene does not allocate a huge grid.
-    double cell = 2.0 * r_max + skin_;
-    auto dims = [&](double c) {
-      return std::array<std::size_t, 3>{static_cast<std::size_t>((hi.x - lo.x) / c) + 1,
-                                        static_cast<std::size_t>((hi.y - lo.y) / c) + 1,
-                                        static_cast<std::size_t>((hi.z - lo.z) / c) + 1};
-    };
-    auto d = dims(cell);
-    while (static_cast<double>(d[0]) * d[1] * d[2] > 8.0 * static_cast<double>(n) + 27.0) {
-      cell *= 1.26;
-      d = dims(cell);
-    }
-    const std::size_t cells = d[0] * d[1] * d[2];
-    auto coord = [&](double x, double origin, std::size_t dim) {
-      return std::min(static_cast<std::size_t>((x - origin) / cell), dim - 1);
-    };
-    cell_of_.resize(n);
-    cell_start_.assign(cells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3& x = state.position[i];
-      const std::size_t c =
-          (coord(x.z, lo.z, d[2]) * d[1] + coord(x.y, lo.y, d[1])) * d[0] + coord(x.x, lo.x, d[0]);
-      cell_of_[i] = static_cast<std::uint32_t>(c);
-      ++cell_start_[c + 1];
-    }
-    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-    sorted_.resize(n);
-    {
-      std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-      for (std::size_t i = 0; i < n; ++i)
-        sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-    }
+  // No more cells than ~8 per grain, so a sparse or widely spread scene does not allocate a
+  // huge grid.
+  double cell = 2.0 * r_max + skin_;
+  auto dims = [&](double c) {
+    return std::array<std::size_t, 3>{static_cast<std::size_t>((hi.x - lo.x) / c) + 1,
+                                      static_cast<std::size_t>((hi.y - lo.y) / c) + 1,
+                                      static_cast<std::size_t>((hi.z - lo.z) / c) + 1};
+  };
+  auto d = dims(cell);
+  while (static_cast<double>(d[0]) * d[1] * d[2] > 8.0 * static_cast<double>(n) + 27.0) {
+    cell *= 1.26;
+    d = dims(cell);
+  }
+  cells_ = d;
+  const std::size_t cells = d[0] * d[1] * d[2];
+  auto coord = [&](double x, double origin, std::size_t dim) {
+    return std::min(static_cast<std::size_t>((x - origin) / cell), dim - 1);
+  };
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = state.position[i];
+    const std::size_t c =
+        (coord(x.z, lo.z, d[2]) * d[1] + coord(x.y, lo.y, d[1])) * d[0] + coord(x.x, lo.x, d[0]);
+    cell_of_[i] = static_cast<std::uint32_t>(c);
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  sorted_.resize(n);
+  candidates_.resize(n);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t k = fill[cell_of_[i]]++;
+    sorted_[k] = static_cast<std::uint32_t>(i);
+    const Vec3& x = state.position[i];
+    candidates_[k] = {x.x, x.y, x.z, state.radius[i] + skin_};
+  }
+}
 
-    for (std::size_t i = 0; i < owned; ++i) {
-      const Vec3& xi = state.position[i];
-      const std::size_t c = cell_of_[i];
-      const std::size_t cx = c % d[0], cy = (c / d[0]) % d[1], cz = c / (d[0] * d[1]);
-      const std::size_t first = neighbors_.size();
-      const std::size_t x_lo = cx > 0 ? cx - 1 : 0;
-      const std::size_t x_hi = std::min(cx + 1, d[0] - 1);
-      for (std::size_t z = cz > 0 ? cz - 1 : 0; z <= std::min(cz + 1, d[2] - 1); ++z) {
-        for (std::size_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, d[1] - 1); ++y) {
-          // Cells along x are consecutive: their grains are one run of the sorted grains.
-          const std::size_t row = (z * d[1] + y) * d[0];
-          for (std::uint32_t s = cell_start_[row + x_lo]; s < cell_start_[row + x_hi + 1]; ++s) {
-            const std::uint32_t j = sorted_[s];
-            // Each pair once: owned pairs by index; a grain and a ghost (a copy of a grain
-            // owned elsewhere, with that grain's id) only from the side of the smaller id,
-            // since the partner sees a ghost of this grain too. A grain's own image is skipped.
-            if (j < owned ? j <= i : state.id[j] <= state.id[i]) continue;
-            const double range = state.radius[i] + state.radius[j] + skin_;
-            if (norm2(state.position[j] - xi) < range * range) neighbors_.push_back(j);
-          }
+// Rows [begin, end): each row's entries appended to `found` in increasing order, and the row's
+// count written to offsets_[i + 1].
+void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begin, std::size_t end,
+                               std::vector<std::uint32_t>& found) {
+  const std::size_t owned = state.owned;
+  const auto& d = cells_;
+  std::size_t size = 0;  // of found's entries so far; found itself may be longer
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3& xi = state.position[i];
+    const double r_i = state.radius[i];
+    const std::uint64_t id_i = state.id[i];
+    const std::size_t c = cell_of_[i];
+    const std::size_t cx = c % d[0], cy = (c / d[0]) % d[1], cz = c / (d[0] * d[1]);
+    const std::size_t first = size;
+    const std::size_t x_lo = cx > 0 ? cx - 1 : 0;
+    const std::size_t x_hi = std::min(cx + 1, d[0] - 1);
+    for (std::size_t z = cz > 0 ? cz - 1 : 0; z <= std::min(cz + 1, d[2] - 1); ++z) {
+      for (std::size_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, d[1] - 1); ++y) {
+        // Cells along x are consecutive: their grains are one run of the sorted grains.
+        const std::size_t row = (z * d[1] + y) * d[0];
+        const std::uint32_t s0 = cell_start_[row + x_lo];
+        const std::uint32_t s1 = cell_start_[row + x_hi + 1];
+        if (size + (s1 - s0) > found.size()) found.resize(2 * (size + (s1 - s0)));
+        std::uint32_t* out = found.data();
+        for (std::uint32_t k = s0; k < s1; ++k) {
+          const std::uint32_t j = sorted_[k];
+          const Candidate& cand = candidates_[k];
+          const double dx = cand.x - xi.x, dy = cand.y - xi.y, dz = cand.z - xi.z;
+          const double range = r_i + cand.reach;
+          // Each pair once: owned pairs by index; a grain and a ghost (a copy of a grain owned
+          // elsewhere, with that grain's id) only from the side of the smaller id, since the
+          // partner sees a ghost of this grain too. A grain's own image is skipped.
+          const bool ahead = j < owned ? j > i : state.id[j] > id_i;
+          // Every candidate is written and only a kept one counted: no branch on a test that
+          // half the candidates (the half list's) pass at random.
+          out[size] = j;
+          size += static_cast<std::size_t>(ahead & (dx * dx + dy * dy + dz * dz < range * range));
         }
       }
-      // Sorted entries make the force loop's memory access, and its result, independent of the
-      // cell traversal order.
-      std::sort(neighbors_.begin() + static_cast<std::ptrdiff_t>(first), neighbors_.end());
-      offsets_[i + 1] = neighbors_.size();
     }
-    histories_.assign(neighbors_.size(), contact::ContactHistory{});
-    carry_histories(state, last);
+    // Sorted entries make the force loop's memory access, and its result, independent of the
+    // cell traversal order.
+    std::sort(found.begin() + static_cast<std::ptrdiff_t>(first),
+              found.begin() + static_cast<std::ptrdiff_t>(size));
+    offsets_[i + 1] = size - first;
   }
-  positions_at_build_ = state.position;
-  ids_at_build_ = state.id;
-  owned_at_build_ = owned;
-  size_at_build_ = n;
-  ++builds_;
+  found.resize(size);
+}
+
+void NeighborList::rebuild(const sim::ParticleState& state) {
+  const std::size_t n = state.size();
+  const std::size_t owned = state.owned;
+  // The team's shares: equal, contiguous runs of rows, one per thread.
+  const int thread = omp_get_thread_num();
+#pragma omp single
+  {
+    if (n > std::numeric_limits<std::uint32_t>::max()) {
+      throw std::length_error("neighbour list: more than 2^32 grains on one process");
+    }
+    // The last build's list, kept until its histories are carried over (below); the new list
+    // reuses the buffers of the build before. Freed and allocated afresh at every build, the
+    // histories' pages were faulted in again each time: a third of a rebuild on this VM.
+    std::swap(last_.offsets, offsets_);
+    std::swap(last_.neighbors, neighbors_);
+    std::swap(last_.histories, histories_);
+    offsets_.assign(owned + 1, 0);
+    bin_grains(state);
+    find_last_rows(state);
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    found_.resize(threads);
+    first_row_.resize(threads + 1);
+    for (std::size_t t = 0; t <= threads; ++t) first_row_[t] = t * owned / threads;
+  }
+  const std::size_t begin = first_row_[thread];
+  const std::size_t end = first_row_[thread + 1];
+  search_rows(state, begin, end, found_[thread]);
+#pragma omp barrier
+#pragma omp single
+  {
+    for (std::size_t i = 0; i < owned; ++i) offsets_[i + 1] += offsets_[i];
+    neighbors_.resize(offsets_[owned]);
+    histories_.resize(offsets_[owned]);  // (cleared by rows below: each thread its own)
+  }
+  std::copy(found_[thread].begin(), found_[thread].end(),
+            neighbors_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]));
+  std::fill(histories_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]),
+            histories_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]),
+            contact::ContactHistory{});
+  carry_histories(state, begin, end);
+#pragma omp barrier
+#pragma omp single
+  {
+    positions_at_build_ = state.position;
+    ids_at_build_ = state.id;
+    owned_at_build_ = owned;
+    size_at_build_ = n;
+    ++builds_;
+  }
 }
 
 }  // namespace regolith::neighbor

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,7 +14,8 @@
 // its force on a ghost folded back onto the ghost's owner by the simulation).
 // The list is rebuilt when any grain has moved more than half the skin since the last build, so
 // no pair can come into contact unseen. Contact histories live beside the list entries and are
-// carried across rebuilds by grain-id pair.
+// carried across rebuilds by grain-id pair. A rebuild inside an OpenMP team shares the cell
+// search and the carry-over out by rows; the list is the same on any number of threads.
 
 namespace regolith::neighbor {
 
@@ -23,6 +25,10 @@ class NeighborList {
 
   /// Rebuilds when needed (or when forced); returns true if it rebuilt.
   bool update(const sim::ParticleState& state, bool force_rebuild = false);
+  /// Rebuilds, shared out over the OpenMP team that calls it: every thread of the team must call
+  /// it, with the same state, and outside any worksharing construct. Called outside a parallel
+  /// region it runs on the calling thread alone. The list does not depend on the team's size.
+  void rebuild(const sim::ParticleState& state);
 
   std::size_t grains() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   std::size_t begin(std::size_t i) const { return offsets_[i]; }
@@ -69,8 +75,17 @@ class NeighborList {
     std::vector<std::uint32_t> neighbors;
     std::vector<contact::ContactHistory> histories;
   };
-  void rebuild(const sim::ParticleState& state);
-  void carry_histories(const sim::ParticleState& state, const LastBuild& last);
+  // A grain at the last build (or of the search), in cell order: what the candidate test reads,
+  // in one stream instead of three columns reached through an index.
+  struct Candidate {
+    double x, y, z;
+    double reach;  ///< radius + skin [m]
+  };
+  void bin_grains(const sim::ParticleState& state);
+  void search_rows(const sim::ParticleState& state, std::size_t begin, std::size_t end,
+                   std::vector<std::uint32_t>& found);
+  void find_last_rows(const sim::ParticleState& state);
+  void carry_histories(const sim::ParticleState& state, std::size_t begin, std::size_t end);
 
   double skin_;
   std::vector<std::size_t> offsets_;
@@ -82,9 +97,17 @@ class NeighborList {
   std::size_t size_at_build_ = 0;
   std::size_t builds_ = 0;
   // Scratch reused across rebuilds.
+  // The last build's list while its histories are carried over, then the buffers the next
+  // build fills (kept, not freed: see rebuild()).
+  LastBuild last_;
+  std::vector<std::uint32_t> last_row_;           // each owned grain's row in the last list
+  std::array<std::size_t, 3> cells_ = {0, 0, 0};  // along x, y, z
   std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> sorted_;
+  std::vector<Candidate> candidates_;
+  std::vector<std::vector<std::uint32_t>> found_;  // by thread: its rows' entries, in row order
+  std::vector<std::size_t> first_row_;             // by thread, and one past the last
 };
 
 }  // namespace regolith::neighbor

@@ -160,29 +160,32 @@ void Simulation::make_ghosts() {
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
   const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
   const double margin = interaction_range();
-  auto component = [](Vec3& v, int a) -> double& { return a == 0 ? v.x : (a == 1 ? v.y : v.z); };
+  // (A box face along a closed axis may be at infinity: no product with its length there.)
+  const auto shift = [&](int a, int k) { return k == 0 ? 0.0 : k * (hi[a] - lo[a]); };
   // Images shifted by -L, 0, +L along each periodic axis (not all zero) that fall within the
-  // interaction margin of the box.
+  // interaction margin of the box, made in the order of (sx, sy, sz) from -1 to 1.
   for (std::size_t i = 0; i < s.owned; ++i) {
+    const double x[] = {s.position[i].x, s.position[i].y, s.position[i].z};
+    // Per axis, whether the image shifted by -L, 0 or +L is within the margin (0 always is).
+    bool within[3][3];
+    bool any = false;
+    for (int a = 0; a < 3; ++a) {
+      const auto reaches = [&](double image) {
+        return options_.periodic[a] && image > lo[a] - margin && image < hi[a] + margin;
+      };
+      within[a][0] = reaches(x[a] - (hi[a] - lo[a]));
+      within[a][1] = true;
+      within[a][2] = reaches(x[a] + (hi[a] - lo[a]));
+      any = any || within[a][0] || within[a][2];
+    }
+    if (!any) continue;  // most grains: no face within reach
     for (int sx = -1; sx <= 1; ++sx) {
+      if (!within[0][sx + 1]) continue;
       for (int sy = -1; sy <= 1; ++sy) {
+        if (!within[1][sy + 1]) continue;
         for (int sz = -1; sz <= 1; ++sz) {
-          const int shift_index[] = {sx, sy, sz};
-          if (sx == 0 && sy == 0 && sz == 0) continue;
-          Vec3 shift;
-          bool inside = true;
-          for (int a = 0; a < 3 && inside; ++a) {
-            if (shift_index[a] == 0) continue;
-            if (!options_.periodic[a]) {
-              inside = false;
-              break;
-            }
-            component(shift, a) = shift_index[a] * (hi[a] - lo[a]);
-            Vec3 p = s.position[i];
-            const double image = component(p, a) + component(shift, a);
-            inside = image > lo[a] - margin && image < hi[a] + margin;
-          }
-          if (inside) s.add_ghost(i, shift);
+          if (!within[2][sz + 1] || (sx == 0 && sy == 0 && sz == 0)) continue;
+          s.add_ghost(i, {shift(0, sx), shift(1, sy), shift(2, sz)});
         }
       }
     }
@@ -224,6 +227,11 @@ void Simulation::index_ghosts() {
 }
 
 void Simulation::rebuild_neighbors() {
+  prepare_rebuild();
+  neighbors_.rebuild(state_);
+}
+
+void Simulation::prepare_rebuild() {
   if (periodic_) {
     wrap_positions();
     make_ghosts();
@@ -231,7 +239,6 @@ void Simulation::rebuild_neighbors() {
   drift_velocity_.resize(state_.size());
   drift_angular_velocity_.resize(state_.size());
   index_ghosts();  // (no ghosts: every grain's range is empty)
-  neighbors_.update(state_, true);
 }
 
 void Simulation::index_cross_entries() {
@@ -605,14 +612,26 @@ void Simulation::step() {
     // The flags are read after the loop's barrier.
     const bool rebuild = !check_moves || std::any_of(block_moves_.begin(), block_moves_.end(),
                                                      [](unsigned char m) { return m != 0; });
+    auto ready_for_forces = [&] {
+      lap(phase_times_.neighbors);
+      for (const auto& field : fields_) field_power += field->dissipated_power(s);
+      prepare_forces();
+    };
 #pragma omp single
     {
       time_ += dt;
       lap(phase_times_.integration);
-      if (rebuild) rebuild_neighbors();
-      lap(phase_times_.neighbors);
-      for (const auto& field : fields_) field_power += field->dissipated_power(s);
-      prepare_forces();
+      if (rebuild) {
+        prepare_rebuild();
+      } else {
+        ready_for_forces();
+      }
+    }
+    if (rebuild) {
+      // The team shares the search; a step without a rebuild meets no more barriers for it.
+      neighbors_.rebuild(s);
+#pragma omp single
+      ready_for_forces();
     }
     forces_in_team(true);  // with the closing kick
   }

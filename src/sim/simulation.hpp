@@ -190,7 +190,10 @@ class Simulation {
   /// Which ghosts each owned grain has (ghost_offsets_, ghosts_by_owner_), after make_ghosts.
   void index_ghosts();
   /// Wraps, makes the ghosts and rebuilds the neighbour list.
+  /// Remakes the ghosts and the neighbour list; outside a parallel region (a team's step does it
+  /// in two parts: the ghosts on one thread, the list's search shared out).
   void rebuild_neighbors();
+  void prepare_rebuild();
   void reorder_grains();
   template <class Law>
   void pair_forces(const Law& law);

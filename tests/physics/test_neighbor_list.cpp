@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <vector>
 
+#include <omp.h>
+
+#include "core/random.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "sim/particle_state.hpp"
 
@@ -120,6 +123,84 @@ TEST(NeighborList, AContactThatEndsLosesItsHistory) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       const bool with_5 = i == 5 || list.neighbor(e) == 5;
       EXPECT_EQ(list.history(e) == contact::ContactHistory{}, with_5) << "entry " << e;
+    }
+  }
+}
+
+// A loose cloud of grains of mixed sizes in a box periodic along x, with the images of the
+// grains within reach of the two x faces; `shake` moves every grain by up to that much.
+sim::ParticleState cloud(double shake) {
+  constexpr int count = 700;
+  constexpr double box = 0.2;  // [m] cube: a loose pack, with some overlaps
+  RandomStream random(20261215);
+  sim::ParticleState s;
+  for (int k = 0; k < count; ++k) {
+    const Vec3 x{random.uniform(0.0, box), random.uniform(0.0, box), random.uniform(0.0, box)};
+    const double r = random.uniform(0.005, 0.015);
+    // Sparse ids in an order unrelated to the indices, as a scene read from a file has them.
+    s.add_grain(7919ULL * static_cast<std::uint64_t>((k * 37) % count) + 11, x, {}, {}, r, 2000.0,
+                false);
+  }
+  RandomStream moves(7);
+  for (int k = 0; k < count; ++k) s.position[k] += shake * moves.direction();
+  const std::size_t owned = s.owned;
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (s.position[i].x < 0.04) s.add_ghost(i, {box, 0.0, 0.0});
+    if (s.position[i].x > box - 0.04) s.add_ghost(i, {-box, 0.0, 0.0});
+  }
+  return s;
+}
+
+// The list built at `before`, each entry given its pair's history, then rebuilt at `after` by a
+// team of `threads`.
+neighbor::NeighborList rebuilt_by_team(const sim::ParticleState& before,
+                                       const sim::ParticleState& after, int threads) {
+  neighbor::NeighborList list(skin);
+  list.update(before, true);
+  give_histories(list, before);
+#pragma omp parallel num_threads(threads)
+  list.rebuild(after);
+  return list;
+}
+
+TEST(NeighborList, ATeamBuildsTheListOneThreadBuildsAndFindsEveryPairOnce) {
+  const auto before = cloud(0.0);
+  const auto after = cloud(0.004);
+  const auto alone = rebuilt_by_team(before, after, 1);
+  // Against all pairs: every owned pair within r_i + r_j + skin listed once, by the row of the
+  // smaller index; a grain and an image from the side of the smaller id; nothing else.
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < after.owned; ++i) {
+    std::vector<std::uint32_t> row;
+    for (std::size_t j = 0; j < after.size(); ++j) {
+      const bool ahead = j < after.owned ? j > i : after.id[j] > after.id[i];
+      const double range = after.radius[i] + after.radius[j] + skin;
+      if (ahead && norm2(after.position[j] - after.position[i]) < range * range)
+        row.push_back(static_cast<std::uint32_t>(j));
+    }
+    ASSERT_EQ(alone.end(i) - alone.begin(i), row.size()) << "row " << i;
+    for (std::size_t k = 0; k < row.size(); ++k)
+      EXPECT_EQ(alone.neighbor(alone.begin(i) + k), row[k]) << "row " << i;
+    expected += row.size();
+  }
+  ASSERT_GT(expected, after.owned);  // a cloud with pairs to find, images among them
+  EXPECT_EQ(alone.entries(), expected);
+  // The histories of the pairs still on the list came through (the rest start from nothing).
+  std::size_t carried = 0;
+  for (std::size_t i = 0; i < alone.grains(); ++i) {
+    for (std::size_t e = alone.begin(i); e < alone.end(i); ++e)
+      carried += alone.history(e) == history_of(after.id[i], after.id[alone.neighbor(e)]);
+  }
+  EXPECT_GT(carried, expected / 2);
+  for (int threads : {2, 3}) {
+    const auto team = rebuilt_by_team(before, after, threads);
+    ASSERT_EQ(team.entries(), alone.entries()) << threads << " threads";
+    for (std::size_t i = 0; i < alone.grains(); ++i) {
+      ASSERT_EQ(team.begin(i), alone.begin(i)) << threads << " threads, row " << i;
+      for (std::size_t e = alone.begin(i); e < alone.end(i); ++e) {
+        EXPECT_EQ(team.neighbor(e), alone.neighbor(e)) << threads << " threads, entry " << e;
+        EXPECT_EQ(team.history(e), alone.history(e)) << threads << " threads, entry " << e;
+      }
     }
   }
 }
