@@ -5,7 +5,8 @@
 //   - where a step's time goes (pair forces, walls and fields, neighbour list, integration),
 //   - the bare contact kernel's cost per step and the whole step's ratio to it,
 // and with --scaling the rate per core of the same bed made 10, 100 and 200 times wider
-// (5e4, 5e5, 1e6 grains) with the memory per grain. Settled beds are written as CSV for
+// (5e4, 5e5, 1e6 grains) with the memory per grain, and with --moving the first bed set sliding
+// (bench::stirred_bed), whose list is rebuilt every few steps. Settled beds are written as CSV for
 // bench/compare_lammps.py, which bench/run_bed_benchmark.sh runs in the same invocation.
 
 #include <omp.h>
@@ -131,6 +132,7 @@ int run_benchmark(int argc, char** argv) {
   bool scaling = false;
   bool reuse_beds = false;
   bool rates_only = false;
+  bool moving = false;
   app.add_option("--grains", grains, "Grains in the bed")->capture_default_str();
   app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
   app.add_option("--repeats", repeats, "Repeats (median, min and max reported)")
@@ -155,6 +157,9 @@ int run_benchmark(int argc, char** argv) {
   app.add_flag("--scaling", scaling,
                "Also time the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 "
                "grains) and report memory per grain");
+  app.add_flag("--moving", moving,
+               "Also time the first bed set sliding (bench::stirred_bed), its neighbour list "
+               "rebuilt every few steps, for at most 3000 steps");
   CLI11_PARSE(app, argc, argv);
 
   std::filesystem::create_directories(out);
@@ -211,6 +216,33 @@ int run_benchmark(int argc, char** argv) {
           "whole step / kernel = {:.2f}\n",
           kernel, static_cast<double>(bed.owned) / kernel, step / kernel);
     }
+  }
+  if (moving && first_bed.owned > 0) {
+    const bench::BedBox box{bench::bed_length, widths.front()};
+    const sim::ParticleState stirred = bench::stirred_bed(first_bed);
+    const std::size_t moving_steps = std::min<std::size_t>(steps, 3000);
+    fmt::print("moving bed ({} m bed set sliding, {} steps):\n", widths.front(), moving_steps);
+    double rate_1 = 0.0;
+    for (const int t : threads) {
+      std::vector<double> rates;
+      Timing last{};
+      for (int r = 0; r < repeats; ++r) {
+        last = time_steps(stirred, box, moving_steps, t);
+        rates.push_back(last.rate);
+      }
+      const Spread s = spread(rates);
+      if (t == 1) rate_1 = s.median;
+      fmt::print(
+          "  regolith {} thread{}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
+          "{} list rebuilds (one per {:.1f} steps){}\n",
+          t, t > 1 ? "s" : "", s.median, s.min, s.max, last.rebuilds,
+          static_cast<double>(moving_steps) /
+              static_cast<double>(std::max<std::size_t>(1, last.rebuilds)),
+          t > 1 && rate_1 > 0.0 ? fmt::format("; {:.2f} x one thread", s.median / rate_1)
+                                : std::string());
+    }
+    if (!rates_only)
+      for (const int t : threads) breakdown(stirred, box, moving_steps, t);
   }
   if (scaling && first_bed.owned > 0) {
     const bench::BedBox box{bench::bed_length, widths.front()};

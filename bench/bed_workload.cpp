@@ -137,4 +137,10 @@ std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed
   return {std::move(s), BedBox{box.length, static_cast<double>(copies) * box.width}};
 }
 
+sim::ParticleState stirred_bed(sim::ParticleState bed) {
+  for (std::size_t i = 0; i < bed.owned; ++i)
+    bed.velocity[i] = {0.5 + 0.01 * static_cast<double>(i % 7), 0.2, 0.0};
+  return bed;
+}
+
 }  // namespace regolith::bench

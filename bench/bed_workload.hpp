@@ -51,4 +51,10 @@ sim::ParticleState read_bed(const std::filesystem::path& csv);
 std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed, const BedBox& box,
                                                    std::size_t copies);
 
+/// The settled bed set sliding: grain i given (0.5 + 0.01 (i mod 7), 0.2, 0) m/s, so the
+/// grains shear past each other and cross the periodic faces, and the neighbour list is rebuilt
+/// every few steps (every 6 on the 0.3 m bed): a bed that flows, as in a landslide, where the
+/// settled bed rebuilds about once in a thousand steps.
+sim::ParticleState stirred_bed(sim::ParticleState bed);
+
 }  // namespace regolith::bench

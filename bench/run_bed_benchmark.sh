@@ -4,7 +4,7 @@
 #   1-2. grain-steps/s on 1 and 2 threads (regolith) and 1 and 2 MPI ranks (LAMMPS), both beds,
 #        with the ratios, from rounds that alternate the two codes;
 #   3.   the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 grains): rate per core
-#        and memory per grain;
+#        and memory per grain; and the 0.3 m bed set sliding, its list rebuilt every few steps;
 #   4.   the step's breakdown and its ratio to the bare contact kernel, and the kernel alone
 #        under Google Benchmark.
 # Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]  (default 20000 steps, 3 repeats; about
@@ -18,7 +18,7 @@ repeats="${2:-3}"
 out="$root/build/bench-out"
 mkdir -p "$out"
 "$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" \
-  --threads 1 2 --widths 0.3 0.1 --scaling --json "$out/regolith.json"
+  --threads 1 2 --widths 0.3 0.1 --moving --scaling --json "$out/regolith.json"
 # The ratios to LAMMPS from rounds that alternate the two codes on the beds settled above.
 for width in 0.3 0.1; do
   for ranks in 1 2; do
