@@ -66,6 +66,29 @@ Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, st
           static_cast<double>(sim->neighbors().entries()) / static_cast<double>(grains.owned)};
 }
 
+struct RepeatedTiming {
+  Spread rate;  // grain-steps/s over the repeats
+  Timing last;  // the last repeat's, for its counts
+};
+
+RepeatedTiming repeated_timing(const sim::ParticleState& grains, const bench::BedBox& box,
+                               std::size_t steps, int threads, int repeats) {
+  std::vector<double> rates;
+  Timing last{};
+  for (int r = 0; r < repeats; ++r) {
+    last = time_steps(grains, box, steps, threads);
+    rates.push_back(last.rate);
+  }
+  return {spread(rates), last};
+}
+
+// "; 1.85 x one thread" after a figure on more than one thread, once the one-thread one is known.
+std::string versus_one_thread(int threads, double rate, double one_thread_rate) {
+  return threads > 1 && one_thread_rate > 0.0
+             ? fmt::format("; {:.2f} x one thread", rate / one_thread_rate)
+             : std::string();
+}
+
 // Resident memory now [bytes] (VmRSS).
 double resident_bytes() {
   std::ifstream status("/proc/self/status");
@@ -188,22 +211,14 @@ int run_benchmark(int argc, char** argv) {
     fmt::print("bed {} m wide ({}):\n", width, csv.string());
     double rate_1 = 0.0;
     for (const int t : threads) {
-      std::vector<double> rates;
-      Timing last{};
-      for (int r = 0; r < repeats; ++r) {
-        last = time_steps(bed, box, steps, t);
-        rates.push_back(last.rate);
-      }
-      const Spread s = spread(rates);
+      const auto [s, last] = repeated_timing(bed, box, steps, t, repeats);
       if (t == 1) rate_1 = s.median;
       summary[fmt::format("{}", width)][std::to_string(t)] = s.median;
       fmt::print(
           "  regolith {} thread{}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
           "{:.2f} contacts per grain, {:.2f} list pairs per grain, {} list rebuilds{}\n",
           t, t > 1 ? "s" : "", s.median, s.min, s.max, last.contacts_per_grain,
-          last.entries_per_grain, last.rebuilds,
-          t > 1 && rate_1 > 0.0 ? fmt::format("; {:.2f} x one thread", s.median / rate_1)
-                                : std::string());
+          last.entries_per_grain, last.rebuilds, versus_one_thread(t, s.median, rate_1));
     }
     if (width == widths.front()) one_thread_rate = rate_1;
     if (rates_only) continue;
@@ -224,13 +239,7 @@ int run_benchmark(int argc, char** argv) {
     fmt::print("moving bed ({} m bed set sliding, {} steps):\n", widths.front(), moving_steps);
     double rate_1 = 0.0;
     for (const int t : threads) {
-      std::vector<double> rates;
-      Timing last{};
-      for (int r = 0; r < repeats; ++r) {
-        last = time_steps(stirred, box, moving_steps, t);
-        rates.push_back(last.rate);
-      }
-      const Spread s = spread(rates);
+      const auto [s, last] = repeated_timing(stirred, box, moving_steps, t, repeats);
       if (t == 1) rate_1 = s.median;
       fmt::print(
           "  regolith {} thread{}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
@@ -238,8 +247,7 @@ int run_benchmark(int argc, char** argv) {
           t, t > 1 ? "s" : "", s.median, s.min, s.max, last.rebuilds,
           static_cast<double>(moving_steps) /
               static_cast<double>(std::max<std::size_t>(1, last.rebuilds)),
-          t > 1 && rate_1 > 0.0 ? fmt::format("; {:.2f} x one thread", s.median / rate_1)
-                                : std::string());
+          versus_one_thread(t, s.median, rate_1));
     }
     if (!rates_only)
       for (const int t : threads) breakdown(stirred, box, moving_steps, t);
