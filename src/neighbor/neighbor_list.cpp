@@ -290,7 +290,7 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     std::swap(last_.neighbors, neighbors_);
     std::swap(last_.histories, histories_);
     offsets_.assign(owned + 1, 0);
-    bin_grains(state);
+    if (n > 0) bin_grains(state);  // (no grains: no cells, and no rows to search)
     find_last_rows(state);
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
     found_.resize(threads);

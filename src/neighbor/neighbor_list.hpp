@@ -75,8 +75,8 @@ class NeighborList {
     std::vector<std::uint32_t> neighbors;
     std::vector<contact::ContactHistory> histories;
   };
-  // A grain at the last build (or of the search), in cell order: what the candidate test reads,
-  // in one stream instead of three columns reached through an index.
+  // A grain as the cell search reads it, the grains in cell order: one stream instead of
+  // three columns reached through an index.
   struct Candidate {
     double x, y, z;
     double reach;  ///< radius + skin [m]

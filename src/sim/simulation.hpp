@@ -189,9 +189,9 @@ class Simulation {
   void update_ghosts_of(std::size_t begin, std::size_t end);
   /// Which ghosts each owned grain has (ghost_offsets_, ghosts_by_owner_), after make_ghosts.
   void index_ghosts();
-  /// Wraps, makes the ghosts and rebuilds the neighbour list.
-  /// Remakes the ghosts and the neighbour list; outside a parallel region (a team's step does it
-  /// in two parts: the ghosts on one thread, the list's search shared out).
+  /// Wraps, makes the ghosts and rebuilds the neighbour list, outside a parallel region. A
+  /// team's step does it in two parts: prepare_rebuild (the wrap and the ghosts) on one thread,
+  /// then NeighborList::rebuild on the whole team.
   void rebuild_neighbors();
   void prepare_rebuild();
   void reorder_grains();

@@ -205,5 +205,15 @@ TEST(NeighborList, ATeamBuildsTheListOneThreadBuildsAndFindsEveryPairOnce) {
   }
 }
 
+TEST(NeighborList, AStateWithNoGrainsGivesAnEmptyList) {
+  const sim::ParticleState none;
+  neighbor::NeighborList list(skin);
+#pragma omp parallel num_threads(2)
+  list.rebuild(none);
+  EXPECT_EQ(list.grains(), 0u);
+  EXPECT_EQ(list.entries(), 0u);
+  EXPECT_FALSE(list.needs_rebuild(none));
+}
+
 }  // namespace
 }  // namespace regolith::testing
