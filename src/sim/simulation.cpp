@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -129,7 +130,8 @@ std::size_t Simulation::heap_bytes() const {
   return state_.heap_bytes() + neighbors_.heap_bytes() +
          regolith::heap_bytes(e_star_, e_star_wall_, drift_velocity_, drift_angular_velocity_,
                               cross_slot_, cross_offsets_, cross_force_, cross_torque_,
-                              ghost_offsets_, ghosts_by_owner_, block_tallies_, block_moves_);
+                              ghost_offsets_, ghosts_by_owner_, block_tallies_, block_moves_,
+                              last_writer_);
 }
 
 double Simulation::interaction_range() const {
@@ -248,9 +250,19 @@ void Simulation::index_cross_entries() {
   // scattered writes are the cheap side (a store does not wait; a load in a sum does).
   const ParticleState& s = state_;
   const std::size_t entries = neighbors_.entries();
+  const std::size_t blocks = block_count();
   cross_slot_.assign(entries, no_slot);
   cross_offsets_.assign(s.size() + 1, 0);
-  for (std::size_t b = 0, blocks = block_count(); b < blocks; ++b) {
+  // The last block whose pairs write to each block's grains, directly, in slots, or in their
+  // ghosts' slots (at least the block itself).
+  std::vector<std::uint32_t> block_of(s.owned);
+  for (std::size_t b = 0; b < blocks; ++b)
+    std::fill(block_of.begin() + static_cast<std::ptrdiff_t>(block_begin(b)),
+              block_of.begin() + static_cast<std::ptrdiff_t>(block_end(b)),
+              static_cast<std::uint32_t>(b));
+  last_writer_.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) last_writer_[b] = static_cast<std::uint32_t>(b);
+  for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t begin = block_begin(b);
     const std::size_t end = block_end(b);
     for (std::size_t i = begin; i < end; ++i) {
@@ -259,6 +271,9 @@ void Simulation::index_cross_entries() {
         if (j >= begin && j < end) continue;  // (a ghost's index is past every block's)
         cross_slot_[e] = 0;                   // numbered below
         ++cross_offsets_[j + 1];
+        const std::size_t owner = j < s.owned ? j : s.ghost_owner[j - s.owned];
+        std::uint32_t& last = last_writer_[block_of[owner]];
+        last = std::max(last, static_cast<std::uint32_t>(b));
       }
     }
   }
@@ -285,7 +300,7 @@ constexpr std::size_t ask_ahead = 96;  // [rows]
 }  // namespace
 
 template <class Law>
-void Simulation::pair_forces(const Law& law) {
+void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kick) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const bool given_kn = contact_.normal_stiffness > 0.0;
@@ -350,6 +365,7 @@ void Simulation::pair_forces(const Law& law) {
   // 5e4- and 5e5-grain benchmark beds that made a step 13-21 % and 24 % faster (one thread);
   // on a bed that fits (the 5000-grain one, 3.3 MB) the asks only cost (3 % of the loop).
   const bool read_ahead = s.owned > rows_in_cache;
+  std::size_t finished = 0;  // blocks finished here (finish_with_kick): all before this one
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
@@ -400,6 +416,17 @@ void Simulation::pair_forces(const Law& law) {
     }
     evaluate_and_scatter(tally);
     block_tallies_[b] = tally;
+    if (!finish_with_kick) continue;
+    // Alone in the team: a block whose pairs are all done is finished now, while its grains are
+    // in the cache, rather than in a second sweep (finish_block's sums run in the same order).
+    // No pair still to come reads what finishing writes: a later block's rows list grains of
+    // later blocks only (the half list's j > i), and ghosts keep the velocities they were given.
+    if (finished < blocks && last_writer_[finished] <= b) {
+      lap(phase_times_.pair_forces);
+      while (finished < blocks && last_writer_[finished] <= b)
+        finish_block(finished++, *finish_with_kick);
+      lap(phase_times_.walls_and_fields);
+    }
   }
 }
 
@@ -408,9 +435,13 @@ void Simulation::pair_forces(const Law& law) {
 // in the same order (pairs, slots, walls, fields) on any thread count. A block's forces are then
 // complete, so a step's closing kick runs here too, while the block is in cache.
 void Simulation::cross_wall_and_field_forces(bool closing_kick) {
+#pragma omp for schedule(static)
+  for (std::size_t b = 0; b < block_count(); ++b) finish_block(b, closing_kick);
+}
+
+void Simulation::finish_block(std::size_t b, bool closing_kick) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
-  const std::size_t blocks = block_count();
   // A grain's own slots, then each of its ghosts' slots summed apart first, as if the ghost had
   // a force of its own that is then added to its owner.
   // Every slot has one target, so each is read once per step, and cleared then.
@@ -422,35 +453,32 @@ void Simulation::cross_wall_and_field_forces(bool closing_kick) {
       cross_torque_[m] = {};
     }
   };
-#pragma omp for schedule(static)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t end = block_end(b);
-    for (std::size_t i = block_begin(b); i < end; ++i) {
-      Vec3 force = s.force[i];
-      Vec3 torque = s.torque[i];
-      add_slots(i, force, torque);
-      for (std::uint32_t k = ghost_offsets_[i]; k < ghost_offsets_[i + 1]; ++k) {
-        Vec3 ghost_force, ghost_torque;
-        add_slots(ghosts_by_owner_[k], ghost_force, ghost_torque);
-        force += ghost_force;
-        torque += ghost_torque;
-      }
-      s.force[i] = force;
-      s.torque[i] = torque;
+  const std::size_t end = block_end(b);
+  for (std::size_t i = block_begin(b); i < end; ++i) {
+    Vec3 force = s.force[i];
+    Vec3 torque = s.torque[i];
+    add_slots(i, force, torque);
+    for (std::uint32_t k = ghost_offsets_[i]; k < ghost_offsets_[i + 1]; ++k) {
+      Vec3 ghost_force, ghost_torque;
+      add_slots(ghosts_by_owner_[k], ghost_force, ghost_torque);
+      force += ghost_force;
+      torque += ghost_torque;
     }
-    contact::ContactTally tally;
-    for (const auto& wall : walls_) add_wall_forces(*wall, block_begin(b), end, tally);
-    for (const auto& field : fields_) field->add_forces(s, time_, {block_begin(b), end}, s.force);
-    block_tallies_[b] += tally;  // the walls' entries of a pair tally are zero: no bit moves
-    if (!closing_kick) continue;
-    const double half = 0.5 * dt;
-    for (std::size_t i = block_begin(b); i < end; ++i) {
-      // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, from the drift's velocity (not by correcting the
-      // prediction v*: that would need a(t) kept per grain, 48 bytes more to write and read).
-      s.velocity[i] = drift_velocity_[i] + half * (s.force[i] * s.inverse_mass[i]);
-      s.angular_velocity[i] =
-          drift_angular_velocity_[i] + half * (s.torque[i] * s.inverse_inertia[i]);
-    }
+    s.force[i] = force;
+    s.torque[i] = torque;
+  }
+  contact::ContactTally tally;
+  for (const auto& wall : walls_) add_wall_forces(*wall, block_begin(b), end, tally);
+  for (const auto& field : fields_) field->add_forces(s, time_, {block_begin(b), end}, s.force);
+  block_tallies_[b] += tally;  // the walls' entries of a pair tally are zero: no bit moves
+  if (!closing_kick) return;
+  const double half = 0.5 * dt;
+  for (std::size_t i = block_begin(b); i < end; ++i) {
+    // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, from the drift's velocity (not by correcting the
+    // prediction v*: that would need a(t) kept per grain, 48 bytes more to write and read).
+    s.velocity[i] = drift_velocity_[i] + half * (s.force[i] * s.inverse_mass[i]);
+    s.angular_velocity[i] =
+        drift_angular_velocity_[i] + half * (s.torque[i] * s.inverse_inertia[i]);
   }
 }
 
@@ -465,8 +493,7 @@ void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, 
   const std::size_t rows = end - begin;  // at most block_rows (see block_count)
   double distance[block_rows];
   Vec3 normal[block_rows];
-  wall.signed_distances(s.position.data() + begin, s.radius.data() + begin, rows, distance,
-                        normal);
+  wall.signed_distances(s.position.data() + begin, s.radius.data() + begin, rows, distance, normal);
   for (std::size_t k = 0; k < rows; ++k) {
     const std::size_t i = begin + k;
     const double xi = s.radius[i] - distance[k];
@@ -517,14 +544,24 @@ void Simulation::prepare_forces() {
 // Run by every thread of a team: the loops are shared out (the same contiguous share of grains
 // to a thread in each), the serial parts run on one thread between the loops' barriers.
 void Simulation::forces_in_team(bool closing_kick) {
-  std::visit([&](const auto& law) { pair_forces(law); }, law_);
+  // On one thread the pair loop finishes each block as soon as its pairs are done; on more,
+  // a block's last writer may be another thread, so they are finished after the loop's barrier.
+  // On the 5e5-grain bed, whose columns come from memory, the second sweep read them all again:
+  // finished in the loop, walls and fields took 19.0 ns per grain-step against 25.3 (the step
+  // +5 %, five interleaved rounds); on the 5000-grain bed, which the caches hold, +1 %.
+  const bool alone = omp_get_num_threads() == 1;
+  std::visit(
+      [&](const auto& law) {
+        pair_forces(law, alone ? std::optional<bool>(closing_kick) : std::nullopt);
+      },
+      law_);
   if (options_.time_phases) {  // the same on every thread, so all or none meet the barrier
 #pragma omp single
     lap(phase_times_.pair_forces);
   }
-  cross_wall_and_field_forces(closing_kick);
-  // Only the tally and the clock here: the team goes on without waiting (nothing after this
-  // reads them before the team's next barrier).
+  if (!alone) cross_wall_and_field_forces(closing_kick);
+    // Only the tally and the clock here: the team goes on without waiting (nothing after this
+    // reads them before the team's next barrier).
 #pragma omp single nowait
   {
     for (const auto& t : block_tallies_) tally_ += t;

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -195,13 +196,17 @@ class Simulation {
   void rebuild_neighbors();
   void prepare_rebuild();
   void reorder_grains();
+  /// The pair loop; with finish_with_kick (a team of one), each block is also finished
+  /// (finish_block, with the closing kick or not) as soon as its last writer is done.
   template <class Law>
-  void pair_forces(const Law& law);
+  void pair_forces(const Law& law, std::optional<bool> finish_with_kick);
   /// After a list rebuild: the slots of the entries that reach outside their row's block.
   void index_cross_entries();
   void add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
                        contact::ContactTally& tally);
   void cross_wall_and_field_forces(bool closing_kick);
+  /// Block b's slots, walls and fields, then (closing_kick) the step's last half kick.
+  void finish_block(std::size_t b, bool closing_kick);
 
   ParticleState state_;
   contact::ContactParameters contact_;
@@ -246,9 +251,10 @@ class Simulation {
   std::size_t block_end(std::size_t b) const { return block_begin(b + 1); }
   static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
   int threads_ = 1;
-  std::size_t indexed_build_ = 0;                 ///< the list build the slots were made for
-  std::vector<std::uint32_t> cross_slot_;         ///< per list entry: its slot, or no_slot
-  std::vector<std::uint32_t> cross_offsets_;      ///< per grain (and one past): its first slot
+  std::size_t indexed_build_ = 0;             ///< the list build the slots were made for
+  std::vector<std::uint32_t> cross_slot_;     ///< per list entry: its slot, or no_slot
+  std::vector<std::uint32_t> last_writer_;    ///< per block: the last block whose pairs write to it
+  std::vector<std::uint32_t> cross_offsets_;  ///< per grain (and one past): its first slot
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target
   std::vector<std::uint32_t> ghost_offsets_;      ///< per owned grain: where its ghosts are listed
   std::vector<std::uint32_t> ghosts_by_owner_;    ///< ghost indices grouped by owner
