@@ -313,7 +313,7 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
             histories_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]),
             contact::ContactHistory{});
   carry_histories(state, begin, end);
-#pragma omp barrier
+#pragma omp barrier  // (every thread's carry-over reads ids_at_build_ until here)
 #pragma omp single
   {
     positions_at_build_ = state.position;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <unordered_set>
@@ -261,7 +262,7 @@ void Simulation::index_cross_entries() {
               block_of.begin() + static_cast<std::ptrdiff_t>(block_end(b)),
               static_cast<std::uint32_t>(b));
   last_writer_.resize(blocks);
-  for (std::size_t b = 0; b < blocks; ++b) last_writer_[b] = static_cast<std::uint32_t>(b);
+  std::iota(last_writer_.begin(), last_writer_.end(), 0u);
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t begin = block_begin(b);
     const std::size_t end = block_end(b);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -183,15 +185,35 @@ TEST(NeighborList, ATeamBuildsTheListOneThreadBuildsAndFindsEveryPairOnce) {
       EXPECT_EQ(alone.neighbor(alone.begin(i) + k), row[k]) << "row " << i;
     expected += row.size();
   }
-  ASSERT_GT(expected, after.owned);  // a cloud with pairs to find, images among them
+  ASSERT_GT(expected, after.owned);  // a cloud with pairs to find
   EXPECT_EQ(alone.entries(), expected);
-  // The histories of the pairs still on the list came through (the rest start from nothing).
-  std::size_t carried = 0;
-  for (std::size_t i = 0; i < alone.grains(); ++i) {
-    for (std::size_t e = alone.begin(i); e < alone.end(i); ++e)
-      carried += alone.history(e) == history_of(after.id[i], after.id[alone.neighbor(e)]);
+  // A pair listed at `before` (directly or through an image) carries its history as seen from
+  // its new row's grain; a pair new to the list starts from nothing.
+  std::set<std::pair<std::uint64_t, std::uint64_t>> listed_before;
+  for (std::size_t i = 0; i < before.owned; ++i) {
+    for (std::size_t j = 0; j < before.size(); ++j) {
+      const double range = before.radius[i] + before.radius[j] + skin;
+      if (before.id[i] != before.id[j] &&
+          norm2(before.position[j] - before.position[i]) < range * range)
+        listed_before.insert(std::minmax(before.id[i], before.id[j]));
+    }
   }
-  EXPECT_GT(carried, expected / 2);
+  std::size_t carried = 0, fresh = 0, images = 0;
+  for (std::size_t i = 0; i < alone.grains(); ++i) {
+    for (std::size_t e = alone.begin(i); e < alone.end(i); ++e) {
+      const std::uint64_t a = after.id[i];
+      const std::uint64_t b = after.id[alone.neighbor(e)];
+      const bool kept = listed_before.count(std::minmax(a, b)) > 0;
+      EXPECT_EQ(alone.history(e), kept ? history_of(a, b) : contact::ContactHistory{})
+          << "pair of ids " << a << " and " << b;
+      (kept ? carried : fresh) += 1;
+      images += alone.neighbor(e) >= after.owned;
+    }
+  }
+  // Both ways taken, and pairs through the periodic images among them.
+  EXPECT_GT(carried, 0u);
+  EXPECT_GT(fresh, 0u);
+  EXPECT_GT(images, 0u);
   for (int threads : {2, 3}) {
     const auto team = rebuilt_by_team(before, after, threads);
     ASSERT_EQ(team.entries(), alone.entries()) << threads << " threads";
