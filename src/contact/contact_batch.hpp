@@ -12,9 +12,10 @@
 #include "core/vec3.hpp"
 
 // A batch of touching pairs laid out column by column, for the contact law to run on several
-// pairs per instruction. The law is a long dependent chain (5 square roots and 5 divisions per
-// pair): one pair at a time, the core waits on it; over a batch of independent pairs in columns
-// the compiler turns the loop into vector instructions and the latency into throughput.
+// pairs per instruction. The law is a long dependent chain (7 square roots and 9 divisions per
+// pair without cohesion, as GCC 12 compiles it): one pair at a time, the core waits on it; over a
+// batch of independent pairs in columns the compiler turns the loop into vector instructions and
+// the latency into throughput.
 // The pair loop fills a batch (gather, contact/batch_gather.hpp), evaluates it, then adds its
 // forces in the order the pairs were gathered (scatter), so every force sums in the same order
 // as one pair at a time would, whatever the vector width; the batch's tallies are summed in a
@@ -174,11 +175,10 @@ struct ContactBatch {
   }
 };
 
-/// Runs `law` on every pair of the batch: forces, torques and tallies into the output columns,
-/// histories updated in place. Each pair is computed exactly as ContactLaw::evaluate computes it
-/// alone (the same operations in the same order), so the vector width changes no bit.
-template <class Law>
-REGOLITH_VECTOR_CLONES void evaluate_batch(const Law& law, ContactBatch& b, double dt) {
+// The loop of evaluate_batch, with or without the cohesive pull. (Each its own function: with
+// both loops in one, GCC 12 left the cohesive one scalar, "control flow in loop".)
+template <bool Cohesive, class Law>
+REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law, ContactBatch& b, double dt) {
   const int size = b.size;
   // Every column is its own array and pair c touches only element c: no pair depends on another.
 #pragma GCC ivdep
@@ -186,10 +186,22 @@ REGOLITH_VECTOR_CLONES void evaluate_batch(const Law& law, ContactBatch& b, doub
     const PairKinematics k = b.kinematics(c);
     ContactHistory h = b.history(c);
     ContactTally t;
-    const PairForces f = law.evaluate(k, h, dt, t);
+    const PairForces f = law.template evaluate<Cohesive>(k, h, dt, t);
     b.set_history(c, h);
     b.set_result(c, f, t);
   }
+}
+
+/// Runs `law` on every pair of the batch: forces, torques and tallies into the output columns,
+/// histories updated in place. Each pair is computed exactly as ContactLaw::evaluate computes it
+/// alone (the same operations in the same order), so the vector width changes no bit.
+template <class Law>
+void evaluate_batch(const Law& law, ContactBatch& b, double dt) {
+  // Two loops rather than a select per pair: without cohesion the pull's division is dropped.
+  if (law.parameters->tensile_strength != 0.0)
+    evaluate_pairs<true>(law, b, dt);
+  else
+    evaluate_pairs<false>(law, b, dt);
 }
 
 }  // namespace regolith::contact

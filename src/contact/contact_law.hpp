@@ -53,6 +53,9 @@ struct ContactLaw {
 
   // Always inlined: the batch loop's clones for wider instruction sets (contact_batch.hpp) may
   // not otherwise inline a function compiled for the baseline, and a call stops vectorisation.
+  // Cohesive = false: the caller knows the tensile strength is zero, and the pull (a division
+  // per pair) is left out; the results are those of Cohesive = true, to the bit.
+  template <bool Cohesive = true>
   [[gnu::always_inline]] PairForces evaluate(const PairKinematics& k, ContactHistory& history,
                                              double dt, ContactTally& tally) const {
     const ContactParameters& p = *parameters;
@@ -82,10 +85,8 @@ struct ContactLaw {
     const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
     double f_elastic_damped = f_hertz + gamma * overlap_rate;
     if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
-    // Without cohesion the pull is zero (a batch of contacts computes the division and drops it).
-    const double f_c = p.tensile_strength != 0.0
-                           ? cohesive_force(k.radius_i, k.radius_j, p.tensile_strength)
-                           : 0.0;
+    // A tensile strength of zero gives a pull of exactly +0 either way (radii are positive).
+    const double f_c = Cohesive ? cohesive_force(k.radius_i, k.radius_j, p.tensile_strength) : 0.0;
     const double f_n = f_elastic_damped - f_c;
     const double f_limit = Limit == LimitForce::total ? std::abs(f_n) : f_hertz;
 
@@ -94,6 +95,7 @@ struct ContactLaw {
     const double tangential_before = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     Vec3 f_t;
     const bool sliding = limited_spring(h.tangential, slip * dt, p.tangential_stiffness,
+                                        spring_compliance(p.tangential_stiffness),
                                         -p.tangential_damping * v_t, p.friction * f_limit, f_t);
     const double tangential_after = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     const Vec3 w_rel = k.drift_angular_velocity_i - k.drift_angular_velocity_j;
@@ -101,7 +103,8 @@ struct ContactLaw {
     h.rolling = project_keep_length(h.rolling, n);
     const double rolling_before = 0.5 * p.rolling_stiffness * norm2(h.rolling);
     Vec3 m_r;
-    const bool rolling_slips = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness, Vec3{},
+    const bool rolling_slips = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness,
+                                              spring_compliance(p.rolling_stiffness), Vec3{},
                                               p.rolling_friction * r_eff * f_limit, m_r);
     const double rolling_after = 0.5 * p.rolling_stiffness * norm2(h.rolling);
     // Below its limit a spring is conservative (its energy change is exact) and only the dashpot
