@@ -585,10 +585,52 @@ void Simulation::reorder_grains() {
   ++reorders_;
 }
 
-void Simulation::step() {
+bool Simulation::drift_block(std::size_t begin, std::size_t end, bool check_moves,
+                             bool write_ahead) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const double half = 0.5 * dt;
+  // Raw columns in locals: the loop's stores could otherwise be, to the compiler, any of the
+  // vectors, read again for every grain.
+  Vec3* const x = s.position.data();
+  Vec3* const v = s.velocity.data();
+  Vec3* const w = s.angular_velocity.data();
+  Vec3* const drift_v = drift_velocity_.data();
+  Vec3* const drift_w = drift_angular_velocity_.data();
+  const Vec3* const force = s.force.data();
+  const Vec3* const torque = s.torque.data();
+  const double* const inverse_mass = s.inverse_mass.data();
+  const double* const inverse_inertia = s.inverse_inertia.data();
+  bool moves = false;  // written to the shared flags once per block, not per grain
+  for (std::size_t i = begin; i < end; ++i) {
+    // A thread's first blocks are neighbours of the previous thread's last ones, read there in
+    // the pair loop: their lines are asked for ahead, in every block since the schedule decides
+    // which blocks those are (core/prefetch.hpp).
+    if (write_ahead) WriteAhead<Vec3>::at(i, begin, end, x, v, w, drift_v, drift_w);
+    const Vec3 accel = force[i] * inverse_mass[i];
+    const Vec3 alpha = torque[i] * inverse_inertia[i];
+    // Half kick, drift, then predict the end-of-step velocity for the force evaluation (in
+    // registers: each column is read once and written once).
+    const Vec3 v_half = v[i] + half * accel;
+    const Vec3 w_half = w[i] + half * alpha;
+    const Vec3 p = x[i] + dt * v_half;
+    x[i] = p;
+    drift_v[i] = v_half;
+    drift_w[i] = w_half;
+    v[i] = v_half + half * accel;
+    w[i] = w_half + half * alpha;
+    // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the
+    // trajectory independent of when the list happens to be rebuilt, so a resumed run matches
+    // bit for bit: a grain out of the box asks for a rebuild, which wraps it.
+    if (periodic_ && outside_periodic_box(p)) moves = true;
+    if (check_moves && neighbors_.moved_too_far(i, p)) moves = true;
+  }
+  return moves;
+}
+
+void Simulation::step() {
+  ParticleState& s = state_;
+  const double dt = options_.time_step;
   start_phase_clock();
   // The contact histories follow the grains by id through the forced rebuild.
   const bool reorder =
@@ -613,32 +655,7 @@ void Simulation::step() {
   {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < blocks; ++b) {
-      bool moves = false;  // written to the shared flags once per block, not per grain
-      for (std::size_t i = block_begin(b), end = block_end(b); i < end; ++i) {
-        // A thread's first blocks are neighbours of the previous thread's last ones, read
-        // there in the pair loop: their lines are asked for ahead, in every block since the
-        // schedule decides which blocks those are (core/prefetch.hpp).
-        if (shared_rows) {
-          WriteAhead<Vec3>::at(i, block_begin(b), end, s.position.data(), s.velocity.data(),
-                               s.angular_velocity.data(), drift_velocity_.data(),
-                               drift_angular_velocity_.data());
-        }
-        const Vec3 accel = s.force[i] * s.inverse_mass[i];
-        const Vec3 alpha = s.torque[i] * s.inverse_inertia[i];
-        // Half kick, drift, then predict the end-of-step velocity for the force evaluation.
-        s.velocity[i] += half * accel;
-        s.angular_velocity[i] += half * alpha;
-        s.position[i] += dt * s.velocity[i];
-        drift_velocity_[i] = s.velocity[i];
-        drift_angular_velocity_[i] = s.angular_velocity[i];
-        s.velocity[i] += half * accel;
-        s.angular_velocity[i] += half * alpha;
-        // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the
-        // trajectory independent of when the list happens to be rebuilt, so a resumed run
-        // matches bit for bit: a grain out of the box asks for a rebuild, which wraps it.
-        if (periodic_ && outside_periodic_box(s.position[i])) moves = true;
-        if (check_moves && neighbors_.moved_too_far(i, s.position[i])) moves = true;
-      }
+      const bool moves = drift_block(block_begin(b), block_end(b), check_moves, shared_rows);
       block_moves_[b] = moves ? 1 : 0;
       // The block's ghosts move with it, on its thread, from the owners it has just written:
       // no loop and barrier of their own, and on a narrow bed (images across y touching the

@@ -196,6 +196,11 @@ class Simulation {
   void rebuild_neighbors();
   void prepare_rebuild();
   void reorder_grains();
+  /// The step's first half kick, drift and velocity prediction for owned grains [begin, end);
+  /// returns whether one of them left the periodic box or (check_moves) moved far enough to
+  /// need a new list. write_ahead: ask for the rows' lines for writing (on two threads and
+  /// more).
+  bool drift_block(std::size_t begin, std::size_t end, bool check_moves, bool write_ahead);
   /// The pair loop; with finish_with_kick (a team of one), each block is also finished
   /// (finish_block, with the closing kick or not) as soon as its last writer is done.
   template <class Law>
