@@ -15,6 +15,20 @@ namespace regolith::neighbor {
 
 namespace {
 
+// Sizes a buffer that a build overwrites. Too small, it is freed and allocated anew with a
+// sixteenth to spare: a plain resize would copy the stale contents and double the capacity.
+// The list and histories take turns with the last build's: as a list that gains a few entries
+// outgrows each in turn, both would double (1.33 KB per grain instead of 0.93 on the
+// benchmark's bed after four builds).
+template <class T>
+void refill(std::vector<T>& buffer, std::size_t size) {
+  if (size > buffer.capacity()) {
+    std::vector<T>().swap(buffer);
+    buffer.reserve(size + size / 16);
+  }
+  buffer.resize(size);
+}
+
 struct PairKey {
   std::uint64_t a;
   std::uint64_t b;
@@ -203,7 +217,7 @@ void NeighborList::bin_grains(const sim::ParticleState& state) {
   auto coord = [&](double x, double origin, std::size_t dim) {
     return std::min(static_cast<std::size_t>((x - origin) / cell), dim - 1);
   };
-  cell_of_.resize(n);
+  refill(cell_of_, n);
   cell_start_.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = state.position[i];
@@ -213,8 +227,8 @@ void NeighborList::bin_grains(const sim::ParticleState& state) {
     ++cell_start_[c + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  sorted_.resize(n);
-  candidates_.resize(n);
+  refill(sorted_, n);
+  refill(candidates_, n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = fill[cell_of_[i]]++;
@@ -304,8 +318,8 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
 #pragma omp single
   {
     for (std::size_t i = 0; i < owned; ++i) offsets_[i + 1] += offsets_[i];
-    neighbors_.resize(offsets_[owned]);
-    histories_.resize(offsets_[owned]);  // (cleared by rows below: each thread its own)
+    refill(neighbors_, offsets_[owned]);
+    refill(histories_, offsets_[owned]);  // (cleared by rows below: each thread its own)
   }
   std::copy(found_[thread].begin(), found_[thread].end(),
             neighbors_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]));

@@ -237,5 +237,28 @@ TEST(NeighborList, AStateWithNoGrainsGivesAnEmptyList) {
   EXPECT_FALSE(list.needs_rebuild(none));
 }
 
+// The list keeps its last build's buffers to fill at the next one. A list that gains a few
+// entries at every build must not make them double in turn (what std::vector's resize does):
+// after 40 such builds it holds about what a fresh list built twice for the same grains holds.
+TEST(NeighborList, AListThatGrowsAtEveryBuildHoldsNoMoreThanAFreshOne) {
+  auto line_of_grains = [](int n) {
+    sim::ParticleState s;
+    for (int k = 0; k < n; ++k)
+      s.add_grain(static_cast<std::uint64_t>(k), {k * pitch, 0.0, 0.0}, {}, {}, radius, 2000.0,
+                  false);
+    return s;
+  };
+  neighbor::NeighborList growing(skin);
+  for (int n = 1000; n <= 1040; ++n) growing.rebuild(line_of_grains(n));
+  const sim::ParticleState last = line_of_grains(1040);
+  neighbor::NeighborList fresh(skin);
+  fresh.rebuild(last);
+  fresh.rebuild(last);
+  ASSERT_EQ(growing.entries(), fresh.entries());
+  ASSERT_EQ(fresh.entries(), 1039u);  // each grain touches the next one only
+  EXPECT_LE(static_cast<double>(growing.heap_bytes()),
+            1.1 * static_cast<double>(fresh.heap_bytes()));
+}
+
 }  // namespace
 }  // namespace regolith::testing
