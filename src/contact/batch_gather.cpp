@@ -66,8 +66,7 @@ struct Columns {
   return Double4{a[k[0]], a[k[1]], a[k[2]], a[k[3]]};
 }
 
-[[gnu::always_inline]] inline void store(double* x, double* y, double* z, int c,
-                                         const Columns& v) {
+[[gnu::always_inline]] inline void store(double* x, double* y, double* z, int c, const Columns& v) {
   store(x, c, v.x);
   store(y, c, v.y);
   store(z, c, v.z);
@@ -141,6 +140,29 @@ REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& 
   }
 }
 
+REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHistory* history) {
+  const int full = b.size / 4 * 4;
+  for (int c = 0; c < full; c += 4) {
+    // The eight columns of four pairs, transposed back into their four histories: a 4 x 4
+    // transpose is its own inverse.
+    const Double4 first[4] = {load4(b.tangential_x + c), load4(b.tangential_y + c),
+                              load4(b.tangential_z + c), load4(b.rolling_x + c)};
+    const Double4 second[4] = {load4(b.rolling_y + c), load4(b.rolling_z + c),
+                               load4(b.normal_damping_power + c),
+                               load4(b.tangential_damping_power + c)};
+    Double4 low[4], high[4];
+    transpose(first, low);
+    transpose(second, high);
+    for (int l = 0; l < 4; ++l) {
+      auto* h = reinterpret_cast<char*>(history + b.entry[c + l]);
+      std::memcpy(h, &low[l], sizeof low[l]);
+      std::memcpy(h + 4 * sizeof(double), &high[l], sizeof high[l]);
+    }
+  }
+  // Not the padded lanes: they hold the last pair's history as it was gathered.
+  for (int c = full; c < b.size; ++c) history[b.entry[c]] = b.history(c);
+}
+
 REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tally) {
   const double* const column[] = {b.hertz_energy,   b.cohesion_energy, b.tangential_energy,
                                   b.rolling_energy, b.normal_damping,  b.tangential_damping,
@@ -164,8 +186,8 @@ REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tal
                                      &tally.sliding,           &tally.rolling_slip};
   for (int q = 0; q < quantities; ++q)
     *total[q] += (sum[q][0] + sum[q][1]) + (sum[q][2] + sum[q][3]);
-  tally.max_overlap_ratio = std::max(
-      {tally.max_overlap_ratio, max_ratio[0], max_ratio[1], max_ratio[2], max_ratio[3]});
+  tally.max_overlap_ratio =
+      std::max({tally.max_overlap_ratio, max_ratio[0], max_ratio[1], max_ratio[2], max_ratio[3]});
   tally.contacts += static_cast<std::size_t>(b.size);
 }
 

@@ -34,6 +34,10 @@ struct GrainColumns {
 /// repeat the last pair: evaluate_batch never reads them.
 void gather_columns(ContactBatch& batch, const GrainColumns& grains);
 
+/// Writes the batch's histories (updated by evaluate_batch) back to their list entries, four
+/// pairs at a time: the same values as one pair at a time, in fewer instructions.
+void scatter_histories(const ContactBatch& batch, ContactHistory* history);
+
 /// Adds the tally of the batch's pairs to `tally`, each quantity in four partial sums (pair c
 /// into sum c % 4, one vector add per four pairs) combined as (s0 + s1) + (s2 + s3): a fixed
 /// order for a given batch, and batches do not depend on the thread count.

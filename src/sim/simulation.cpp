@@ -327,6 +327,7 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
     contact::gather_columns(batch, grains);
     contact::evaluate_batch(law, batch, dt);
     contact::add_tallies(batch, block_tally);
+    contact::scatter_histories(batch, neighbors_.histories());
     // Row i's pairs are consecutive and no other pair of the block touches grain i meanwhile
     // (the half list's j exceeds i), so its sums run in registers, in the same order.
     std::size_t row = batch.grain_i[0];
@@ -343,7 +344,6 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
         row_force = s.force[i];
         row_torque = s.torque[i];
       }
-      neighbors_.history(e) = batch.history(c);
       const Vec3 f = batch.force(c);
       row_force += f;
       row_torque += batch.torque_i(c);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -29,9 +30,8 @@ struct Grains {
   std::vector<contact::ContactHistory> history;
 
   contact::GrainColumns columns() const {
-    return {position.data(),   velocity.data(),     spin.data(),
-            drift_velocity.data(), drift_spin.data(), radius.data(),
-            inverse_mass.data(), history.data()};
+    return {position.data(),   velocity.data(), spin.data(),         drift_velocity.data(),
+            drift_spin.data(), radius.data(),   inverse_mass.data(), history.data()};
   }
 };
 
@@ -56,14 +56,41 @@ Grains random_grains(std::size_t n, std::size_t entries, std::uint64_t seed) {
 
 // Every input column of a batch.
 std::array<const double*, 35> inputs(const contact::ContactBatch& b) {
-  return {b.offset_x,       b.offset_y,       b.offset_z,       b.distance2,      b.radius_i,
-          b.radius_j,       b.inverse_mass_i, b.inverse_mass_j, b.effective_modulus,
-          b.velocity_x,     b.velocity_y,     b.velocity_z,     b.spin_i_x,       b.spin_i_y,
-          b.spin_i_z,       b.spin_j_x,       b.spin_j_y,       b.spin_j_z,       b.drift_x,
-          b.drift_y,        b.drift_z,        b.drift_spin_i_x, b.drift_spin_i_y, b.drift_spin_i_z,
-          b.drift_spin_j_x, b.drift_spin_j_y, b.drift_spin_j_z, b.tangential_x,   b.tangential_y,
-          b.tangential_z,   b.rolling_x,      b.rolling_y,      b.rolling_z,
-          b.normal_damping_power, b.tangential_damping_power};
+  return {b.offset_x,
+          b.offset_y,
+          b.offset_z,
+          b.distance2,
+          b.radius_i,
+          b.radius_j,
+          b.inverse_mass_i,
+          b.inverse_mass_j,
+          b.effective_modulus,
+          b.velocity_x,
+          b.velocity_y,
+          b.velocity_z,
+          b.spin_i_x,
+          b.spin_i_y,
+          b.spin_i_z,
+          b.spin_j_x,
+          b.spin_j_y,
+          b.spin_j_z,
+          b.drift_x,
+          b.drift_y,
+          b.drift_z,
+          b.drift_spin_i_x,
+          b.drift_spin_i_y,
+          b.drift_spin_i_z,
+          b.drift_spin_j_x,
+          b.drift_spin_j_y,
+          b.drift_spin_j_z,
+          b.tangential_x,
+          b.tangential_y,
+          b.tangential_z,
+          b.rolling_x,
+          b.rolling_y,
+          b.rolling_z,
+          b.normal_damping_power,
+          b.tangential_damping_power};
 }
 
 // Each input column of the first `size` pairs, as raw bytes.
@@ -92,14 +119,51 @@ TEST(BatchGather, FillsEveryColumnAsAddDoesForAnyBatchSize) {
       const double e_star = random.uniform(1e6, 1e7);
       const Vec3 d = g.position[j] - g.position[i];
       one_by_one.add(e, i, j, d, norm2(d), g.radius[i], g.radius[j], g.inverse_mass[i],
-                     g.inverse_mass[j], e_star, g.velocity[i] - g.velocity[j], g.spin[i],
-                     g.spin[j], g.drift_velocity[i] - g.drift_velocity[j], g.drift_spin[i],
-                     g.drift_spin[j], g.history[e]);
+                     g.inverse_mass[j], e_star, g.velocity[i] - g.velocity[j], g.spin[i], g.spin[j],
+                     g.drift_velocity[i] - g.drift_velocity[j], g.drift_spin[i], g.drift_spin[j],
+                     g.history[e]);
       gathered.add_pair(e, i, j, e_star);
     }
     contact::gather_columns(gathered, g.columns());
     EXPECT_EQ(gathered.size, size);
     EXPECT_TRUE(same_inputs(one_by_one, gathered, size)) << size << " pairs";
+  }
+}
+
+bool same_bits(const contact::ContactHistory& a, const contact::ContactHistory& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// scatter_histories writes four histories at a time from the columns: each batch pair's entry
+// gets its column values, bit for bit; no other entry is written, and the padded lanes past
+// size (which gather_columns filled with the last pair's old history) are not written back.
+TEST(BatchGather, ScattersEachPairsHistoryToItsEntryAndNoOther) {
+  const std::size_t n = 50, entries = 400;
+  const Grains g = random_grains(n, entries, 5);
+  RandomStream random(29);
+  for (const int size : {1, 3, 4, 5, 31, contact::ContactBatch::capacity}) {
+    contact::ContactBatch batch;
+    std::vector<std::size_t> chosen;  // distinct entries, as a batch's are
+    while (static_cast<int>(chosen.size()) < size) {
+      const std::size_t e = static_cast<std::size_t>(random.next() % entries);
+      if (std::find(chosen.begin(), chosen.end(), e) != chosen.end()) continue;
+      chosen.push_back(e);
+      batch.add_pair(e, random.next() % n, random.next() % n, 1e7);
+    }
+    contact::gather_columns(batch, g.columns());
+    // What the contact law would do: every pair's history changed.
+    for (int c = 0; c < size; ++c) {
+      batch.set_history(c, {random_vector(random, 1e-4), random_vector(random, 1e-2),
+                            random.uniform(-1e-3, 1e-3), random.uniform(0.0, 1e-3)});
+    }
+    std::vector<contact::ContactHistory> history = g.history;
+    contact::scatter_histories(batch, history.data());
+    for (std::size_t e = 0; e < entries; ++e) {
+      const auto it = std::find(chosen.begin(), chosen.end(), e);
+      const contact::ContactHistory expected =
+          it == chosen.end() ? g.history[e] : batch.history(static_cast<int>(it - chosen.begin()));
+      EXPECT_TRUE(same_bits(history[e], expected)) << size << " pairs, entry " << e;
+    }
   }
 }
 
