@@ -178,7 +178,13 @@ struct ContactBatch {
 // The loop of evaluate_batch, with or without the cohesive pull. (Each its own function: with
 // both loops in one, GCC 12 left the cohesive one scalar, "control flow in loop".)
 template <bool Cohesive, class Law>
-REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law, ContactBatch& b, double dt) {
+REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b, double dt) {
+  // The law's parameters copied into this frame: the compiler then knows that the loop's stores
+  // leave them alone, and computes what depends on them only (the springs' compliances, two
+  // divisions) once, not for every vector of pairs.
+  const ContactParameters parameters = *law_given.parameters;
+  Law law = law_given;
+  law.parameters = &parameters;
   const int size = b.size;
   // Every column is its own array and pair c touches only element c: no pair depends on another.
 #pragma GCC ivdep
