@@ -12,7 +12,7 @@
 #include "core/vec3.hpp"
 
 // A batch of touching pairs laid out column by column, for the contact law to run on several
-// pairs per instruction. The law is a long dependent chain (7 square roots and 9 divisions per
+// pairs per instruction. The law is a long dependent chain (7 square roots and 7 divisions per
 // pair without cohesion, as GCC 12 compiles it): one pair at a time, the core waits on it; over a
 // batch of independent pairs in columns the compiler turns the loop into vector instructions and
 // the latency into throughput.
