@@ -95,7 +95,6 @@ struct ContactLaw {
     const double tangential_before = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     Vec3 f_t;
     const bool sliding = limited_spring(h.tangential, slip * dt, p.tangential_stiffness,
-                                        spring_compliance(p.tangential_stiffness),
                                         -p.tangential_damping * v_t, p.friction * f_limit, f_t);
     const double tangential_after = 0.5 * p.tangential_stiffness * norm2(h.tangential);
     const Vec3 w_rel = k.drift_angular_velocity_i - k.drift_angular_velocity_j;
@@ -103,8 +102,7 @@ struct ContactLaw {
     h.rolling = project_keep_length(h.rolling, n);
     const double rolling_before = 0.5 * p.rolling_stiffness * norm2(h.rolling);
     Vec3 m_r;
-    const bool rolling_slips = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness,
-                                              spring_compliance(p.rolling_stiffness), Vec3{},
+    const bool rolling_slips = limited_spring(h.rolling, w_roll * dt, p.rolling_stiffness, Vec3{},
                                               p.rolling_friction * r_eff * f_limit, m_r);
     const double rolling_after = 0.5 * p.rolling_stiffness * norm2(h.rolling);
     // Below its limit a spring is conservative (its energy change is exact) and only the dashpot

@@ -28,17 +28,16 @@ inline Vec3 project_keep_length(const Vec3& spring, const Vec3& n) {
   return p * std::sqrt(ratio_or_one(after > 0.0, before, after));
 }
 
-/// 1 / k of a spring of stiffness k, or 0 for k = 0 (no spring at all): what limited_spring
-/// multiplies by. A contact law computes it once per spring, outside its loop over pairs.
+/// 1 / k of a spring of stiffness k, or 0 for k = 0 (no spring at all).
 inline double spring_compliance(double stiffness) {
   return stiffness > 0.0 ? 1.0 / stiffness : 0.0;
 }
 
 /// Updates `spring` by `increment` and sets `force` to -k spring + `damping` (the viscous part,
 /// e.g. -gamma v_t), truncated to magnitude `limit`; a truncated spring is shortened to match.
-/// `compliance` is spring_compliance(stiffness). Returns whether the limit was reached (gross
-/// sliding or rolling slip). Free of branches (selects only), like project_keep_length.
-inline bool limited_spring(Vec3& spring, const Vec3& increment, double stiffness, double compliance,
+/// Returns whether the limit was reached (gross sliding or rolling slip). Free of branches
+/// (selects only), like project_keep_length.
+inline bool limited_spring(Vec3& spring, const Vec3& increment, double stiffness,
                            const Vec3& damping, double limit, Vec3& force) {
   spring += increment;
   const Vec3 trial = -stiffness * spring + damping;
@@ -46,10 +45,10 @@ inline bool limited_spring(Vec3& spring, const Vec3& increment, double stiffness
   const bool limited = magnitude > limit;
   force = trial * ratio_or_one(limited, limit, magnitude);
   // Spring length consistent with the limited force; stiffness 0 means no spring at all. A
-  // product by the compliance, not three divisions by k: a vector of contacts pays a divider's
-  // throughput for each division, and the law's other ones already keep it busy.
+  // product by the compliance rather than three divisions by k: in the batch loop, whose
+  // parameters are loop-invariant (contact/contact_batch.hpp), the compliance is computed once.
   const bool reset = limited && stiffness > 0.0;
-  spring = select(reset, (damping - force) * compliance, spring);
+  spring = select(reset, (damping - force) * spring_compliance(stiffness), spring);
   return limited;
 }
 

@@ -54,44 +54,19 @@ Grains random_grains(std::size_t n, std::size_t entries, std::uint64_t seed) {
   return g;
 }
 
-// Every input column of a batch.
+// Every input column of a batch (a table, five columns a row).
+// clang-format off
 std::array<const double*, 35> inputs(const contact::ContactBatch& b) {
-  return {b.offset_x,
-          b.offset_y,
-          b.offset_z,
-          b.distance2,
-          b.radius_i,
-          b.radius_j,
-          b.inverse_mass_i,
-          b.inverse_mass_j,
-          b.effective_modulus,
-          b.velocity_x,
-          b.velocity_y,
-          b.velocity_z,
-          b.spin_i_x,
-          b.spin_i_y,
-          b.spin_i_z,
-          b.spin_j_x,
-          b.spin_j_y,
-          b.spin_j_z,
-          b.drift_x,
-          b.drift_y,
-          b.drift_z,
-          b.drift_spin_i_x,
-          b.drift_spin_i_y,
-          b.drift_spin_i_z,
-          b.drift_spin_j_x,
-          b.drift_spin_j_y,
-          b.drift_spin_j_z,
-          b.tangential_x,
-          b.tangential_y,
-          b.tangential_z,
-          b.rolling_x,
-          b.rolling_y,
-          b.rolling_z,
-          b.normal_damping_power,
-          b.tangential_damping_power};
+  return {b.offset_x,       b.offset_y,       b.offset_z,       b.distance2,      b.radius_i,
+          b.radius_j,       b.inverse_mass_i, b.inverse_mass_j, b.effective_modulus,
+          b.velocity_x,     b.velocity_y,     b.velocity_z,     b.spin_i_x,       b.spin_i_y,
+          b.spin_i_z,       b.spin_j_x,       b.spin_j_y,       b.spin_j_z,       b.drift_x,
+          b.drift_y,        b.drift_z,        b.drift_spin_i_x, b.drift_spin_i_y, b.drift_spin_i_z,
+          b.drift_spin_j_x, b.drift_spin_j_y, b.drift_spin_j_z, b.tangential_x,   b.tangential_y,
+          b.tangential_z,   b.rolling_x,      b.rolling_y,      b.rolling_z,
+          b.normal_damping_power, b.tangential_damping_power};
 }
+// clang-format on
 
 // Each input column of the first `size` pairs, as raw bytes.
 bool same_inputs(const contact::ContactBatch& a, const contact::ContactBatch& b, int size) {

@@ -256,6 +256,8 @@ TEST(NeighborList, AListThatGrowsAtEveryBuildHoldsNoMoreThanAFreshOne) {
   fresh.rebuild(last);
   ASSERT_EQ(growing.entries(), fresh.entries());
   ASSERT_EQ(fresh.entries(), 1039u);  // each grain touches the next one only
+  // Both lists' buffers keep at most a sixteenth to spare: 0.97 x measured; buffers that doubled
+  // gave 1.68 x. The 10 % margin is for the search's scratch, which may still grow by doubling.
   EXPECT_LE(static_cast<double>(growing.heap_bytes()),
             1.1 * static_cast<double>(fresh.heap_bytes()));
 }
