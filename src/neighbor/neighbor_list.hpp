@@ -33,6 +33,8 @@ class NeighborList {
   std::size_t grains() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   std::size_t begin(std::size_t i) const { return offsets_[i]; }
   std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
+  /// Row i's entries start at offsets()[i] (grains() + 1 values).
+  const std::size_t* offsets() const { return offsets_.data(); }
   std::uint32_t neighbor(std::size_t entry) const { return neighbors_[entry]; }
   contact::ContactHistory& history(std::size_t entry) { return histories_[entry]; }
   const contact::ContactHistory& history(std::size_t entry) const { return histories_[entry]; }
