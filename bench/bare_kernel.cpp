@@ -1,5 +1,7 @@
 #include "bare_kernel.hpp"
 
+#include <algorithm>
+
 #include "contact/hertz.hpp"
 
 namespace regolith::bench {
@@ -28,6 +30,73 @@ ContactList touching_pairs(const sim::Simulation& simulation, const contact::Con
     }
   }
   return out;
+}
+
+namespace {
+
+ContactPass contact_pass_of(const sim::Simulation& simulation,
+                            const contact::ContactParameters& p) {
+  const sim::ParticleState& s = simulation.state();
+  const auto& list = simulation.neighbors();
+  ContactPass out;
+  out.position = s.position;
+  out.velocity = s.velocity;
+  out.angular_velocity = s.angular_velocity;
+  out.radius = s.radius;
+  out.inverse_mass = s.inverse_mass;
+  out.history.assign(list.histories(), list.histories() + list.entries());
+  out.cross_slot.assign(list.entries(), contact::no_slot);
+  out.force.assign(s.size(), Vec3{});
+  out.torque.assign(s.size(), Vec3{});
+  out.effective_modulus = contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
+                                                     p.youngs_modulus, p.poisson_ratio);
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const std::size_t j = list.neighbor(e);
+      const double range = s.radius[i] + s.radius[j];
+      if (norm2(s.position[j] - s.position[i]) >= range * range) continue;
+      out.entry.push_back(static_cast<std::uint32_t>(e));
+      out.grain_i.push_back(static_cast<std::uint32_t>(i));
+      out.grain_j.push_back(static_cast<std::uint32_t>(j));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ContactPass bed_contact_pass(const sim::ParticleState& bed, const BedBox& box) {
+  auto sim = make_bed_simulation(bed, box, false, 1);
+  sim->run(10);
+  return contact_pass_of(*sim, bed_contact());
+}
+
+double contact_pass(const BedLaw& law, ContactPass& pass, double dt) {
+  std::fill(pass.force.begin(), pass.force.end(), Vec3{});
+  std::fill(pass.torque.begin(), pass.torque.end(), Vec3{});
+  // The end-of-step velocities stand in for the mid-step ones: the same work.
+  const contact::GrainColumns grains{pass.position.data(),         pass.velocity.data(),
+                                     pass.angular_velocity.data(), pass.velocity.data(),
+                                     pass.angular_velocity.data(), pass.radius.data(),
+                                     pass.inverse_mass.data(),     pass.history.data()};
+  contact::ContactBatch batch;
+  contact::ContactTally tally;
+  auto run_batch = [&] {
+    contact::gather_columns(batch, grains);
+    contact::evaluate_batch(law, batch, dt);
+    contact::add_tallies(batch, tally);
+    contact::scatter_histories(batch, pass.history.data());
+    contact::scatter_forces(batch, pass.force.data(), pass.torque.data(), pass.cross_slot.data(),
+                            nullptr, nullptr);
+    batch.size = 0;
+  };
+  for (std::size_t c = 0; c < pass.entry.size(); ++c) {
+    batch.add_pair(pass.entry[c], pass.grain_i[c], pass.grain_j[c], pass.effective_modulus);
+    if (batch.full()) run_batch();
+  }
+  if (batch.size > 0) run_batch();
+  // (The forces and histories stay in `pass`, which outlives the call: their stores are kept.)
+  return tally.hertz_energy + tally.sliding;
 }
 
 ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box) {

@@ -123,22 +123,39 @@ void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::siz
       100.0 * (wall - (after.total() - before.total())) / wall);
 }
 
-// The bare kernel over the bed's contacts, as seconds per step of the whole bed.
-double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box,
-                               int repeats) {
-  bench::ContactList contacts = bench::bed_contacts(bed, box);
-  const contact::ContactParameters p = bench::bed_contact();
-  const bench::BedLaw law{&p, p.normal_damping};
+// Median seconds of one call of `pass` (a pass over the whole bed's contacts, returning a
+// checksum), over `repeats` series of 2000 calls.
+template <class Pass>
+double seconds_per_pass(int repeats, Pass&& pass) {
   std::vector<double> per_pass;
   double checksum = 0.0;
   for (int r = 0; r < repeats; ++r) {
     const int passes = 2000;
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < passes; ++k) checksum += bench::kernel_pass(law, contacts, 5e-5);
+    for (int k = 0; k < passes; ++k) checksum += pass();
     per_pass.push_back(seconds_since(t0) / passes);
   }
   if (checksum == 42.0) fmt::print(" ");  // keeps the work observable
   return spread(per_pass).median;
+}
+
+// The bare kernel over the bed's contacts (the law alone), as seconds per step of the whole bed.
+double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box,
+                               int repeats) {
+  bench::ContactList contacts = bench::bed_contacts(bed, box);
+  const contact::ContactParameters p = bench::bed_contact();
+  const bench::BedLaw law{&p, p.normal_damping};
+  return seconds_per_pass(repeats,
+                          [&] { return bench::kernel_pass(law, contacts, bench::time_step); });
+}
+
+// The contact-force pass over the bed's contact list, as seconds per step of the whole bed.
+double pass_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box, int repeats) {
+  bench::ContactPass pass = bench::bed_contact_pass(bed, box);
+  const contact::ContactParameters p = bench::bed_contact();
+  const bench::BedLaw law{&p, p.normal_damping};
+  return seconds_per_pass(repeats,
+                          [&] { return bench::contact_pass(law, pass, bench::time_step); });
 }
 
 }  // namespace
@@ -230,6 +247,11 @@ int run_benchmark(int argc, char** argv) {
           "  bare contact kernel: {:.3g} s per step of the bed ({:.4g} grain-steps/s); "
           "whole step / kernel = {:.2f}\n",
           kernel, static_cast<double>(bed.owned) / kernel, step / kernel);
+      const double pass = pass_seconds_per_step(bed, box, repeats);
+      fmt::print(
+          "  contact-force pass over the contact list (gather, law, forces added back): {:.3g} "
+          "s per step of the bed ({:.4g} grain-steps/s); whole step / pass = {:.2f}\n",
+          pass, static_cast<double>(bed.owned) / pass, step / pass);
     }
   }
   if (moving && first_bed.owned > 0) {

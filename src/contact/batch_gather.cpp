@@ -163,6 +163,40 @@ REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHist
   for (int c = full; c < b.size; ++c) history[b.entry[c]] = b.history(c);
 }
 
+void scatter_forces(const ContactBatch& b, Vec3* force, Vec3* torque,
+                    const std::uint32_t* cross_slot, Vec3* cross_force, Vec3* cross_torque) {
+  if (b.size == 0) return;
+  // No other pair of the batch touches grain i between its row's pairs (the half list's j
+  // exceeds i), so its sums stay in registers, in the same order.
+  std::uint32_t row = b.grain_i[0];
+  Vec3 row_force = force[row];
+  Vec3 row_torque = torque[row];
+  for (int c = 0; c < b.size; ++c) {
+    const std::uint32_t i = b.grain_i[c];
+    const std::uint32_t j = b.grain_j[c];
+    if (i != row) {
+      force[row] = row_force;
+      torque[row] = row_torque;
+      row = i;
+      row_force = force[i];
+      row_torque = torque[i];
+    }
+    const Vec3 f = b.force(c);
+    row_force += f;
+    row_torque += b.torque_i(c);
+    const std::uint32_t slot = cross_slot[b.entry[c]];
+    if (slot == no_slot) {
+      force[j] -= f;
+      torque[j] += b.torque_j(c);
+    } else {
+      cross_force[slot] = -f;
+      cross_torque[slot] = b.torque_j(c);
+    }
+  }
+  force[row] = row_force;
+  torque[row] = row_torque;
+}
+
 REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tally) {
   const double* const column[] = {b.hertz_energy,   b.cohesion_energy, b.tangential_energy,
                                   b.rolling_energy, b.normal_damping,  b.tangential_damping,

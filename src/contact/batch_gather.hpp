@@ -13,7 +13,8 @@
 // shuffles, so a vector takes one store where a pair at a time took one store per component.
 // The values are the same as ContactBatch::add's, to the bit (the same subtractions and the same
 // sum for the squared distance), so the results do not change. The batch's energy tallies are
-// summed here too, four pairs per vector.
+// summed here too, four pairs per vector, and its results written back: the histories to their
+// list entries, the forces and torques to the grains (or to slots).
 
 namespace regolith::contact {
 
@@ -37,6 +38,16 @@ void gather_columns(ContactBatch& batch, const GrainColumns& grains);
 /// Writes the batch's histories (updated by evaluate_batch) back to their list entries, four
 /// pairs at a time: the same values as one pair at a time, in fewer instructions.
 void scatter_histories(const ContactBatch& batch, ContactHistory* history);
+
+/// A list entry whose pair adds its force to grain j directly (see scatter_forces).
+inline constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
+
+/// Adds the batch's forces and torques to its grains in the order the pairs were gathered: on
+/// grain i, and on grain j, or, where cross_slot[entry] is not no_slot, into that slot of
+/// cross_force and cross_torque instead (a grain of another block, or a ghost). A
+/// batch's pairs come in list order, so grain i's sum runs in registers until its row ends.
+void scatter_forces(const ContactBatch& batch, Vec3* force, Vec3* torque,
+                    const std::uint32_t* cross_slot, Vec3* cross_force, Vec3* cross_torque);
 
 /// Adds the tally of the batch's pairs to `tally`, each quantity in four partial sums (pair c
 /// into sum c % 4, one vector add per four pairs) combined as (s0 + s1) + (s2 + s3): a fixed

@@ -252,7 +252,7 @@ void Simulation::index_cross_entries() {
   const ParticleState& s = state_;
   const std::size_t entries = neighbors_.entries();
   const std::size_t blocks = block_count();
-  cross_slot_.assign(entries, no_slot);
+  cross_slot_.assign(entries, contact::no_slot);
   cross_offsets_.assign(s.size() + 1, 0);
   // The last block whose pairs write to each block's grains, directly, in slots, or in their
   // ghosts' slots (at least the block itself).
@@ -282,7 +282,7 @@ void Simulation::index_cross_entries() {
   const std::uint32_t slots = cross_offsets_.back();
   std::vector<std::uint32_t> fill(cross_offsets_.begin(), cross_offsets_.end() - 1);
   for (std::size_t e = 0; e < entries; ++e) {
-    if (cross_slot_[e] != no_slot) cross_slot_[e] = fill[neighbors_.neighbor(e)]++;
+    if (cross_slot_[e] != contact::no_slot) cross_slot_[e] = fill[neighbors_.neighbor(e)]++;
   }
   // Zero from here on: the pair loop writes the touching pairs' slots, and the reduction clears
   // each slot as it reads it, ready for the next step.
@@ -330,36 +330,8 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
     contact::evaluate_batch(law, batch, dt);
     contact::add_tallies(batch, block_tally);
     contact::scatter_histories(batch, neighbors_.histories());
-    // Row i's pairs are consecutive and no other pair of the block touches grain i meanwhile
-    // (the half list's j exceeds i), so its sums run in registers, in the same order.
-    std::size_t row = batch.grain_i[0];
-    Vec3 row_force = s.force[row];
-    Vec3 row_torque = s.torque[row];
-    for (int c = 0; c < batch.size; ++c) {
-      const std::size_t e = batch.entry[c];
-      const std::size_t i = batch.grain_i[c];
-      const std::size_t j = batch.grain_j[c];
-      if (i != row) {
-        s.force[row] = row_force;
-        s.torque[row] = row_torque;
-        row = i;
-        row_force = s.force[i];
-        row_torque = s.torque[i];
-      }
-      const Vec3 f = batch.force(c);
-      row_force += f;
-      row_torque += batch.torque_i(c);
-      const std::uint32_t slot = cross_slot_[e];
-      if (slot == no_slot) {
-        s.force[j] -= f;
-        s.torque[j] += batch.torque_j(c);
-      } else {
-        cross_force_[slot] = -f;
-        cross_torque_[slot] = batch.torque_j(c);
-      }
-    }
-    s.force[row] = row_force;
-    s.torque[row] = row_torque;
+    contact::scatter_forces(batch, s.force.data(), s.torque.data(), cross_slot_.data(),
+                            cross_force_.data(), cross_torque_.data());
     batch.size = 0;
   };
   // A bed larger than the caches has its rows' columns and histories come from memory, in a

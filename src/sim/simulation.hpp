@@ -254,10 +254,9 @@ class Simulation {
     return b == 0 ? 0 : b * state_.owned / block_count();
   }
   std::size_t block_end(std::size_t b) const { return block_begin(b + 1); }
-  static constexpr std::uint32_t no_slot = 0xFFFFFFFFu;
   int threads_ = 1;
   std::size_t indexed_build_ = 0;             ///< the list build the slots were made for
-  std::vector<std::uint32_t> cross_slot_;     ///< per list entry: its slot, or no_slot
+  std::vector<std::uint32_t> cross_slot_;     ///< per list entry: its slot, or contact::no_slot
   std::vector<std::uint32_t> last_writer_;    ///< per block: the last block whose pairs write to it
   std::vector<std::uint32_t> cross_offsets_;  ///< per grain (and one past): its first slot
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target

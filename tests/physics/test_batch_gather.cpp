@@ -189,6 +189,56 @@ TEST(BatchGather, TalliesMatchThePairByPairSumsForAnyBatchSize) {
   }
 }
 
+TEST(BatchGather, AddsEachPairsForcesToBothGrainsOrToItsSlotInListOrder) {
+  // Rows in list order (the half list: j > i; a ghost's index is past every grain's), some
+  // entries with a slot (their j in another block, or a ghost).
+  const std::uint32_t rows[] = {0, 0, 1, 3, 3, 3, 4, 6};
+  const std::uint32_t neighbors[] = {1, 2, 3, 4, 5, 9, 6, 7};
+  const std::uint32_t slots[] = {contact::no_slot, 0, contact::no_slot, contact::no_slot, 1, 2,
+                                 contact::no_slot, 3};
+  constexpr int pairs = sizeof rows / sizeof rows[0];
+  constexpr std::size_t grains = 10;
+  RandomStream random(11);
+  contact::ContactBatch batch;
+  for (int c = 0; c < pairs; ++c) {
+    batch.add_pair(c, rows[c], neighbors[c], 0.0);
+    batch.set_result(
+        c, {random_vector(random, 1.0), random_vector(random, 1e-2), random_vector(random, 1e-2)},
+        {});
+  }
+  std::vector<Vec3> force(grains), torque(grains);
+  for (std::size_t g = 0; g < grains; ++g) {
+    force[g] = random_vector(random, 1.0);  // what the grains held before this batch
+    torque[g] = random_vector(random, 1e-2);
+  }
+  // One pair at a time, in list order.
+  std::vector<Vec3> want_force = force, want_torque = torque;
+  std::vector<Vec3> want_slot_force(4, Vec3{-1, -1, -1}), want_slot_torque = want_slot_force;
+  for (int c = 0; c < pairs; ++c) {
+    want_force[rows[c]] += batch.force(c);
+    want_torque[rows[c]] += batch.torque_i(c);
+    if (slots[c] == contact::no_slot) {
+      want_force[neighbors[c]] -= batch.force(c);
+      want_torque[neighbors[c]] += batch.torque_j(c);
+    } else {
+      want_slot_force[slots[c]] = -batch.force(c);
+      want_slot_torque[slots[c]] = batch.torque_j(c);
+    }
+  }
+  std::vector<Vec3> slot_force(4, Vec3{-1, -1, -1}), slot_torque = slot_force;
+  contact::scatter_forces(batch, force.data(), torque.data(), slots, slot_force.data(),
+                          slot_torque.data());
+  auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  for (std::size_t g = 0; g < grains; ++g) {
+    EXPECT_TRUE(same(force[g], want_force[g])) << "grain " << g;
+    EXPECT_TRUE(same(torque[g], want_torque[g])) << "grain " << g;
+  }
+  for (std::size_t m = 0; m < 4; ++m) {
+    EXPECT_TRUE(same(slot_force[m], want_slot_force[m])) << "slot " << m;
+    EXPECT_TRUE(same(slot_torque[m], want_slot_torque[m])) << "slot " << m;
+  }
+}
+
 TEST(BatchGather, LeavesAnEmptyBatchAlone) {
   const Grains g = random_grains(4, 4, 5);
   contact::ContactBatch batch;
