@@ -5,7 +5,8 @@
 #        with the ratios, from rounds that alternate the two codes;
 #   3.   the 0.3 m bed made 10, 100 and 200 times wider (5e4, 5e5, 1e6 grains): rate per core
 #        and memory per grain; and the 0.3 m bed set sliding, its list rebuilt every few steps;
-#   4.   the step's breakdown and its ratio to the bare contact kernel, and the kernel alone
+#   4.   the step's breakdown and its ratio to the bare contact kernel in two readings (the law
+#        alone on gathered columns; the contact-force pass over the contact list), and both
 #        under Google Benchmark.
 # Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]  (default 20000 steps, 3 repeats; about
 # 15-25 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 5)
