@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -201,6 +202,8 @@ int run_benchmark(int argc, char** argv) {
                "Also time the first bed set sliding (bench::stirred_bed), its neighbour list "
                "rebuilt every few steps, for at most 3000 steps");
   CLI11_PARSE(app, argc, argv);
+  // Each figure as soon as it is measured, also into a log file (a full run takes minutes).
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
   std::filesystem::create_directories(out);
   fmt::print(
