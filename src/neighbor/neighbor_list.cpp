@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <omp.h>
 
@@ -103,8 +104,16 @@ std::vector<NeighborList::StoredHistory> NeighborList::stored_histories(
 
 void NeighborList::restore_histories(const sim::ParticleState& state,
                                      const std::vector<StoredHistory>& stored) {
+  // (Grains fixed since the histories were stored, as the lune's floor is after settling, no
+  // longer act on each other.)
+  std::unordered_set<std::uint64_t> fixed;
+  for (std::size_t i = 0; i < state.owned; ++i)
+    if (state.inverse_mass[i] == 0.0) fixed.insert(state.id[i]);
   std::unordered_map<PairKey, contact::ContactHistory, PairKeyHash> wanted;
-  for (const auto& s : stored) wanted[{s.id_a, s.id_b}] = s.history;
+  for (const auto& s : stored) {
+    if (fixed.count(s.id_a) && fixed.count(s.id_b)) continue;
+    wanted[{s.id_a, s.id_b}] = s.history;
+  }
   histories_.assign(histories_.size(), contact::ContactHistory{});  // only the stored ones count
   std::size_t placed = 0;
   for (std::size_t i = 0; i < grains(); ++i) {
@@ -249,6 +258,7 @@ void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begi
     const Vec3& xi = state.position[i];
     const double r_i = state.radius[i];
     const std::uint64_t id_i = state.id[i];
+    const bool fixed_i = state.inverse_mass[i] == 0.0;
     const std::size_t c = cell_of_[i];
     const std::size_t cx = c % d[0], cy = (c / d[0]) % d[1], cz = c / (d[0] * d[1]);
     const std::size_t first = size;
@@ -271,10 +281,14 @@ void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begi
           // elsewhere, with that grain's id) only from the side of the smaller id, since the
           // partner sees a ghost of this grain too. A grain's own image is skipped.
           const bool ahead = j < owned ? j > i : state.id[j] > id_i;
+          // Two fixed grains exert no force on each other: their pair is left out of the list
+          // (a tenth of the entries on a lune, whose floor is a layer of fixed grains).
+          const bool movable = !(fixed_i & (state.inverse_mass[j] == 0.0));
           // Every candidate is written and only a kept one counted: no branch on a test that
           // half the candidates (the half list's) pass at random.
           out[size] = j;
-          size += static_cast<std::size_t>(ahead & (dx * dx + dy * dy + dz * dz < range * range));
+          size += static_cast<std::size_t>(ahead & movable &
+                                           (dx * dx + dy * dy + dz * dz < range * range));
         }
       }
     }

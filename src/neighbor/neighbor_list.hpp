@@ -11,7 +11,8 @@
 
 // Verlet neighbour list built from linked cells. Each owned grain i lists the grains j within
 // r_i + r_j + skin: owned j > i and ghosts whose id exceeds i's (a half list: each pair once,
-// its force on a ghost folded back onto the ghost's owner by the simulation).
+// its force on a ghost folded back onto the ghost's owner by the simulation), except pairs of two
+// fixed grains (zero inverse mass), which exert no force on each other.
 // The list is rebuilt when any grain has moved more than half the skin since the last build, so
 // no pair can come into contact unseen. Contact histories live beside the list entries and are
 // carried across rebuilds by grain-id pair. A rebuild inside an OpenMP team shares the cell
@@ -67,8 +68,10 @@ class NeighborList {
     contact::ContactHistory history;  ///< as seen from the grain with id_a
   };
   std::vector<StoredHistory> stored_histories(const sim::ParticleState& state) const;
-  /// Puts stored histories back on the current list entries (after a rebuild). Throws
-  /// std::invalid_argument if a stored pair is not on the list (it would have to be in contact).
+  /// Puts stored histories back on the current list entries (after a rebuild). A pair of two
+  /// grains that are now both fixed is not on the list: its history is dropped. Throws
+  /// std::invalid_argument if another stored pair is not on the list (it would have to be in
+  /// contact).
   void restore_histories(const sim::ParticleState& state, const std::vector<StoredHistory>& stored);
 
  private:

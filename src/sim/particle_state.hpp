@@ -56,7 +56,9 @@ struct ParticleState {
   /// was at order[k], every column moved together. `order` must be a permutation of [0, owned).
   void permute(const std::vector<std::uint32_t>& order);
 
-  /// Makes grain i fixed (kinematic, zero velocity and spin) or free.
+  /// Makes grain i fixed (kinematic, zero velocity and spin) or free. In a running simulation the
+  /// neighbour list leaves out pairs of two fixed grains: freeing a grain takes effect with the
+  /// next rebuild (Simulation::restore or continue_from makes one).
   void set_fixed(std::size_t i, bool is_fixed);
 
   /// Bytes the columns hold on the heap (ghosts included).

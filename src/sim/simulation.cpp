@@ -383,7 +383,6 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
       // Grain i's columns, read once for all its pairs (the batch's stores could alias them).
       const Vec3 x_i = s.position[i];
       const double r_i = s.radius[i];
-      const double inv_m_i = s.inverse_mass[i];
       const std::size_t material_row = s.material[i] * material_count_;
       for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
         const std::size_t j = neighbors_.neighbor(e);
@@ -391,7 +390,8 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
         const double range = r_i + s.radius[j];
         const double dist2 = norm2(d);
         contact::ContactHistory& history = neighbors_.history(e);
-        if (dist2 >= range * range || inv_m_i + s.inverse_mass[j] == 0.0) {
+        // (Two fixed grains are never listed together: NeighborList leaves such pairs out.)
+        if (dist2 >= range * range) {
           // The contact, if there was one, has ended: what its springs still held is lost.
           // (Most of these pairs were not touching before either: their history is left as is.)
           if (!(history == contact::ContactHistory{})) {

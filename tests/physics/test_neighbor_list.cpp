@@ -227,6 +227,48 @@ TEST(NeighborList, ATeamBuildsTheListOneThreadBuildsAndFindsEveryPairOnce) {
   }
 }
 
+// Two fixed grains exert no force on each other, so the list leaves their pair out (a tenth of
+// a lune's entries, whose floor is a layer of fixed grains), through a periodic image too; a
+// fixed grain's pairs with free grains stay. A history stored while the two were free is dropped
+// when they are both fixed by the time it is put back (the lune fixes its floor after settling).
+TEST(NeighborList, LeavesOutThePairsOfTwoFixedGrains) {
+  std::vector<std::uint32_t> in_order(grains);
+  std::vector<std::uint64_t> ids(grains);
+  for (int k = 0; k < grains; ++k) {
+    in_order[k] = static_cast<std::uint32_t>(k);
+    ids[k] = static_cast<std::uint64_t>(k);
+  }
+  const auto free_row = row_of_grains(in_order, ids, false);
+  neighbor::NeighborList list(skin);
+  list.update(free_row, true);
+  give_histories(list, free_row);
+  const auto stored = list.stored_histories(free_row);
+  ASSERT_EQ(stored.size(), static_cast<std::size_t>(grains));  // the closed ring of pairs
+
+  // Grains 0, 1, 2 and the last one fixed: the pairs 0-1, 1-2 and (through the images) 11-0
+  // go, the pairs 2-3 and 10-11 stay.
+  sim::ParticleState row;
+  for (int k = 0; k < grains; ++k) {
+    const bool fixed = k <= 2 || k == grains - 1;
+    row.add_grain(ids[k], free_row.position[k], {}, {}, radius, 2000.0, fixed);
+  }
+  row.add_ghost(0, {length, 0.0, 0.0});
+  row.add_ghost(grains - 1, {-length, 0.0, 0.0});
+  list.update(row, true);
+  std::set<std::pair<std::uint64_t, std::uint64_t>> listed;
+  for (std::size_t i = 0; i < list.grains(); ++i)
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e)
+      listed.insert(std::minmax(row.id[i], row.id[list.neighbor(e)]));
+  std::set<std::pair<std::uint64_t, std::uint64_t>> expected;
+  for (int k = 2; k < grains - 1; ++k)
+    expected.insert({static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(k + 1)});
+  EXPECT_EQ(listed, expected);
+
+  // The stored ring put back: the three pairs of fixed grains dropped, the others in place.
+  EXPECT_NO_THROW(list.restore_histories(row, stored));
+  EXPECT_EQ(expect_histories(list, row), static_cast<std::size_t>(grains - 3));
+}
+
 TEST(NeighborList, AStateWithNoGrainsGivesAnEmptyList) {
   const sim::ParticleState none;
   neighbor::NeighborList list(skin);
