@@ -18,6 +18,11 @@ add_compile_options(-fno-math-errno -fno-trapping-math)
 # No fused multiply-adds behind the code's back: the contact batch is compiled for several
 # instruction sets (contact/contact_batch.hpp), and each must round as the baseline does.
 add_compile_options(-ffp-contract=off)
+# Position-independent code (the libraries also go into the Python module) lets another library
+# interpose any global function, so GCC inlines none of them, even within its own file (the
+# lune's side walls: two calls per grain and step). Ours are linked statically into each binary
+# and module: nothing interposes them. Inlining changes no value (no contraction, no x87).
+add_compile_options(-fno-semantic-interposition)
 
 option(REGOLITH_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(REGOLITH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

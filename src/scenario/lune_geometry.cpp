@@ -61,6 +61,11 @@ bool LuneSideWall::may_touch(const Vec3& x, double radius) const {
   return !(margin > 0.0 && margin * margin >= radius * radius * g2);
 }
 
+void LuneSideWall::signed_distances(const Vec3* x, const double* radius, std::size_t n,
+                                    double* distance, Vec3* normal) const {
+  dynamics::signed_distances_of(*this, x, radius, n, distance, normal);
+}
+
 std::string LuneSideWall::describe() const {
   return fmt::format(
       "lune side wall y = {}w(x, z), d_lambda = {} rad{}", side_ > 0 ? "+" : "-", lune_.width_angle,

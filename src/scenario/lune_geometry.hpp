@@ -44,6 +44,10 @@ class LuneSideWall final : public dynamics::Wall {
   /// cos(d) >= 1 - d^2/2 bounds the half-width from below and the gradient's length from above
   /// without trigonometry: far from the wall no contact is possible.
   bool may_touch(const Vec3& x, double radius) const override;
+  /// The block's distances with both functions above inlined: the base's loop made two virtual
+  /// calls per grain (the side walls took 8-10 % of a lune step on one thread).
+  void signed_distances(const Vec3* x, const double* radius, std::size_t n, double* distance,
+                        Vec3* normal) const override;
   /// 0 while the walls are at their start, 1 once they form the lune.
   double closed_fraction() const { return closed_; }
 

@@ -12,20 +12,6 @@ SpinSchedule SpinSchedule::constant(double omega) {
   return {[omega](double) { return omega; }, [](double) { return 0.0; }};
 }
 
-FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double omega, double omega_rate,
-                         double reference_radius) {
-  const double latitude = x.x / reference_radius;
-  const double c = std::cos(latitude);
-  const double s = std::sin(latitude);
-  const double r = reference_radius + x.z;
-  const Vec3 axis{c, 0.0, s};
-  FrameForces f;
-  f.centrifugal = m * r * omega * omega * Vec3{-s * c, 0.0, c * c};
-  f.coriolis = -2.0 * m * omega * cross(axis, v);
-  f.euler = -m * omega_rate * cross(axis, Vec3{0.0, 0.0, r});
-  return f;
-}
-
 RotatingFrameField::RotatingFrameField(RotatingFrameOptions options, SpinSchedule spin)
     : options_(options), spin_(std::move(spin)) {
   require_positive("reference_radius", options_.reference_radius, "m");

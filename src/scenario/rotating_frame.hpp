@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -33,14 +34,27 @@ struct SpinSchedule {
   static SpinSchedule constant(double omega);
 };
 
-/// The three frame forces [N] on one grain, for tests and diagnostics.
+/// The three frame forces [N] on one grain (RotatingFrameField's, and for tests and diagnostics).
 struct FrameForces {
   Vec3 centrifugal;
   Vec3 coriolis;
   Vec3 euler;
 };
-FrameForces frame_forces(double mass, const Vec3& position, const Vec3& velocity, double omega,
-                         double omega_rate, double reference_radius);
+/// Inline: the field's loop calls it for every free grain at every step, and a call returning
+/// three vectors through memory cost as much as the forces.
+inline FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double omega,
+                                double omega_rate, double reference_radius) {
+  const double latitude = x.x / reference_radius;
+  const double c = std::cos(latitude);
+  const double s = std::sin(latitude);
+  const double r = reference_radius + x.z;
+  const Vec3 axis{c, 0.0, s};
+  FrameForces f;
+  f.centrifugal = m * r * omega * omega * Vec3{-s * c, 0.0, c * c};
+  f.coriolis = -2.0 * m * omega * cross(axis, v);
+  f.euler = -m * omega_rate * cross(axis, Vec3{0.0, 0.0, r});
+  return f;
+}
 
 class RotatingFrameField final : public dynamics::ExternalField {
  public:
