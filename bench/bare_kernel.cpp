@@ -1,38 +1,42 @@
 #include "bare_kernel.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "contact/hertz.hpp"
 
 namespace regolith::bench {
 
-ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p) {
+namespace {
+
+// Calls visit(e, i, j, offset, dist2) for every touching pair of the simulation's list, in list
+// order.
+template <class Visit>
+void for_each_touching_pair(const sim::Simulation& simulation, Visit&& visit) {
   const sim::ParticleState& s = simulation.state();
   const auto& list = simulation.neighbors();
-  const double e_star = contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
-                                                   p.youngs_modulus, p.poisson_ratio);
-  ContactList out;
   for (std::size_t i = 0; i < s.owned; ++i) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       const std::size_t j = list.neighbor(e);
       const Vec3 d = s.position[j] - s.position[i];
       const double range = s.radius[i] + s.radius[j];
       const double dist2 = norm2(d);
-      if (dist2 >= range * range) continue;
-      if (out.batches.empty() || out.batches.back().full()) out.batches.emplace_back();
-      // The end-of-step velocities stand in for the mid-step ones: the same work.
-      out.batches.back().add(e, i, j, d, dist2, s.radius[i], s.radius[j], s.inverse_mass[i],
-                             s.inverse_mass[j], e_star, s.velocity[i] - s.velocity[j],
-                             s.angular_velocity[i], s.angular_velocity[j],
-                             s.velocity[i] - s.velocity[j], s.angular_velocity[i],
-                             s.angular_velocity[j], list.history(e));
-      ++out.contacts;
+      if (dist2 < range * range) visit(e, i, j, d, dist2);
     }
   }
-  return out;
 }
 
-namespace {
+double bed_modulus(const contact::ContactParameters& p) {
+  return contact::effective_modulus(p.youngs_modulus, p.poisson_ratio, p.youngs_modulus,
+                                    p.poisson_ratio);
+}
+
+// The settled bed after 10 steps of the workload: its list built, its contacts' springs loaded.
+std::unique_ptr<sim::Simulation> stepped_bed(const sim::ParticleState& bed, const BedBox& box) {
+  auto sim = make_bed_simulation(bed, box, false, 1);
+  sim->run(10);
+  return sim;
+}
 
 ContactPass contact_pass_of(const sim::Simulation& simulation,
                             const contact::ContactParameters& p) {
@@ -48,27 +52,39 @@ ContactPass contact_pass_of(const sim::Simulation& simulation,
   out.cross_slot.assign(list.entries(), contact::no_slot);
   out.force.assign(s.size(), Vec3{});
   out.torque.assign(s.size(), Vec3{});
-  out.effective_modulus = contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
-                                                     p.youngs_modulus, p.poisson_ratio);
-  for (std::size_t i = 0; i < s.owned; ++i) {
-    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
-      const std::size_t j = list.neighbor(e);
-      const double range = s.radius[i] + s.radius[j];
-      if (norm2(s.position[j] - s.position[i]) >= range * range) continue;
-      out.entry.push_back(static_cast<std::uint32_t>(e));
-      out.grain_i.push_back(static_cast<std::uint32_t>(i));
-      out.grain_j.push_back(static_cast<std::uint32_t>(j));
-    }
-  }
+  out.effective_modulus = bed_modulus(p);
+  for_each_touching_pair(simulation,
+                         [&](std::size_t e, std::size_t i, std::size_t j, const Vec3&, double) {
+                           out.entry.push_back(static_cast<std::uint32_t>(e));
+                           out.grain_i.push_back(static_cast<std::uint32_t>(i));
+                           out.grain_j.push_back(static_cast<std::uint32_t>(j));
+                         });
   return out;
 }
 
 }  // namespace
 
+ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p) {
+  const sim::ParticleState& s = simulation.state();
+  const auto& list = simulation.neighbors();
+  const double e_star = bed_modulus(p);
+  ContactList out;
+  for_each_touching_pair(
+      simulation, [&](std::size_t e, std::size_t i, std::size_t j, const Vec3& d, double dist2) {
+        if (out.batches.empty() || out.batches.back().full()) out.batches.emplace_back();
+        // The end-of-step velocities stand in for the mid-step ones: the same work.
+        out.batches.back().add(e, i, j, d, dist2, s.radius[i], s.radius[j], s.inverse_mass[i],
+                               s.inverse_mass[j], e_star, s.velocity[i] - s.velocity[j],
+                               s.angular_velocity[i], s.angular_velocity[j],
+                               s.velocity[i] - s.velocity[j], s.angular_velocity[i],
+                               s.angular_velocity[j], list.history(e));
+        ++out.contacts;
+      });
+  return out;
+}
+
 ContactPass bed_contact_pass(const sim::ParticleState& bed, const BedBox& box) {
-  auto sim = make_bed_simulation(bed, box, false, 1);
-  sim->run(10);
-  return contact_pass_of(*sim, bed_contact());
+  return contact_pass_of(*stepped_bed(bed, box), bed_contact());
 }
 
 double contact_pass(const BedLaw& law, ContactPass& pass, double dt) {
@@ -100,9 +116,7 @@ double contact_pass(const BedLaw& law, ContactPass& pass, double dt) {
 }
 
 ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box) {
-  auto sim = make_bed_simulation(bed, box, false, 1);
-  sim->run(10);
-  return touching_pairs(*sim, bed_contact());
+  return touching_pairs(*stepped_bed(bed, box), bed_contact());
 }
 
 double kernel_pass(const BedLaw& law, ContactList& contacts, double dt) {

@@ -30,6 +30,12 @@ void refill(std::vector<T>& buffer, std::size_t size) {
   buffer.resize(size);
 }
 
+// A grain that no force moves (fixed: zero inverse mass). Two of them exert no force on each
+// other, so the list leaves their pair out.
+bool immovable(const sim::ParticleState& state, std::size_t i) {
+  return state.inverse_mass[i] == 0.0;
+}
+
 struct PairKey {
   std::uint64_t a;
   std::uint64_t b;
@@ -108,7 +114,7 @@ void NeighborList::restore_histories(const sim::ParticleState& state,
   // longer act on each other.)
   std::unordered_set<std::uint64_t> fixed;
   for (std::size_t i = 0; i < state.owned; ++i)
-    if (state.inverse_mass[i] == 0.0) fixed.insert(state.id[i]);
+    if (immovable(state, i)) fixed.insert(state.id[i]);
   std::unordered_map<PairKey, contact::ContactHistory, PairKeyHash> wanted;
   for (const auto& s : stored) {
     if (fixed.count(s.id_a) && fixed.count(s.id_b)) continue;
@@ -258,7 +264,7 @@ void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begi
     const Vec3& xi = state.position[i];
     const double r_i = state.radius[i];
     const std::uint64_t id_i = state.id[i];
-    const bool fixed_i = state.inverse_mass[i] == 0.0;
+    const bool fixed_i = immovable(state, i);
     const std::size_t c = cell_of_[i];
     const std::size_t cx = c % d[0], cy = (c / d[0]) % d[1], cz = c / (d[0] * d[1]);
     const std::size_t first = size;
@@ -283,7 +289,7 @@ void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begi
           const bool ahead = j < owned ? j > i : state.id[j] > id_i;
           // Two fixed grains exert no force on each other: their pair is left out of the list
           // (a tenth of the entries on a lune, whose floor is a layer of fixed grains).
-          const bool movable = !(fixed_i & (state.inverse_mass[j] == 0.0));
+          const bool movable = !(fixed_i & immovable(state, j));
           // Every candidate is written and only a kept one counted: no branch on a test that
           // half the candidates (the half list's) pass at random.
           out[size] = j;

@@ -74,6 +74,17 @@ std::size_t expect_histories(const neighbor::NeighborList& list, const sim::Part
   return entries;
 }
 
+// row_of_grains with grain k at index k and id k.
+sim::ParticleState numbered_row() {
+  std::vector<std::uint32_t> in_order(grains);
+  std::vector<std::uint64_t> ids(grains);
+  for (int k = 0; k < grains; ++k) {
+    in_order[k] = static_cast<std::uint32_t>(k);
+    ids[k] = static_cast<std::uint64_t>(k);
+  }
+  return row_of_grains(in_order, ids, false);
+}
+
 void check_carry_over(const std::vector<std::uint64_t>& ids) {
   std::vector<std::uint32_t> in_order(grains);
   for (int k = 0; k < grains; ++k) in_order[k] = static_cast<std::uint32_t>(k);
@@ -105,13 +116,7 @@ TEST(NeighborList, HistoriesFollowTheirGrainsWithSparseIds) {
 }
 
 TEST(NeighborList, AContactThatEndsLosesItsHistory) {
-  std::vector<std::uint32_t> in_order(grains);
-  std::vector<std::uint64_t> ids(grains);
-  for (int k = 0; k < grains; ++k) {
-    in_order[k] = static_cast<std::uint32_t>(k);
-    ids[k] = static_cast<std::uint64_t>(k);
-  }
-  auto s = row_of_grains(in_order, ids, false);
+  auto s = numbered_row();
   neighbor::NeighborList list(skin);
   list.update(s, true);
   give_histories(list, s);
@@ -232,13 +237,7 @@ TEST(NeighborList, ATeamBuildsTheListOneThreadBuildsAndFindsEveryPairOnce) {
 // fixed grain's pairs with free grains stay. A history stored while the two were free is dropped
 // when they are both fixed by the time it is put back (the lune fixes its floor after settling).
 TEST(NeighborList, LeavesOutThePairsOfTwoFixedGrains) {
-  std::vector<std::uint32_t> in_order(grains);
-  std::vector<std::uint64_t> ids(grains);
-  for (int k = 0; k < grains; ++k) {
-    in_order[k] = static_cast<std::uint32_t>(k);
-    ids[k] = static_cast<std::uint64_t>(k);
-  }
-  const auto free_row = row_of_grains(in_order, ids, false);
+  const auto free_row = numbered_row();
   neighbor::NeighborList list(skin);
   list.update(free_row, true);
   give_histories(list, free_row);
@@ -250,7 +249,7 @@ TEST(NeighborList, LeavesOutThePairsOfTwoFixedGrains) {
   sim::ParticleState row;
   for (int k = 0; k < grains; ++k) {
     const bool fixed = k <= 2 || k == grains - 1;
-    row.add_grain(ids[k], free_row.position[k], {}, {}, radius, 2000.0, fixed);
+    row.add_grain(free_row.id[k], free_row.position[k], {}, {}, radius, 2000.0, fixed);
   }
   row.add_ghost(0, {length, 0.0, 0.0});
   row.add_ghost(grains - 1, {-length, 0.0, 0.0});
