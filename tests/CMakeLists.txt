@@ -14,6 +14,7 @@ add_executable(regolith_unit_tests
   unit/test_lcdb_catalog.cpp
   unit/test_phase_diagram.cpp
   unit/test_record_format.cpp
+  unit/test_sin_cos.cpp
   unit/test_spin_rate.cpp
 )
 target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io GTest::gtest_main regolith_warnings)

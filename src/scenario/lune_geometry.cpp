@@ -7,6 +7,7 @@
 
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
+#include "core/sin_cos.hpp"
 
 namespace regolith::scenario {
 
@@ -36,11 +37,11 @@ void LuneSideWall::set_time(double time) {
 
 double LuneSideWall::signed_distance(const Vec3& x, Vec3& n) const {
   const double half = 0.5 * lune_.width_angle;
-  const double delta = lune_.latitude(x.x);
-  const double w_lune = (lune_.radius + x.z) * std::cos(delta) * half;
+  const SinCos trig = sin_cos(lune_.latitude(x.x));
+  const double w_lune = (lune_.radius + x.z) * trig.cos * half;
   const double w = closed_ * w_lune + (1.0 - closed_) * closing_.start_half_width;
-  const double w_x = -closed_ * (lune_.radius + x.z) / lune_.radius * std::sin(delta) * half;
-  const double w_z = closed_ * std::cos(delta) * half;
+  const double w_x = -closed_ * (lune_.radius + x.z) / lune_.radius * trig.sin * half;
+  const double w_z = closed_ * trig.cos * half;
   // f = w - s y is positive inside; its gradient points into the lune.
   const Vec3 gradient{w_x, -side_, w_z};
   const double length = norm(gradient);

@@ -25,9 +25,13 @@ void RotatingFrameField::add_forces(const sim::ParticleState& s, double time,
     if (s.fixed[i]) continue;
     const auto f = frame_forces(s.mass[i], s.position[i], s.velocity[i], omega, omega_rate,
                                 options_.reference_radius);
-    if (options_.centrifugal) force[i] += f.centrifugal;
-    if (options_.coriolis) force[i] += f.coriolis;
-    if (options_.euler) force[i] += f.euler;
+    // Summed here, then added once: three read-modify-writes of force[i] in a row each waited
+    // on the last (the loop's costliest instructions in a profile of the lune).
+    Vec3 total{};
+    if (options_.centrifugal) total += f.centrifugal;
+    if (options_.coriolis) total += f.coriolis;
+    if (options_.euler) total += f.euler;
+    force[i] += total;
   }
 }
 
@@ -37,7 +41,7 @@ double RotatingFrameField::potential_energy(const sim::ParticleState& s, double 
   double u = 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.fixed[i]) continue;
-    const double c = std::cos(s.position[i].x / options_.reference_radius);
+    const double c = sin_cos(s.position[i].x / options_.reference_radius).cos;  // as the forces'
     const double r = options_.reference_radius + s.position[i].z;
     u -= 0.5 * s.mass[i] * r * r * omega * omega * c * c;
   }

@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "core/sin_cos.hpp"
 #include "dynamics/external_field.hpp"
 
 // Forces of the body's rotating frame on grains of the lune, in the mapped frame: x along the
@@ -45,8 +46,9 @@ struct FrameForces {
 inline FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double omega,
                                 double omega_rate, double reference_radius) {
   const double latitude = x.x / reference_radius;
-  const double c = std::cos(latitude);
-  const double s = std::sin(latitude);
+  const SinCos trig = sin_cos(latitude);  // (libm's call was a tenth of the lune's step)
+  const double c = trig.cos;
+  const double s = trig.sin;
   const double r = reference_radius + x.z;
   const Vec3 axis{c, 0.0, s};
   FrameForces f;
