@@ -3,9 +3,11 @@
 //   - grain-steps per second on each thread count (median of the repeats, min and max),
 //   - contacts per grain and neighbour-list rebuilds,
 //   - where a step's time goes (pair forces, walls and fields, neighbour list, integration),
-//   - the bare contact kernel's cost per step and the whole step's ratio to it,
+//   - the bare contact kernel's cost per step (the law alone; the contact-force pass) and the
+//     whole step's ratio to each, from rounds that time the three in turn,
 // and with --scaling the rate per core of the same bed made 10, 100 and 200 times wider
-// (5e4, 5e5, 1e6 grains) with the memory per grain, and with --moving the first bed set sliding
+// (5e4, 5e5, 1e6 grains), each round's against the 5000-grain bed timed just before, with the
+// memory per grain, and with --moving the first bed set sliding
 // (bench::stirred_bed), whose list is rebuilt every few steps. Settled beds are written as CSV for
 // bench/compare_lammps.py, which bench/run_bed_benchmark.sh runs in the same invocation.
 
@@ -140,23 +142,35 @@ double seconds_per_pass(int repeats, Pass&& pass) {
   return spread(per_pass).median;
 }
 
-// The bare kernel over the bed's contacts (the law alone), as seconds per step of the whole bed.
-double kernel_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box,
-                               int repeats) {
-  bench::ContactList contacts = bench::bed_contacts(bed, box);
-  const contact::ContactParameters p = bench::bed_contact();
-  const bench::BedLaw law{&p, p.normal_damping};
-  return seconds_per_pass(repeats,
-                          [&] { return bench::kernel_pass(law, contacts, bench::time_step); });
-}
+// The whole step against the bare kernel in its two readings (bench/bare_kernel.hpp): the law
+// alone over the bed's contacts, and the contact-force pass over its contact list, each as
+// seconds per step of the whole bed. Measured in rounds that time the three one after the
+// other, one thread, so each round's ratios come from one stretch of the VM (whose speed moves
+// by 30 % between stretches; a ratio of figures taken minutes apart moved with it).
+struct KernelRatios {
+  Spread step_over_kernel, step_over_pass;
+  double kernel, pass;  // [s per step of the bed], medians
+};
 
-// The contact-force pass over the bed's contact list, as seconds per step of the whole bed.
-double pass_seconds_per_step(const sim::ParticleState& bed, const bench::BedBox& box, int repeats) {
+KernelRatios kernel_ratios(const sim::ParticleState& bed, const bench::BedBox& box,
+                           std::size_t steps, int rounds) {
+  bench::ContactList contacts = bench::bed_contacts(bed, box);
   bench::ContactPass pass = bench::bed_contact_pass(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
   const bench::BedLaw law{&p, p.normal_damping};
-  return seconds_per_pass(repeats,
-                          [&] { return bench::contact_pass(law, pass, bench::time_step); });
+  std::vector<double> over_kernel, over_pass, kernels, passes;
+  for (int r = 0; r < rounds; ++r) {
+    const double step = static_cast<double>(bed.owned) / time_steps(bed, box, steps, 1).rate;
+    const double kernel =
+        seconds_per_pass(1, [&] { return bench::kernel_pass(law, contacts, bench::time_step); });
+    const double whole_pass =
+        seconds_per_pass(1, [&] { return bench::contact_pass(law, pass, bench::time_step); });
+    over_kernel.push_back(step / kernel);
+    over_pass.push_back(step / whole_pass);
+    kernels.push_back(kernel);
+    passes.push_back(whole_pass);
+  }
+  return {spread(over_kernel), spread(over_pass), spread(kernels).median, spread(passes).median};
 }
 
 }  // namespace
@@ -243,19 +257,21 @@ int run_benchmark(int argc, char** argv) {
     if (width == widths.front()) one_thread_rate = rate_1;
     if (rates_only) continue;
     for (const int t : threads) breakdown(bed, box, std::min<std::size_t>(steps, 5000), t);
-    const double kernel = kernel_seconds_per_step(bed, box, repeats);
-    if (rate_1 > 0.0) {
-      const double step = static_cast<double>(bed.owned) / rate_1;
-      fmt::print(
-          "  bare contact kernel: {:.3g} s per step of the bed ({:.4g} grain-steps/s); "
-          "whole step / kernel = {:.2f}\n",
-          kernel, static_cast<double>(bed.owned) / kernel, step / kernel);
-      const double pass = pass_seconds_per_step(bed, box, repeats);
-      fmt::print(
-          "  contact-force pass over the contact list (gather, law, forces added back): {:.3g} "
-          "s per step of the bed ({:.4g} grain-steps/s); whole step / pass = {:.2f}\n",
-          pass, static_cast<double>(bed.owned) / pass, step / pass);
-    }
+    const std::size_t round_steps = std::min<std::size_t>(steps, 5000);
+    const KernelRatios k = kernel_ratios(bed, box, round_steps, repeats);
+    fmt::print(
+        "  bare contact kernel (the law alone): {:.3g} s per step of the bed ({:.4g} "
+        "grain-steps/s); contact-force pass over the contact list (gather, law, forces added "
+        "back): {:.3g} s per step ({:.4g} grain-steps/s)\n",
+        k.kernel, static_cast<double>(bed.owned) / k.kernel, k.pass,
+        static_cast<double>(bed.owned) / k.pass);
+    fmt::print(
+        "  whole step (1 thread, {} steps) / kernel, in {} round{} timing the three in turn: "
+        "median {:.2f} (min {:.2f}, max {:.2f}); whole step / pass: median {:.2f} (min {:.2f}, "
+        "max {:.2f})\n",
+        round_steps, repeats, repeats > 1 ? "s" : "", k.step_over_kernel.median,
+        k.step_over_kernel.min, k.step_over_kernel.max, k.step_over_pass.median,
+        k.step_over_pass.min, k.step_over_pass.max);
   }
   if (moving && first_bed.owned > 0) {
     const bench::BedBox box{bench::bed_length, widths.front()};
@@ -283,31 +299,42 @@ int run_benchmark(int argc, char** argv) {
         "scaling ({} m bed made wider; per core, ratio to the {}-grain 1-thread rate "
         "{:.4g}):\n",
         widths.front(), grains, one_thread_rate);
+    // One base run first: the allocator then holds what each round's base run takes (a
+    // 5000-grain simulation), and the resident growth below is the large bed's.
+    time_steps(first_bed, box, 100, 1);
     for (const std::size_t copies : {std::size_t{10}, std::size_t{100}, std::size_t{200}}) {
       const double rss_before = resident_bytes();
       auto [big, big_box] = bench::repeated_bed(first_bed, box, copies);
       const std::size_t n = big.owned;
       const std::size_t big_steps = std::max<std::size_t>(100, 100000000 / n);
+      // Each round's base: 2.5e7 grain-steps of the 5000-grain bed (about 2 s).
+      const std::size_t base_steps = std::max<std::size_t>(100, 25000000 / first_bed.owned);
       for (const int t : threads) {
-        std::vector<double> rates;
+        std::vector<double> rates, round_ratios;
         double memory = 0.0;
         double engine = 0.0;
         for (int r = 0; r < repeats; ++r) {
+          // The 5000-grain bed on one thread just before, as this round's own base.
+          const double base = time_steps(first_bed, box, base_steps, 1).rate;
           auto sim = bench::make_bed_simulation(big, big_box, false, t, reorder_interval);
           sim->run(10);
           const auto t0 = std::chrono::steady_clock::now();
           sim->run(big_steps);
           rates.push_back(static_cast<double>(n) * static_cast<double>(big_steps) /
                           seconds_since(t0) / t);
+          round_ratios.push_back(rates.back() / base);
           memory = std::max(memory, (resident_bytes() - rss_before) / static_cast<double>(n));
           engine = static_cast<double>(sim->heap_bytes()) / static_cast<double>(n);
         }
         const Spread s = spread(rates);
+        const Spread ratio = spread(round_ratios);
         fmt::print(
             "  {:>8} grains, {} thread{}: {:.4g} per core (min {:.4g}, max {:.4g}), "
-            "ratio {:.2f}; bytes per grain: {:.0f} held by the engine, {:.0f} resident; {} steps\n",
-            n, t, t > 1 ? "s" : "", s.median, s.min, s.max, s.median / one_thread_rate, engine,
-            memory, big_steps);
+            "ratio {:.2f}; per round, to the 5000-grain bed on one thread timed just before: "
+            "median {:.2f} (min {:.2f}, max {:.2f}); bytes per grain: {:.0f} held by the "
+            "engine, {:.0f} resident; {} steps\n",
+            n, t, t > 1 ? "s" : "", s.median, s.min, s.max, s.median / one_thread_rate,
+            ratio.median, ratio.min, ratio.max, engine, memory, big_steps);
       }
       // Where the extra time per grain goes, beside the 5000-grain breakdown above.
       breakdown(big, big_box, big_steps, 1);
