@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cmath>
 
 // The sine and cosine of a latitude, for the lune's per-grain forces (the rotating frame, the
@@ -32,33 +33,34 @@ constexpr double inverse_factorial(int n) {
   for (int k = 2; k <= n; ++k) f /= k;
   return f;
 }
+
+// -1/F! + x^2/(F+2)! - x^4/(F+4)! + ... + x^18/(F+18)! by Estrin's scheme: the pairs, then their
+// pairs, are independent, so the sum takes five dependent steps instead of Horner's ten.
+template <int F>
+[[gnu::always_inline]] inline double alternating_series(double x2, double x4, double x8,
+                                                        double x16) {
+  static constexpr std::array<double, 10> c = [] {
+    std::array<double, 10> a{};
+    for (int k = 0; k < 10; ++k) a[k] = inverse_factorial(F + 2 * k);
+    return a;
+  }();
+  const auto pair = [&](int k) { return x2 * c[k + 1] - c[k]; };
+  return (pair(0) + x4 * pair(2)) + x8 * (pair(4) + x4 * pair(6)) + x16 * pair(8);
+}
 }  // namespace detail
 
 [[gnu::always_inline]] inline SinCos sin_cos(double x) {
   if (!(std::abs(x) <= sin_cos_series_range)) return {std::sin(x), std::cos(x)};
-  using detail::inverse_factorial;
   const double x2 = x * x;
   const double x4 = x2 * x2;
   const double x8 = x4 * x4;
   const double x16 = x8 * x8;
-  // Estrin's scheme: the pairs, then their pairs, are independent, so the series take five
-  // dependent steps each instead of ten (Horner's).
-  // sin x = x + x^3 s with s = -1/3! + x^2/5! - ... + x^18/21!; the next term, x^23/23!, is
-  // below 1.6e-17 at |x| = 1.75.
-  const double s01 = x2 * inverse_factorial(5) - inverse_factorial(3);
-  const double s23 = x2 * inverse_factorial(9) - inverse_factorial(7);
-  const double s45 = x2 * inverse_factorial(13) - inverse_factorial(11);
-  const double s67 = x2 * inverse_factorial(17) - inverse_factorial(15);
-  const double s89 = x2 * inverse_factorial(21) - inverse_factorial(19);
-  const double s = (s01 + x4 * s23) + x8 * (s45 + x4 * s67) + x16 * s89;
-  // cos x = (1 - x^2/2) - x^4 c with c = -1/4! + x^2/6! - ... + x^18/22!; next, x^24/24!, below
-  // 1.2e-18. (x^2/2 is exact, and so is 1 - x^2/2 where it exceeds 1/2.)
-  const double c01 = x2 * inverse_factorial(6) - inverse_factorial(4);
-  const double c23 = x2 * inverse_factorial(10) - inverse_factorial(8);
-  const double c45 = x2 * inverse_factorial(14) - inverse_factorial(12);
-  const double c67 = x2 * inverse_factorial(18) - inverse_factorial(16);
-  const double c89 = x2 * inverse_factorial(22) - inverse_factorial(20);
-  const double c = (c01 + x4 * c23) + x8 * (c45 + x4 * c67) + x16 * c89;
+  // sin x = x + x^3 s, s = -1/3! + x^2/5! - ... + x^18/21!; the next term, x^23/23!, is below
+  // 1.6e-17 at |x| = 1.75.
+  const double s = detail::alternating_series<3>(x2, x4, x8, x16);
+  // cos x = (1 - x^2/2) - x^4 c, c = -1/4! + x^2/6! - ... + x^18/22!; the next, x^24/24!, is
+  // below 1.2e-18. (x^2/2 is exact, and so is 1 - x^2/2 where it exceeds 1/2.)
+  const double c = detail::alternating_series<4>(x2, x4, x8, x16);
   return {x + x * (x2 * s), (1.0 - 0.5 * x2) - x4 * c};
 }
 
