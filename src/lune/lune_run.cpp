@@ -472,6 +472,13 @@ class Driver {
     setup.options.reorder_interval = 1000;
     // Settling at 9.81 m/s^2 loads these soft grains to about 1.5 % of a radius at rest.
     setup.options.overlap_warning = is_run ? 0.01 : 0.05;
+    // At the body's gravity the grains move at most at about the escape speed (mm/s): a skin of
+    // 0.04 mean diameters (1 mm) still keeps a list for hundreds of steps, and lists fewer pairs
+    // that do not touch than the engine's default of 0.1 (5 s holds of the paper's lune: paired
+    // wall-time ratio 0.86, 0.76-1.02, five interleaved runs). From the configured diameters,
+    // not from the grains left: a run resumed after grains were lost must keep the run's own
+    // skin (it sets the cells of the Morton order, and so the grains' order).
+    if (is_run) setup.options.skin = 0.04 * c_.grains.mean_diameter();
     setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
     scenario::WallClosing closing;
     if (st.close_walls) {
