@@ -12,7 +12,7 @@
 //
 // Accuracy (tests/unit/test_sin_cos.cpp): within 4.0e-16 (sine) and 2.3e-16 (cosine) of the
 // exact values, absolute, over the range (libm: 5.6e-17); the terms left out are below 2e-17.
-// A force of the frame is then off by a part in 1e15 at most. The operations are fixed
+// A frame force is then off by at most about 1e-15 of m r omega^2. The operations are fixed
 // (no contraction, CMakeLists.txt), so the result has the same bits on any thread count and
 // instruction set.
 

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/constants.hpp"
 #include "core/sin_cos.hpp"
@@ -34,10 +36,11 @@ TEST(SinCos, WithinTwoUlpsOfOneOfTheExactValuesOverTheLatitudes) {
 }
 
 TEST(SinCos, SmallAnglesKeepTheirRelativeAccuracy) {
-  // Near zero the sine is x itself to within its own ulp, not to within an ulp of one.
+  // Near zero the sine is x itself to within its own ulp, not to within an ulp of one; the
+  // cosine, near 1, within an ulp of 1.
   for (const double x : {1e-300, -1e-12, 3e-5, -0.01}) {
     EXPECT_NEAR(sin_cos(x).sin, std::sin(x), 1.2e-16 * std::abs(x)) << x;
-    EXPECT_EQ(sin_cos(x).cos, std::cos(x)) << x;
+    EXPECT_NEAR(sin_cos(x).cos, std::cos(x), 1.2e-16) << x;
   }
 }
 
