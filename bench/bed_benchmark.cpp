@@ -126,20 +126,17 @@ void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::siz
       100.0 * (wall - (after.total() - before.total())) / wall);
 }
 
-// Median seconds of one call of `pass` (a pass over the whole bed's contacts, returning a
-// checksum), over `repeats` series of 2000 calls.
+// Seconds of one call of `pass` (a pass over the whole bed's contacts, returning a checksum),
+// from a series of 2000 calls.
 template <class Pass>
-double seconds_per_pass(int repeats, Pass&& pass) {
-  std::vector<double> per_pass;
+double seconds_per_pass(Pass&& pass) {
+  const int passes = 2000;
   double checksum = 0.0;
-  for (int r = 0; r < repeats; ++r) {
-    const int passes = 2000;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < passes; ++k) checksum += pass();
-    per_pass.push_back(seconds_since(t0) / passes);
-  }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < passes; ++k) checksum += pass();
+  const double seconds = seconds_since(t0) / passes;
   if (checksum == 42.0) fmt::print(" ");  // keeps the work observable
-  return spread(per_pass).median;
+  return seconds;
 }
 
 // The whole step against the bare kernel in its two readings (bench/bare_kernel.hpp): the law
@@ -162,9 +159,9 @@ KernelRatios kernel_ratios(const sim::ParticleState& bed, const bench::BedBox& b
   for (int r = 0; r < rounds; ++r) {
     const double step = static_cast<double>(bed.owned) / time_steps(bed, box, steps, 1).rate;
     const double kernel =
-        seconds_per_pass(1, [&] { return bench::kernel_pass(law, contacts, bench::time_step); });
+        seconds_per_pass([&] { return bench::kernel_pass(law, contacts, bench::time_step); });
     const double whole_pass =
-        seconds_per_pass(1, [&] { return bench::contact_pass(law, pass, bench::time_step); });
+        seconds_per_pass([&] { return bench::contact_pass(law, pass, bench::time_step); });
     over_kernel.push_back(step / kernel);
     over_pass.push_back(step / whole_pass);
     kernels.push_back(kernel);

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cmath>
 #include <functional>
 #include <string>
 
@@ -46,9 +45,7 @@ struct FrameForces {
 inline FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double omega,
                                 double omega_rate, double reference_radius) {
   const double latitude = x.x / reference_radius;
-  const SinCos trig = sin_cos(latitude);  // (libm's call was a tenth of the lune's step)
-  const double c = trig.cos;
-  const double s = trig.sin;
+  const auto [s, c] = sin_cos(latitude);  // (core/sin_cos.hpp: not libm's call)
   const double r = reference_radius + x.z;
   const Vec3 axis{c, 0.0, s};
   FrameForces f;
