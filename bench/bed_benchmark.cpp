@@ -22,11 +22,13 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "bare_kernel.hpp"
 #include "bed_workload.hpp"
+#include "cpu_pinning.hpp"
 
 namespace {
 
@@ -54,9 +56,18 @@ struct Timing {
 
 // Every simulation of this run re-orders its grains this often [steps] (--reorder).
 std::size_t reorder_interval = 1000;
+// Every one-thread timing runs on this CPU (--cpu; negative: wherever the scheduler puts it).
+int one_thread_cpu = -1;
+
+// Pins a one-thread timing to one_thread_cpu while in scope (bench/cpu_pinning.hpp); a timing
+// on more threads is left to the scheduler.
+bench::PinnedToCpu pinned_if_alone(int threads) {
+  return bench::PinnedToCpu(threads == 1 ? one_thread_cpu : -1);
+}
 
 Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, std::size_t steps,
-                  int threads) {
+                  int threads, int cpu = one_thread_cpu) {
+  const bench::PinnedToCpu pin(threads == 1 ? cpu : -1);
   auto sim = bench::make_bed_simulation(grains, box, false, threads, reorder_interval);
   sim->run(10);  // the first list and warm caches
   const std::size_t builds = sim->neighbors().builds();
@@ -85,6 +96,31 @@ RepeatedTiming repeated_timing(const sim::ParticleState& grains, const bench::Be
   return {spread(rates), last};
 }
 
+// Each CPU's speed on one thread (at most eight of them, and one_thread_cpu), the bed timed on
+// each in turn, `rounds` times: shows whether the cores ran alike during the benchmark.
+void probe_cpus(const sim::ParticleState& bed, const bench::BedBox& box, int rounds,
+                const char* when) {
+  std::vector<int> cpus = bench::allowed_cpus();
+  if (cpus.size() > 8) cpus.resize(8);
+  if (one_thread_cpu >= 0 && std::find(cpus.begin(), cpus.end(), one_thread_cpu) == cpus.end())
+    cpus.push_back(one_thread_cpu);
+  const std::size_t steps = 2000;
+  std::vector<std::vector<double>> rates(cpus.size());
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t c = 0; c < cpus.size(); ++c)
+      rates[c].push_back(time_steps(bed, box, steps, 1, cpus[c]).rate);
+  std::string line;
+  for (std::size_t c = 0; c < cpus.size(); ++c) {
+    const Spread s = spread(rates[c]);
+    line += fmt::format("{}CPU {} {:.4g} ({:.4g}-{:.4g})", c > 0 ? "; " : "", cpus[c], s.median,
+                        s.min, s.max);
+  }
+  fmt::print(
+      "cpu probe {} (one thread, {} steps, {} round{} visiting the CPUs in turn; "
+      "grain-steps/s median, min-max): {}\n",
+      when, steps, rounds, rounds > 1 ? "s" : "", line);
+}
+
 // "; 1.85 x one thread" after a figure on more than one thread, once the one-thread one is known.
 std::string versus_one_thread(int threads, double rate, double one_thread_rate) {
   return threads > 1 && one_thread_rate > 0.0
@@ -109,6 +145,7 @@ double resident_bytes() {
 
 void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
                int threads) {
+  const auto pin = pinned_if_alone(threads);
   auto timed = bench::make_bed_simulation(bed, box, true, threads, reorder_interval);
   timed->run(10);
   const sim::PhaseTimes before = timed->phase_times();
@@ -156,6 +193,7 @@ KernelRatios kernel_ratios(const sim::ParticleState& bed, const bench::BedBox& b
   const contact::ContactParameters p = bench::bed_contact();
   const bench::BedLaw law{&p, p.normal_damping};
   std::vector<double> over_kernel, over_pass, kernels, passes;
+  const auto pin = pinned_if_alone(1);
   for (int r = 0; r < rounds; ++r) {
     const double step = static_cast<double>(bed.owned) / time_steps(bed, box, steps, 1).rate;
     const double kernel =
@@ -185,6 +223,7 @@ int run_benchmark(int argc, char** argv) {
   bool reuse_beds = false;
   bool rates_only = false;
   bool moving = false;
+  bool probe = false;
   app.add_option("--grains", grains, "Grains in the bed")->capture_default_str();
   app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
   app.add_option("--repeats", repeats, "Repeats (median, min and max reported)")
@@ -200,6 +239,13 @@ int run_benchmark(int argc, char** argv) {
                  "Re-order the grains along a Morton curve every this many steps (0: never, "
                  "the bed's own order along x)")
       ->capture_default_str();
+  app.add_option("--cpu", one_thread_cpu,
+                 "Run every one-thread timing on this CPU, so that the ratios of one-thread "
+                 "figures compare the same core (bench/cpu_pinning.hpp); negative: do not pin")
+      ->capture_default_str();
+  app.add_flag("--probe-cpus", probe,
+               "Time the first bed on one thread on each CPU in turn, before and after the "
+               "other measurements");
   app.add_flag("--reuse-beds", reuse_beds,
                "Read the settled beds from --out where an earlier run wrote them, instead of "
                "settling again (the same beds, bit for bit)");
@@ -213,15 +259,25 @@ int run_benchmark(int argc, char** argv) {
                "Also time the first bed set sliding (bench::stirred_bed), its neighbour list "
                "rebuilt every few steps, for at most 3000 steps");
   CLI11_PARSE(app, argc, argv);
+  if (one_thread_cpu >= 0) {
+    const std::vector<int> cpus = bench::allowed_cpus();
+    if (std::find(cpus.begin(), cpus.end(), one_thread_cpu) == cpus.end()) {
+      fmt::print(stderr, "--cpu {}: this process may run on CPUs {} only\n", one_thread_cpu,
+                 fmt::join(cpus, ", "));
+      return 1;
+    }
+  }
   // Each figure as soon as it is measured, also into a log file (a full run takes minutes).
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
   std::filesystem::create_directories(out);
   fmt::print(
       "workload: {} grains, d 2-3 cm, periodic x and y, {} m long, dt {} s, {} steps x {} "
-      "repeats, up to {} OpenMP threads available, grains re-ordered every {} steps\n",
+      "repeats, up to {} OpenMP threads available, grains re-ordered every {} steps, one-thread "
+      "timings {}\n",
       grains, bench::bed_length, bench::time_step, steps, repeats, omp_get_max_threads(),
-      reorder_interval);
+      reorder_interval,
+      one_thread_cpu >= 0 ? fmt::format("on CPU {}", one_thread_cpu) : std::string("not pinned"));
   sim::ParticleState first_bed;
   double one_thread_rate = 0.0;
   nlohmann::json summary = nlohmann::json::object();
@@ -238,7 +294,10 @@ int run_benchmark(int argc, char** argv) {
                  csv.string(), bed.owned, grains);
       return 1;
     }
-    if (first_bed.owned == 0) first_bed = bed;
+    if (first_bed.owned == 0) {
+      first_bed = bed;
+      if (probe) probe_cpus(bed, box, repeats, "before");
+    }
     fmt::print("bed {} m wide ({}):\n", width, csv.string());
     double rate_1 = 0.0;
     for (const int t : threads) {
@@ -313,6 +372,7 @@ int run_benchmark(int argc, char** argv) {
         for (int r = 0; r < repeats; ++r) {
           // The 5000-grain bed on one thread just before, as this round's own base.
           const double base = time_steps(first_bed, box, base_steps, 1).rate;
+          const auto pin = pinned_if_alone(t);
           auto sim = bench::make_bed_simulation(big, big_box, false, t, reorder_interval);
           sim->run(10);
           const auto t0 = std::chrono::steady_clock::now();
@@ -337,6 +397,8 @@ int run_benchmark(int argc, char** argv) {
       breakdown(big, big_box, big_steps, 1);
     }
   }
+  if (probe && first_bed.owned > 0)
+    probe_cpus(first_bed, bench::BedBox{bench::bed_length, widths.front()}, repeats, "after");
   if (!json_path.empty()) std::ofstream(json_path) << summary.dump(2) << "\n";
   return 0;
 }

@@ -10,11 +10,14 @@ model, frictionless as ours (LAMMPS' wall stiffness differs from ours by its own
 contact is a small part of a step's work in both codes).
 
 Usage: python3 bench/compare_lammps.py BED.csv --width W --steps N --repeats R [--ranks K]
-       [--regolith build/bench/regolith_bed_benchmark]
+       [--regolith build/bench/regolith_bed_benchmark] [--cpu C]
 
 With --regolith the two codes run in alternating rounds (regolith on K threads, then LAMMPS on K
 ranks, REPEATS times) on the same bed, and each round's ratio is taken from the two figures of
 that round: a slow stretch of a shared machine then weighs on both codes, not on one of them.
+With --cpu, one-rank and one-thread runs of both codes run on CPU C only: the VM's two vCPUs do
+not always run at the same speed (bench/cpu_pinning.hpp), and a round whose two runs the
+scheduler put on different ones compared the cores as much as the codes.
 """
 
 import argparse
@@ -61,24 +64,31 @@ run {steps}
     return len(rows)
 
 
-def run_once(lmp, workdir, ranks):
+def on_cpu(cpu):
+    """A preexec_fn that runs the child on CPU `cpu` only (None: wherever it is put)."""
+    if cpu is None:
+        return None
+    return lambda: os.sched_setaffinity(0, {cpu})
+
+
+def run_once(lmp, workdir, ranks, cpu):
     command = [lmp, "-in", "in.bed", "-log", "log.lammps", "-screen", "none"]
     if ranks > 1:
         command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
-    subprocess.run(command, cwd=workdir, check=True)
+    subprocess.run(command, cwd=workdir, check=True, preexec_fn=on_cpu(cpu))
     log = open(os.path.join(workdir, "log.lammps")).read()
     loops = re.findall(r"Loop time of ([0-9.eE+-]+) on", log)
     return float(loops[-1])  # the timed run, after the warm-up
 
 
-def regolith_rate(binary, bed, width, steps, threads):
+def regolith_rate(binary, bed, width, steps, threads, cpu):
     """One timing of regolith_bed_benchmark on the bed in BED's folder [grain-steps/s]."""
     with tempfile.TemporaryDirectory() as scratch:
         summary = os.path.join(scratch, "rate.json")
         subprocess.run([binary, "--out", os.path.dirname(os.path.abspath(bed)), "--reuse-beds",
                         "--rates-only", "--steps", str(steps), "--repeats", "1", "--threads",
                         str(threads), "--widths", f"{width:g}", "--json", summary],
-                       check=True, stdout=subprocess.DEVNULL)
+                       check=True, stdout=subprocess.DEVNULL, preexec_fn=on_cpu(cpu))
         return json.load(open(summary))[f"{width:g}"][str(threads)]
 
 
@@ -98,7 +108,13 @@ def main():
     parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--regolith", help="regolith_bed_benchmark: time it in rounds "
                         "alternating with LAMMPS and print the ratio of each round's pair")
+    parser.add_argument("--cpu", type=int, help="run one-rank and one-thread runs on this CPU "
+                        "only (ignored with --ranks above 1)")
     args = parser.parse_args()
+    if args.cpu is not None and args.cpu not in os.sched_getaffinity(0):
+        parser.error(f"--cpu {args.cpu}: this process may run on CPUs "
+                     f"{sorted(os.sched_getaffinity(0))} only")
+    cpu = args.cpu if args.ranks == 1 else None
     lmp = shutil.which("lmp")
     if lmp is None:
         print("lammps: not installed (apt-get install lammps); skipped")
@@ -112,15 +128,17 @@ def main():
         for _ in range(args.repeats):
             if args.regolith:
                 ours_rates.append(regolith_rate(args.regolith, args.bed, args.width, args.steps,
-                                                args.ranks))
-            rates.append(n * args.steps / run_once(lmp, workdir, args.ranks))
+                                                args.ranks, cpu))
+            rates.append(n * args.steps / run_once(lmp, workdir, args.ranks, cpu))
+    where = f" on CPU {cpu}" if cpu is not None else ""
     if ours_rates:
         ratios = [a / b for a, b in zip(ours_rates, rates)]
-        print(f"alternating rounds, {args.width:g} m bed, {args.steps} steps x {args.repeats}: "
+        print(f"alternating rounds{where}, {args.width:g} m bed, {args.steps} steps x "
+              f"{args.repeats}: "
               f"regolith {threads} {spread(ours_rates)}; lammps {ranks} {spread(rates)}; "
               f"regolith / lammps per round {spread(ratios, '.2f')}")
         return 0
-    print(f"lammps {ranks}: grain-steps/s {spread(rates)}")
+    print(f"lammps {ranks}{where}: grain-steps/s {spread(rates)}")
     return 0
 
 if __name__ == "__main__":

@@ -10,6 +10,9 @@
 #        under Google Benchmark.
 # Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]  (default 20000 steps, 3 repeats; about
 # 15-25 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 5)
+# Every one-thread and one-rank run of both codes is pinned to one CPU, REGOLITH_BENCH_CPU
+# (default: the last CPU this shell may use), so that a ratio of one-thread figures compares
+# the codes on one core (bench/cpu_pinning.hpp); each CPU's speed is probed before and after.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 steps="${1:-20000}"
@@ -18,15 +21,17 @@ repeats="${2:-3}"
 "$root/scripts/build.sh"
 out="$root/build/bench-out"
 mkdir -p "$out"
+cpu="${REGOLITH_BENCH_CPU:-$(/usr/bin/python3 -c 'import os; print(max(os.sched_getaffinity(0)))')}"
 "$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" \
-  --threads 1 2 --widths 0.3 0.1 --moving --scaling --json "$out/regolith.json"
+  --threads 1 2 --widths 0.3 0.1 --moving --scaling --json "$out/regolith.json" --cpu "$cpu" \
+  --probe-cpus
 # The ratios to LAMMPS from rounds that alternate the two codes on the beds settled above.
 for width in 0.3 0.1; do
   for ranks in 1 2; do
     /usr/bin/python3 "$root/bench/compare_lammps.py" "$out/bed_$width.csv" --width "$width" \
       --steps "$steps" --repeats "$repeats" --ranks "$ranks" \
-      --regolith "$root/build/bench/regolith_bed_benchmark"
+      --regolith "$root/build/bench/regolith_bed_benchmark" --cpu "$cpu"
   done
 done
-"$root/build/bench/regolith_kernel_benchmark" --benchmark_repetitions="$repeats" \
+taskset -c "$cpu" "$root/build/bench/regolith_kernel_benchmark" --benchmark_repetitions="$repeats" \
   --benchmark_report_aggregates_only=true

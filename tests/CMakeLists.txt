@@ -6,6 +6,7 @@ add_executable(regolith_unit_tests
   unit/brute_force_failure.cpp
   unit/test_asteroid_regolith.cpp
   unit/test_bond_number.cpp
+  unit/test_cpu_pinning.cpp
   unit/test_csv_reader.cpp
   unit/test_failed_region.cpp
   unit/test_failure_spin.cpp
@@ -17,7 +18,7 @@ add_executable(regolith_unit_tests
   unit/test_sin_cos.cpp
   unit/test_spin_rate.cpp
 )
-target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io GTest::gtest_main regolith_warnings)
+target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io regolith_bench_pinning GTest::gtest_main regolith_warnings)
 target_compile_definitions(regolith_unit_tests PRIVATE REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
