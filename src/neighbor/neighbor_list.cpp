@@ -80,10 +80,10 @@ bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
 std::size_t NeighborList::heap_bytes() const {
   std::size_t found = regolith::heap_bytes(found_, first_row_);
   for (const auto& rows : found_) found += regolith::heap_bytes(rows);
-  return found + regolith::heap_bytes(offsets_, neighbors_, histories_, last_.offsets,
-                                      last_.neighbors, last_.histories, positions_at_build_,
-                                      ids_at_build_, last_row_, cell_of_, cell_start_, sorted_,
-                                      candidates_);
+  return found + regolith::heap_bytes(offsets_, neighbors_, histories_, history_flags_,
+                                      last_.offsets, last_.neighbors, last_.histories,
+                                      positions_at_build_, ids_at_build_, last_row_, cell_of_,
+                                      cell_start_, sorted_, candidates_);
 }
 
 bool NeighborList::update(const sim::ParticleState& state, bool force_rebuild) {
@@ -121,6 +121,7 @@ void NeighborList::restore_histories(const sim::ParticleState& state,
     wanted[{s.id_a, s.id_b}] = s.history;
   }
   histories_.assign(histories_.size(), contact::ContactHistory{});  // only the stored ones count
+  history_flags_.assign(histories_.size(), 1);
   std::size_t placed = 0;
   for (std::size_t i = 0; i < grains(); ++i) {
     for (std::size_t e = begin(i); e < end(i); ++e) {
@@ -340,12 +341,15 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     for (std::size_t i = 0; i < owned; ++i) offsets_[i + 1] += offsets_[i];
     refill(neighbors_, offsets_[owned]);
     refill(histories_, offsets_[owned]);  // (cleared by rows below: each thread its own)
+    refill(history_flags_, offsets_[owned]);
   }
   std::copy(found_[thread].begin(), found_[thread].end(),
             neighbors_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]));
   std::fill(histories_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]),
             histories_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]),
             contact::ContactHistory{});
+  std::fill(history_flags_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]),
+            history_flags_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]), 1);
   carry_histories(state, begin, end);
 #pragma omp barrier  // (every thread's carry-over reads ids_at_build_ until here)
 #pragma omp single

@@ -42,6 +42,11 @@ class NeighborList {
   /// Every entry's history, by entry (for gathering a batch).
   const contact::ContactHistory* histories() const { return histories_.data(); }
   contact::ContactHistory* histories() { return histories_.data(); }
+  /// By entry: 0 only where its history is known to be zero. A build and restore_histories set
+  /// every entry's to 1; the force loop keeps them (1 for a pair it found touching, 0 once it has
+  /// cleared an ended contact's history), so for a pair apart it reads a byte, not the history's
+  /// 64. Whoever else writes a non-zero history must set its flag.
+  std::uint8_t* history_flags() { return history_flags_.data(); }
   std::size_t entries() const { return neighbors_.size(); }
   std::size_t builds() const { return builds_; }
   double skin() const { return skin_; }
@@ -96,6 +101,7 @@ class NeighborList {
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> neighbors_;
   std::vector<contact::ContactHistory> histories_;
+  std::vector<std::uint8_t> history_flags_;
   std::vector<Vec3> positions_at_build_;
   std::vector<std::uint64_t> ids_at_build_;
   std::size_t owned_at_build_ = 0;

@@ -76,5 +76,45 @@ TEST(ObliqueImpact, PairForcesAndTorquesBalance) {
   }
 }
 
+// A grain bouncing on a fixed one, elastically, with a tangential speed: its contact starts and
+// ends again and again within one build of the neighbour list. Each time it ends, the pair's
+// history must be cleared (what its springs held booked as lost), whatever happened to the
+// list entry before (the force loop skips a pair apart by a flag it keeps per entry, and must
+// keep it through a second contact).
+TEST(ObliqueImpact, EveryEndedContactClearsItsHistory) {
+  auto p = elastic_hertz();
+  p.friction = 0.5;
+  p.tangential_stiffness = 2e4;
+  p.rolling_stiffness = 1e-3;
+  p.rolling_friction = 0.1;
+  const double r = 0.01;
+  const double big = 10.0;
+  std::vector<Grain> grains{
+      {{0, 0, big + r + 1e-6}, {0.02, 0.01, -0.05}, {0, 0, 3.0}, r},
+      {{0, 0, 0}, {}, {}, big, 3200.0, true},
+  };
+  auto sim = make_simulation(grains, p, 2e-6, earth_gravity());
+  sim->step();
+  const std::size_t builds = sim->neighbors().builds();
+  ASSERT_EQ(sim->neighbors().entries(), 1u);
+  int separations = 0;
+  bool in_contact = false;
+  bool history_grew = false;
+  for (int step = 0; step < 200000 && separations < 5; ++step) {
+    sim->step();
+    const bool touching = sim->last_tally().contacts > 0;
+    const contact::ContactHistory& h = sim->neighbors().history(0);
+    if (touching) history_grew |= norm2(h.tangential) > 0.0 && norm2(h.rolling) > 0.0;
+    if (in_contact && !touching) {
+      ++separations;
+      EXPECT_EQ(h, contact::ContactHistory{}) << "after separation " << separations;
+    }
+    in_contact = touching;
+  }
+  EXPECT_EQ(separations, 5);
+  EXPECT_TRUE(history_grew) << "the springs must have held something for the check to mean much";
+  EXPECT_EQ(sim->neighbors().builds(), builds) << "the contacts must all fall within one build";
+}
+
 }  // namespace
 }  // namespace regolith::testing
