@@ -37,6 +37,7 @@ add_library(regolith_dem
   sim/simulation.cpp
   sim/spatial_order.cpp
   sim/time_step.cpp
+  sim/touch_search.cpp
 )
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE OpenMP::OpenMP_CXX regolith_warnings)

@@ -39,6 +39,7 @@ add_executable(regolith_physics_tests
   physics/test_rolling_resistance.cpp
   physics/test_reorder.cpp
   physics/test_threads.cpp
+  physics/test_touch_search.cpp
   physics/test_velocity_dependent_forces.cpp
   physics/test_walls.cpp
 )

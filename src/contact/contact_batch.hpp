@@ -36,6 +36,9 @@ namespace regolith::contact {
 
 struct ContactBatch {
   static constexpr int capacity = 64;  // ~30 KB: the batch stays in the L1 cache
+  /// Room past capacity in the columns the touch search fills (sim/touch_search.hpp): it may
+  /// find a few pairs more than fit, which the next batch then starts with.
+  static constexpr int overshoot = 8;
   int size = 0;
   /// k_n [N/m^1.5] of every pair when the contact law gives one; then every pair's
   /// effective_modulus is 0. Otherwise 0, and k_n comes from each pair's E* and R*.
@@ -46,7 +49,7 @@ struct ContactBatch {
   alignas(64) double distance2[capacity];
   alignas(64) double radius_i[capacity], radius_j[capacity];
   alignas(64) double inverse_mass_i[capacity], inverse_mass_j[capacity];
-  alignas(64) double effective_modulus[capacity];
+  alignas(64) double effective_modulus[capacity + overshoot];
   alignas(64) double velocity_x[capacity], velocity_y[capacity],
       velocity_z[capacity];  ///< v_i - v_j
   alignas(64) double spin_i_x[capacity], spin_i_y[capacity], spin_i_z[capacity];
@@ -68,7 +71,8 @@ struct ContactBatch {
   alignas(64) double normal_damping[capacity], tangential_damping[capacity];
   alignas(64) double sliding[capacity], rolling_slip[capacity], overlap_ratio[capacity];
   // Where each pair came from: its neighbour-list entry and grains, for the scatter.
-  std::uint32_t entry[capacity], grain_i[capacity], grain_j[capacity];
+  std::uint32_t entry[capacity + overshoot], grain_i[capacity + overshoot],
+      grain_j[capacity + overshoot];
 
   bool full() const { return size == capacity; }
 

@@ -80,7 +80,7 @@ bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
 std::size_t NeighborList::heap_bytes() const {
   std::size_t found = regolith::heap_bytes(found_, first_row_);
   for (const auto& rows : found_) found += regolith::heap_bytes(rows);
-  return found + regolith::heap_bytes(offsets_, neighbors_, histories_, history_flags_,
+  return found + regolith::heap_bytes(offsets_, neighbors_, rows_, histories_, history_flags_,
                                       last_.offsets, last_.neighbors, last_.histories,
                                       positions_at_build_, ids_at_build_, last_row_, cell_of_,
                                       cell_start_, sorted_, candidates_);
@@ -342,6 +342,7 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
     refill(neighbors_, offsets_[owned]);
     refill(histories_, offsets_[owned]);  // (cleared by rows below: each thread its own)
     refill(history_flags_, offsets_[owned]);
+    refill(rows_, offsets_[owned]);
   }
   std::copy(found_[thread].begin(), found_[thread].end(),
             neighbors_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]));
@@ -350,6 +351,10 @@ void NeighborList::rebuild(const sim::ParticleState& state) {
             contact::ContactHistory{});
   std::fill(history_flags_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]),
             history_flags_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]), 1);
+  for (std::size_t i = begin; i < end; ++i)
+    std::fill(rows_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
+              rows_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]),
+              static_cast<std::uint32_t>(i));
   carry_histories(state, begin, end);
 #pragma omp barrier  // (every thread's carry-over reads ids_at_build_ until here)
 #pragma omp single

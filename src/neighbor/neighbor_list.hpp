@@ -37,6 +37,10 @@ class NeighborList {
   /// Row i's entries start at offsets()[i] (grains() + 1 values).
   const std::size_t* offsets() const { return offsets_.data(); }
   std::uint32_t neighbor(std::size_t entry) const { return neighbors_[entry]; }
+  /// By entry: its grain j (neighbor) and its row, grain i: the force loop's touch search reads
+  /// entries eight at a time across rows (sim/touch_search.hpp).
+  const std::uint32_t* neighbors() const { return neighbors_.data(); }
+  const std::uint32_t* rows() const { return rows_.data(); }
   contact::ContactHistory& history(std::size_t entry) { return histories_[entry]; }
   const contact::ContactHistory& history(std::size_t entry) const { return histories_[entry]; }
   /// Every entry's history, by entry (for gathering a batch).
@@ -100,6 +104,7 @@ class NeighborList {
   double skin_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> neighbors_;
+  std::vector<std::uint32_t> rows_;
   std::vector<contact::ContactHistory> histories_;
   std::vector<std::uint8_t> history_flags_;
   std::vector<Vec3> positions_at_build_;

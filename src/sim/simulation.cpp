@@ -18,6 +18,7 @@
 #include "core/input_error.hpp"
 #include "core/prefetch.hpp"
 #include "sim/spatial_order.hpp"
+#include "sim/touch_search.hpp"
 
 namespace regolith::sim {
 
@@ -340,7 +341,50 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
   // 5e4- and 5e5-grain benchmark beds that made a step 13-21 % and 24 % faster (one thread);
   // on a bed that fits (the 5000-grain one, 3.3 MB) the asks only cost (3 % of the loop).
   const bool read_ahead = s.owned > rows_in_cache;
-  std::uint8_t* const history_flags = neighbors_.history_flags();
+  auto ask_ahead_of = [&](std::size_t i) {
+    if (i + ask_ahead + ask_rows > s.owned) return;
+    const std::size_t k = i + ask_ahead;
+    for (const Vec3* column : {s.position.data(), s.velocity.data(), s.angular_velocity.data(),
+                               drift_velocity_.data(), drift_angular_velocity_.data()})
+      prefetch_range_for_read(column + k, ask_rows * sizeof(Vec3));
+    prefetch_range_for_read(&s.radius[k], ask_rows * sizeof(double));
+    prefetch_range_for_read(&s.inverse_mass[k], ask_rows * sizeof(double));
+    const std::size_t e = neighbors_.begin(k);
+    const std::size_t e_end = neighbors_.begin(k + ask_rows);
+    prefetch_range_for_read(neighbors_.histories() + e,
+                            (e_end - e) * sizeof(contact::ContactHistory));
+    // A neighbour more than far_neighbor rows on (a sixth of the entries of the scaled
+    // benchmark beds in Morton order, a few percent thousands of rows on) is not among the
+    // rows asked for by the time its row comes: its columns are asked for now, a line each
+    // (the pair phase 3-6 % faster at 5e4 grains), and the row table's next line with them.
+    for (std::size_t f = e; f < e_end; ++f) {
+      const std::size_t j = neighbors_.neighbor(f);
+      if (j < k + far_neighbor) continue;
+      for (const Vec3* column : {s.position.data(), s.velocity.data(), s.angular_velocity.data(),
+                                 drift_velocity_.data(), drift_angular_velocity_.data()})
+        prefetch_for_read(column + j);
+      prefetch_for_read(&s.radius[j]);
+      prefetch_for_read(&s.inverse_mass[j]);
+      prefetch_for_write(&s.force[j]);
+      prefetch_for_write(&s.torque[j]);
+    }
+    prefetch_for_read(neighbors_.offsets() + std::min(k + ask_ahead, s.owned));
+  };
+  // (Two fixed grains are never listed together: NeighborList leaves such pairs out.)
+  const sim::TouchColumns touch_columns{s.position.data(), s.radius.data(), neighbors_.neighbors(),
+                                        neighbors_.rows(), neighbors_.history_flags()};
+  sim::EndedCandidate ended[sim::touch_search_span];
+  static_assert(contact::ContactBatch::overshoot >= sim::touch_search_overshoot);
+  // A pair found apart whose flag was set: the contact, if there was one, has ended, and what
+  // its springs still held is lost. (Most pairs apart were not touching before either: their
+  // flag says so, and their history's line is not read: the pair phase -3 ns per grain-step.)
+  auto end_contact = [&](std::uint32_t entry, contact::ContactTally& tally) {
+    contact::ContactHistory& history = neighbors_.history(entry);
+    if (history == contact::ContactHistory{}) return;
+    tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
+    tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
+    history = {};
+  };
   std::size_t finished = 0;  // blocks finished here (finish_with_kick): all before this one
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -351,66 +395,52 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
       s.force[i] = {};
       s.torque[i] = {};
     }
-    for (std::size_t i = block_begin(b); i < row_end; ++i) {
-      if (read_ahead && i % ask_rows == 0 && i + ask_ahead + ask_rows <= s.owned) {
-        const std::size_t k = i + ask_ahead;
-        for (const Vec3* column : {s.position.data(), s.velocity.data(), s.angular_velocity.data(),
-                                   drift_velocity_.data(), drift_angular_velocity_.data()})
-          prefetch_range_for_read(column + k, ask_rows * sizeof(Vec3));
-        prefetch_range_for_read(&s.radius[k], ask_rows * sizeof(double));
-        prefetch_range_for_read(&s.inverse_mass[k], ask_rows * sizeof(double));
-        const std::size_t e = neighbors_.begin(k);
-        const std::size_t e_end = neighbors_.begin(k + ask_rows);
-        prefetch_range_for_read(neighbors_.histories() + e,
-                                (e_end - e) * sizeof(contact::ContactHistory));
-        // A neighbour more than far_neighbor rows on (a sixth of the entries of the scaled
-        // benchmark beds in Morton order, a few percent thousands of rows on) is not among the
-        // rows asked for by the time its row comes: its columns are asked for now, a line each
-        // (the pair phase 3-6 % faster at 5e4 grains), and the row table's next line with them.
-        for (std::size_t f = e; f < e_end; ++f) {
-          const std::size_t j = neighbors_.neighbor(f);
-          if (j < k + far_neighbor) continue;
-          for (const Vec3* column :
-               {s.position.data(), s.velocity.data(), s.angular_velocity.data(),
-                drift_velocity_.data(), drift_angular_velocity_.data()})
-            prefetch_for_read(column + j);
-          prefetch_for_read(&s.radius[j]);
-          prefetch_for_read(&s.inverse_mass[j]);
-          prefetch_for_write(&s.force[j]);
-          prefetch_for_write(&s.torque[j]);
-        }
-        prefetch_for_read(neighbors_.offsets() + std::min(k + ask_ahead, s.owned));
+    // The block's entries, searched for the touching pairs a group at a time
+    // (sim/touch_search.hpp), straight into the batch; the asks ahead, one per ask_rows rows,
+    // are made before the first entry of their row, as one row at a time made them.
+    const std::size_t entries_end = neighbors_.begin(row_end);
+    std::size_t e = neighbors_.begin(block_begin(b));
+    std::size_t next_ask = (block_begin(b) + ask_rows - 1) / ask_rows * ask_rows;
+    for (;;) {
+      std::size_t stop = entries_end;
+      if (read_ahead) {
+        const std::size_t row = e < entries_end ? neighbors_.rows()[e] : row_end;
+        for (; next_ask <= row && next_ask < row_end; next_ask += ask_rows) ask_ahead_of(next_ask);
+        if (next_ask < row_end) stop = std::min(stop, neighbors_.begin(next_ask));
       }
-      // Grain i's columns, read once for all its pairs (the batch's stores could alias them).
-      const Vec3 x_i = s.position[i];
-      const double r_i = s.radius[i];
-      const std::size_t material_row = s.material[i] * material_count_;
-      for (std::size_t e = neighbors_.begin(i); e < neighbors_.end(i); ++e) {
-        const std::size_t j = neighbors_.neighbor(e);
-        const Vec3 d = s.position[j] - x_i;
-        const double range = r_i + s.radius[j];
-        const double dist2 = norm2(d);
-        // (Two fixed grains are never listed together: NeighborList leaves such pairs out.)
-        if (dist2 >= range * range) {
-          // The contact, if there was one, has ended: what its springs still held is lost.
-          // (Most of these pairs were not touching before either: their flag says so, and their
-          // history's line is not read. The pair phase -3 ns per grain-step at 5000 grains.)
-          if (history_flags[e] != 0) {
-            history_flags[e] = 0;
-            contact::ContactHistory& history = neighbors_.history(e);
-            if (!(history == contact::ContactHistory{})) {
-              tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
-              tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
-              history = {};
-            }
-          }
-          continue;
+      if (e >= entries_end) break;
+      while (e < stop) {
+        const int before = batch.size;
+        const sim::TouchSearchResult found = sim::search_touching(
+            touch_columns, e, stop, contact::ContactBatch::capacity - before,
+            {batch.entry + before, batch.grain_i + before, batch.grain_j + before, ended});
+        const int total = before + found.touching;
+        for (int c = before; c < total; ++c)
+          batch.effective_modulus[c] =
+              given_kn ? 0.0
+                       : e_star_[s.material[batch.grain_i[c]] * material_count_ +
+                                 s.material[batch.grain_j[c]]];
+        // The ended contacts before the pair that fills the batch, the batch, then the rest:
+        // the tally's sums in the order of one pair at a time.
+        int k = 0;
+        if (total >= contact::ContactBatch::capacity) {
+          for (; k < found.candidates && before + static_cast<int>(ended[k].touching_before) <
+                                             contact::ContactBatch::capacity;
+               ++k)
+            end_contact(ended[k].entry, tally);
+          batch.size = contact::ContactBatch::capacity;
+          evaluate_and_scatter(tally);
+          batch.size = total - contact::ContactBatch::capacity;
+          const int first = contact::ContactBatch::capacity;
+          std::copy_n(batch.entry + first, batch.size, batch.entry);
+          std::copy_n(batch.grain_i + first, batch.size, batch.grain_i);
+          std::copy_n(batch.grain_j + first, batch.size, batch.grain_j);
+          std::copy_n(batch.effective_modulus + first, batch.size, batch.effective_modulus);
+        } else {
+          batch.size = total;
         }
-        history_flags[e] = 1;
-        // Only which pairs touch, here: their columns are filled four at a time before the
-        // batch runs (contact/batch_gather.hpp).
-        batch.add_pair(e, i, j, given_kn ? 0.0 : e_star_[material_row + s.material[j]]);
-        if (batch.full()) evaluate_and_scatter(tally);
+        for (; k < found.candidates; ++k) end_contact(ended[k].entry, tally);
+        e = found.next_entry;
       }
     }
     evaluate_and_scatter(tally);

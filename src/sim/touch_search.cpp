@@ -1,0 +1,142 @@
+#include "sim/touch_search.hpp"
+
+#include <algorithm>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define REGOLITH_TOUCH_AVX512 1
+#endif
+
+namespace regolith::sim {
+
+namespace {
+
+// Entries are looked at in groups of eight from `begin` (the vector's width), and a call stops
+// only between groups: both searches stop at the same entry.
+constexpr std::size_t group = 8;
+
+}  // namespace
+
+TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t begin,
+                                             std::size_t end, int room, const TouchOutput& out) {
+  const std::size_t last = std::min(end, begin + touch_search_span);
+  int touching = 0;
+  int candidates = 0;
+  std::size_t e = begin;
+  while (e < last && touching < room) {
+    const std::size_t group_end = std::min(last, e + group);
+    for (; e < group_end; ++e) {
+      const std::uint32_t i = c.row[e];
+      const std::uint32_t j = c.neighbor[e];
+      const Vec3 d = c.position[j] - c.position[i];
+      const double range = c.radius[i] + c.radius[j];
+      if (norm2(d) >= range * range) {
+        if (c.history_flag[e] != 0)
+          out.candidates[candidates++] = {static_cast<std::uint32_t>(e),
+                                          static_cast<std::uint32_t>(touching)};
+        c.history_flag[e] = 0;
+        continue;
+      }
+      c.history_flag[e] = 1;
+      out.entry[touching] = static_cast<std::uint32_t>(e);
+      out.grain_i[touching] = i;
+      out.grain_j[touching] = j;
+      ++touching;
+    }
+  }
+  return {e, touching, candidates};
+}
+
+#ifdef REGOLITH_TOUCH_AVX512
+
+namespace {
+
+// Zen 4 runs a compress straight to memory as a long microcoded sequence; compressed in a
+// register and stored whole, the lanes past the pairs written are scratch that the next store
+// overwrites (hence touch_search_overshoot).
+__attribute__((target("avx512f,avx512vl,avx512bw,popcnt"))) TouchSearchResult search_avx512(
+    const TouchColumns& c, std::size_t begin, std::size_t end, int room, const TouchOutput& out) {
+  const std::size_t last = std::min(end, begin + touch_search_span);
+  const auto* x = reinterpret_cast<const double*>(c.position);  // x, y, z of grain k at 3k
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512d zero = _mm512_setzero_pd();
+  const __m128i one = _mm_set1_epi8(1);
+  int touching = 0;
+  int candidates = 0;
+  std::size_t e = begin;
+  while (e < last && touching < room) {
+    const std::size_t n = std::min(group, last - e);
+    const auto valid = static_cast<__mmask8>(n == group ? 0xFF : (1u << n) - 1u);
+    const __m256i j = _mm256_maskz_loadu_epi32(valid, c.neighbor + e);
+    const __m256i i = _mm256_maskz_loadu_epi32(valid, c.row + e);
+    const __m256i j3 = _mm256_add_epi32(_mm256_add_epi32(j, j), j);
+    const __m256i i3 = _mm256_add_epi32(_mm256_add_epi32(i, i), i);
+    // d = x_j - x_i and |d|^2 = (dx dx + dy dy) + dz dz, as norm2 sums it.
+    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x, 8),
+                                     _mm512_mask_i32gather_pd(zero, valid, i3, x, 8));
+    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8),
+                                     _mm512_mask_i32gather_pd(zero, valid, i3, x + 1, 8));
+    const __m512d dz = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8),
+                                     _mm512_mask_i32gather_pd(zero, valid, i3, x + 2, 8));
+    const __m512d dist2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                        _mm512_mul_pd(dz, dz));
+    const __m512d range = _mm512_add_pd(_mm512_mask_i32gather_pd(zero, valid, i, c.radius, 8),
+                                        _mm512_mask_i32gather_pd(zero, valid, j, c.radius, 8));
+    // Touching: not (|d|^2 >= range^2), so a NaN counts as touching, as one pair at a time.
+    const __mmask8 touch =
+        _mm512_mask_cmp_pd_mask(valid, dist2, _mm512_mul_pd(range, range), _CMP_NGE_UQ);
+    const auto apart = static_cast<__mmask8>(valid & ~touch);
+    const __m128i flags = _mm_maskz_loadu_epi8(valid, c.history_flag + e);
+    auto flagged = static_cast<unsigned>(_mm_mask_test_epi8_mask(apart, flags, flags)) & 0xFFu;
+    _mm_mask_storeu_epi8(c.history_flag + e, valid, _mm_maskz_mov_epi8(touch, one));
+    while (flagged != 0) {  // rare: a contact may have ended
+      const unsigned lane = static_cast<unsigned>(__builtin_ctz(flagged));
+      const unsigned before =
+          static_cast<unsigned>(__builtin_popcount(touch & ((1u << lane) - 1u)));
+      out.candidates[candidates++] = {static_cast<std::uint32_t>(e + lane),
+                                      static_cast<std::uint32_t>(touching) + before};
+      flagged &= flagged - 1u;
+    }
+    const __m256i entries = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(e)), lanes);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.entry + touching),
+                        _mm256_maskz_compress_epi32(touch, entries));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.grain_i + touching),
+                        _mm256_maskz_compress_epi32(touch, i));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.grain_j + touching),
+                        _mm256_maskz_compress_epi32(touch, j));
+    touching += __builtin_popcount(touch);
+    e += n;
+  }
+  return {e, touching, candidates};
+}
+
+bool processor_has_avx512() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+         __builtin_cpu_supports("avx512bw");
+}
+
+const bool use_avx512 = processor_has_avx512();
+
+}  // namespace
+
+TouchSearchResult search_touching(const TouchColumns& c, std::size_t begin, std::size_t end,
+                                  int room, const TouchOutput& out) {
+  return use_avx512 ? search_avx512(c, begin, end, room, out)
+                    : search_touching_one_by_one(c, begin, end, room, out);
+}
+
+bool touch_search_is_vectorised() { return use_avx512; }
+
+#else
+
+TouchSearchResult search_touching(const TouchColumns& c, std::size_t begin, std::size_t end,
+                                  int room, const TouchOutput& out) {
+  return search_touching_one_by_one(c, begin, end, room, out);
+}
+
+bool touch_search_is_vectorised() { return false; }
+
+#endif
+
+}  // namespace regolith::sim

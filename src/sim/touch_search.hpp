@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/vec3.hpp"
+
+// The first half of the pair loop: which of the neighbour list's pairs touch. One pair at a time,
+// the loop branched on each pair's test, and a quarter of the bed's pairs do not touch, at random:
+// the branch was mispredicted for about one pair in four, and a profile put a fifth of the step
+// in this search. With AVX-512 the search takes eight entries per instruction, across rows (each
+// entry knows its row, NeighborList::rows): it gathers both grains' positions and radii, compares,
+// and writes the touching pairs out compressed, with no branch per pair. The test is the one a
+// pair at a time makes (the same subtractions, the same sum for the squared distance, the same
+// comparison, NaN counted as touching), so the same pairs touch, in the same order.
+
+namespace regolith::sim {
+
+/// The columns the search reads, and the flags it keeps (NeighborList::history_flags: 1 after
+/// an entry is found touching, 0 after it is found apart).
+struct TouchColumns {
+  const Vec3* position;
+  const double* radius;
+  const std::uint32_t* neighbor;  ///< by entry: grain j
+  const std::uint32_t* row;       ///< by entry: grain i
+  std::uint8_t* history_flag;     ///< by entry
+};
+
+/// An entry found apart whose flag was set: its contact may have just ended, and its history is
+/// to be looked at. touching_before: the touching pairs this call wrote out before it.
+struct EndedCandidate {
+  std::uint32_t entry;
+  std::uint32_t touching_before;
+};
+
+/// Where the touching pairs go: entry, grain i and grain j, one array each. A call may write
+/// up to touch_search_overshoot pairs past `room` (and, with AVX-512, scratch past those).
+struct TouchOutput {
+  std::uint32_t* entry;
+  std::uint32_t* grain_i;
+  std::uint32_t* grain_j;
+  EndedCandidate* candidates;  ///< room for touch_search_span
+};
+
+/// Entries one call looks at, at most.
+inline constexpr std::size_t touch_search_span = 256;
+/// How far past `room` a call may write: the output arrays need this many elements beyond it.
+inline constexpr int touch_search_overshoot = 8;
+
+struct TouchSearchResult {
+  std::size_t next_entry;  ///< the first entry not looked at
+  int touching;            ///< pairs written out
+  int candidates;          ///< ended candidates written out
+};
+
+/// Looks at entries from `begin` on, in order, up to `end` or touch_search_span of them, and
+/// stops early once `room` or more touching pairs have been written (after the group of entries
+/// that reached it: up to room + 7). Writes the touching pairs and the candidates in entry
+/// order, and sets each looked-at entry's flag. The AVX-512 search where the processor has it.
+TouchSearchResult search_touching(const TouchColumns& columns, std::size_t begin, std::size_t end,
+                                  int room, const TouchOutput& out);
+
+/// The same, one entry at a time (any processor); the two give the same output.
+TouchSearchResult search_touching_one_by_one(const TouchColumns& columns, std::size_t begin,
+                                             std::size_t end, int room, const TouchOutput& out);
+
+/// Whether search_touching uses AVX-512 on this processor.
+bool touch_search_is_vectorised();
+
+}  // namespace regolith::sim
