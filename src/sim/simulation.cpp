@@ -371,7 +371,8 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
     prefetch_for_read(neighbors_.offsets() + std::min(k + ask_ahead, s.owned));
   };
   // (Two fixed grains are never listed together: NeighborList leaves such pairs out.)
-  const sim::TouchColumns touch_columns{s.position.data(), s.radius.data(), neighbors_.neighbors(),
+  const sim::TouchColumns touch_columns{s.size(),          s.position.data(),
+                                        s.radius.data(),   neighbors_.neighbors(),
                                         neighbors_.rows(), neighbors_.history_flags()};
   sim::EndedCandidate ended[sim::touch_search_span];
   static_assert(contact::ContactBatch::overshoot >= sim::touch_search_overshoot);

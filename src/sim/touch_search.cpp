@@ -51,6 +51,52 @@ TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t 
 
 namespace {
 
+// (The helpers below pass vectors by value; they are always inlined, so no call with the
+// AVX-512 ABI exists.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+// GCC 12 reports its own intrinsics' deliberately undefined pass-through operands
+// (_mm512_undefined_*) as maybe uninitialized once they are inlined here.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+// Element `index` (0-23) of a, b and d laid end to end, in each lane.
+__attribute__((target("avx512f"), always_inline)) inline __m512d pick(__m512d a, __m512d b,
+                                                                      __m512d d, __m512i index) {
+  return _mm512_mask_blend_pd(_mm512_cmpge_epu64_mask(index, _mm512_set1_epi64(16)),
+                              _mm512_permutex2var_pd(a, index, b), _mm512_permutexvar_pd(index, d));
+}
+
+struct RowSide {
+  __m512d x, y, z, radius;
+};
+
+// Grain i's position and radius in each lane. The eight entries of a group lie in a few
+// consecutive rows: where those span fewer than eight, the rows' positions are read with three
+// loads and each lane's picked out by permutes (a gather costs a load per lane); otherwise, or
+// where eight rows would run past the columns, they are gathered.
+__attribute__((target("avx512f,avx512vl,avx512bw"), always_inline)) inline RowSide row_side(
+    const TouchColumns& c, const double* x, __m256i i, __mmask8 valid, std::uint32_t first_row,
+    std::uint32_t last_row) {
+  if (last_row - first_row < 8 && first_row + std::size_t{8} <= c.grains) {
+    const double* p = x + 3 * std::size_t{first_row};
+    const __m512d a = _mm512_loadu_pd(p);
+    const __m512d b = _mm512_loadu_pd(p + 8);
+    const __m512d d = _mm512_loadu_pd(p + 16);
+    const __m512i k = _mm512_cvtepu32_epi64(
+        _mm256_sub_epi32(i, _mm256_set1_epi32(static_cast<int>(first_row))));  // 0-7
+    const __m512i k3 = _mm512_add_epi64(_mm512_add_epi64(k, k), k);
+    const __m512i one = _mm512_set1_epi64(1);
+    const __m512i k3_1 = _mm512_add_epi64(k3, one);
+    return {pick(a, b, d, k3), pick(a, b, d, k3_1), pick(a, b, d, _mm512_add_epi64(k3_1, one)),
+            _mm512_permutexvar_pd(k, _mm512_loadu_pd(c.radius + first_row))};
+  }
+  const __m512d zero = _mm512_setzero_pd();
+  const __m256i i3 = _mm256_add_epi32(_mm256_add_epi32(i, i), i);
+  return {_mm512_mask_i32gather_pd(zero, valid, i3, x, 8),
+          _mm512_mask_i32gather_pd(zero, valid, i3, x + 1, 8),
+          _mm512_mask_i32gather_pd(zero, valid, i3, x + 2, 8),
+          _mm512_mask_i32gather_pd(zero, valid, i, c.radius, 8)};
+}
+
 // Zen 4 runs a compress straight to memory as a long microcoded sequence; compressed in a
 // register and stored whole, the lanes past the pairs written are scratch that the next store
 // overwrites (hence touch_search_overshoot).
@@ -70,18 +116,15 @@ __attribute__((target("avx512f,avx512vl,avx512bw,popcnt"))) TouchSearchResult se
     const __m256i j = _mm256_maskz_loadu_epi32(valid, c.neighbor + e);
     const __m256i i = _mm256_maskz_loadu_epi32(valid, c.row + e);
     const __m256i j3 = _mm256_add_epi32(_mm256_add_epi32(j, j), j);
-    const __m256i i3 = _mm256_add_epi32(_mm256_add_epi32(i, i), i);
+    const RowSide own = row_side(c, x, i, valid, c.row[e], c.row[e + n - 1]);
     // d = x_j - x_i and |d|^2 = (dx dx + dy dy) + dz dz, as norm2 sums it.
-    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x, 8),
-                                     _mm512_mask_i32gather_pd(zero, valid, i3, x, 8));
-    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8),
-                                     _mm512_mask_i32gather_pd(zero, valid, i3, x + 1, 8));
-    const __m512d dz = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8),
-                                     _mm512_mask_i32gather_pd(zero, valid, i3, x + 2, 8));
+    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x, 8), own.x);
+    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 1, 8), own.y);
+    const __m512d dz = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8), own.z);
     const __m512d dist2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
                                         _mm512_mul_pd(dz, dz));
-    const __m512d range = _mm512_add_pd(_mm512_mask_i32gather_pd(zero, valid, i, c.radius, 8),
-                                        _mm512_mask_i32gather_pd(zero, valid, j, c.radius, 8));
+    const __m512d range =
+        _mm512_add_pd(own.radius, _mm512_mask_i32gather_pd(zero, valid, j, c.radius, 8));
     // Touching: not (|d|^2 >= range^2), so a NaN counts as touching, as one pair at a time.
     const __mmask8 touch =
         _mm512_mask_cmp_pd_mask(valid, dist2, _mm512_mul_pd(range, range), _CMP_NGE_UQ);

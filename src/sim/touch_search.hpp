@@ -19,6 +19,7 @@ namespace regolith::sim {
 /// The columns the search reads, and the flags it keeps (NeighborList::history_flags: 1 after
 /// an entry is found touching, 0 after it is found apart).
 struct TouchColumns {
+  std::size_t grains;  ///< the length of position and radius
   const Vec3* position;
   const double* radius;
   const std::uint32_t* neighbor;  ///< by entry: grain j

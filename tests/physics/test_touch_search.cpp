@@ -36,7 +36,8 @@ Scene random_scene(unsigned seed) {
     s.radius.push_back(size(random));
   }
   for (std::uint32_t i = 0; i + 1 < n; ++i) {
-    const int length = row_length(random);
+    // Rows 100-199 nearly empty: a group of eight entries there spans more than eight rows.
+    const int length = i >= 100 && i < 200 ? (i % 10 == 0 ? 1 : 0) : row_length(random);
     for (int k = 0; k < length; ++k) {
       const std::uint32_t j = std::min(n - 1, i + 1 + static_cast<std::uint32_t>(k * 3));
       s.neighbor.push_back(j);
@@ -71,8 +72,8 @@ Outcome run(Search search, Scene s, std::size_t begin, std::size_t end, int room
   o.grain_i.assign(size, 0xDEADBEEF);
   o.grain_j.assign(size, 0xDEADBEEF);
   o.candidates.assign(touch_search_span, {0, 0});
-  const TouchColumns columns{s.position.data(), s.radius.data(), s.neighbor.data(), s.row.data(),
-                             s.flag.data()};
+  const TouchColumns columns{s.position.size(), s.position.data(), s.radius.data(),
+                             s.neighbor.data(), s.row.data(),      s.flag.data()};
   o.result = search(columns, begin, end, room,
                     {o.entry.data(), o.grain_i.data(), o.grain_j.data(), o.candidates.data()});
   const auto found = static_cast<std::size_t>(o.result.touching);
