@@ -165,8 +165,11 @@ const bool use_avx512 = processor_has_avx512();
 
 TouchSearchResult search_touching(const TouchColumns& c, std::size_t begin, std::size_t end,
                                   int room, const TouchOutput& out) {
-  return use_avx512 ? search_avx512(c, begin, end, room, out)
-                    : search_touching_one_by_one(c, begin, end, room, out);
+  // The gathers index the columns by 3 k in a signed 32-bit lane: beyond 2^31 / 3 grains (some
+  // 700 GB of them) one entry at a time.
+  constexpr std::size_t gatherable = (std::size_t{1} << 31) / 3;
+  return use_avx512 && c.grains < gatherable ? search_avx512(c, begin, end, room, out)
+                                             : search_touching_one_by_one(c, begin, end, room, out);
 }
 
 bool touch_search_is_vectorised() { return use_avx512; }
