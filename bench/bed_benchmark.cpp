@@ -59,15 +59,15 @@ std::size_t reorder_interval = 1000;
 // Every one-thread timing runs on this CPU (--cpu; negative: wherever the scheduler puts it).
 int one_thread_cpu = -1;
 
-// Pins a one-thread timing to one_thread_cpu while in scope (bench/cpu_pinning.hpp); a timing
-// on more threads is left to the scheduler.
-bench::PinnedToCpu pinned_if_alone(int threads) {
-  return bench::PinnedToCpu(threads == 1 ? one_thread_cpu : -1);
+// Pins a one-thread timing to `cpu` while in scope (bench/cpu_pinning.hpp); a timing on more
+// threads is left to the scheduler.
+bench::PinnedToCpu pinned_if_alone(int threads, int cpu = one_thread_cpu) {
+  return bench::PinnedToCpu(threads == 1 ? cpu : -1);
 }
 
 Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, std::size_t steps,
                   int threads, int cpu = one_thread_cpu) {
-  const bench::PinnedToCpu pin(threads == 1 ? cpu : -1);
+  const auto pin = pinned_if_alone(threads, cpu);
   auto sim = bench::make_bed_simulation(grains, box, false, threads, reorder_interval);
   sim->run(10);  // the first list and warm caches
   const std::size_t builds = sim->neighbors().builds();

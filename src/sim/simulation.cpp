@@ -386,6 +386,43 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
     tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
     history = {};
   };
+  // Entries [begin, stop) searched for the touching pairs (sim/touch_search.hpp) straight into
+  // the batch, which runs whenever it is full.
+  auto search_into_batch = [&](std::size_t begin, std::size_t stop, contact::ContactTally& tally) {
+    for (std::size_t e = begin; e < stop;) {
+      const int before = batch.size;
+      const sim::TouchSearchResult found = sim::search_touching(
+          touch_columns, e, stop, contact::ContactBatch::capacity - before,
+          {batch.entry + before, batch.grain_i + before, batch.grain_j + before, ended});
+      const int total = before + found.touching;
+      for (int c = before; c < total; ++c)
+        batch.effective_modulus[c] = given_kn
+                                         ? 0.0
+                                         : e_star_[s.material[batch.grain_i[c]] * material_count_ +
+                                                   s.material[batch.grain_j[c]]];
+      // The ended contacts before the pair that fills the batch, the batch, then the rest:
+      // the tally's sums in the order of one pair at a time.
+      int k = 0;
+      if (total >= contact::ContactBatch::capacity) {
+        for (; k < found.candidates && before + static_cast<int>(ended[k].touching_before) <
+                                           contact::ContactBatch::capacity;
+             ++k)
+          end_contact(ended[k].entry, tally);
+        batch.size = contact::ContactBatch::capacity;
+        evaluate_and_scatter(tally);
+        batch.size = total - contact::ContactBatch::capacity;
+        const int first = contact::ContactBatch::capacity;
+        std::copy_n(batch.entry + first, batch.size, batch.entry);
+        std::copy_n(batch.grain_i + first, batch.size, batch.grain_i);
+        std::copy_n(batch.grain_j + first, batch.size, batch.grain_j);
+        std::copy_n(batch.effective_modulus + first, batch.size, batch.effective_modulus);
+      } else {
+        batch.size = total;
+      }
+      for (; k < found.candidates; ++k) end_contact(ended[k].entry, tally);
+      e = found.next_entry;
+    }
+  };
   std::size_t finished = 0;  // blocks finished here (finish_with_kick): all before this one
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -396,8 +433,7 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
       s.force[i] = {};
       s.torque[i] = {};
     }
-    // The block's entries, searched for the touching pairs a group at a time
-    // (sim/touch_search.hpp), straight into the batch; the asks ahead, one per ask_rows rows,
+    // The block's entries, searched a span at a time: the asks ahead, one per ask_rows rows,
     // are made before the first entry of their row, as one row at a time made them.
     const std::size_t entries_end = neighbors_.begin(row_end);
     std::size_t e = neighbors_.begin(block_begin(b));
@@ -410,39 +446,8 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
         if (next_ask < row_end) stop = std::min(stop, neighbors_.begin(next_ask));
       }
       if (e >= entries_end) break;
-      while (e < stop) {
-        const int before = batch.size;
-        const sim::TouchSearchResult found = sim::search_touching(
-            touch_columns, e, stop, contact::ContactBatch::capacity - before,
-            {batch.entry + before, batch.grain_i + before, batch.grain_j + before, ended});
-        const int total = before + found.touching;
-        for (int c = before; c < total; ++c)
-          batch.effective_modulus[c] =
-              given_kn ? 0.0
-                       : e_star_[s.material[batch.grain_i[c]] * material_count_ +
-                                 s.material[batch.grain_j[c]]];
-        // The ended contacts before the pair that fills the batch, the batch, then the rest:
-        // the tally's sums in the order of one pair at a time.
-        int k = 0;
-        if (total >= contact::ContactBatch::capacity) {
-          for (; k < found.candidates && before + static_cast<int>(ended[k].touching_before) <
-                                             contact::ContactBatch::capacity;
-               ++k)
-            end_contact(ended[k].entry, tally);
-          batch.size = contact::ContactBatch::capacity;
-          evaluate_and_scatter(tally);
-          batch.size = total - contact::ContactBatch::capacity;
-          const int first = contact::ContactBatch::capacity;
-          std::copy_n(batch.entry + first, batch.size, batch.entry);
-          std::copy_n(batch.grain_i + first, batch.size, batch.grain_i);
-          std::copy_n(batch.grain_j + first, batch.size, batch.grain_j);
-          std::copy_n(batch.effective_modulus + first, batch.size, batch.effective_modulus);
-        } else {
-          batch.size = total;
-        }
-        for (; k < found.candidates; ++k) end_contact(ended[k].entry, tally);
-        e = found.next_entry;
-      }
+      search_into_batch(e, stop, tally);
+      e = stop;
     }
     evaluate_and_scatter(tally);
     block_tallies_[b] = tally;
