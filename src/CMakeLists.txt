@@ -33,6 +33,7 @@ add_library(regolith_dem
   dynamics/stokes_drag.cpp
   dynamics/wall.cpp
   neighbor/neighbor_list.cpp
+  sim/leapfrog.cpp
   sim/particle_state.cpp
   sim/simulation.cpp
   sim/spatial_order.cpp

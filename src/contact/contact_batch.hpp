@@ -10,6 +10,7 @@
 #include "contact/contact_tally.hpp"
 #include "contact/hertz.hpp"
 #include "core/vec3.hpp"
+#include "core/vector_clones.hpp"
 
 // A batch of touching pairs laid out column by column, for the contact law to run on several
 // pairs per instruction. The law is a long dependent chain (7 square roots and 7 divisions per
@@ -21,16 +22,8 @@
 // as one pair at a time would, whatever the vector width; the batch's tallies are summed in a
 // fixed order of their own (add_tallies).
 
-// The batch loop is compiled for AVX-512 (x86-64-v4), AVX2 (v3) and the baseline, and the
-// loader picks the widest the processor has: 8, 4 or 2 pairs per instruction from one portable
-// binary. Floating-point contraction is off in every build (CMakeLists.txt), so each clone
-// performs the same roundings and gives the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define REGOLITH_VECTOR_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define REGOLITH_VECTOR_CLONES
-#endif
+// The batch loop is compiled for each instruction set (core/vector_clones.hpp): 8, 4 or 2 pairs
+// per instruction, the same bits in every clone.
 
 namespace regolith::contact {
 

@@ -67,8 +67,12 @@ class NeighborList {
   /// Whether grain i, now at x, has moved more than half the skin since the last build (needs
   /// built_for): needs_rebuild one grain at a time, for loops that visit the grains anyway.
   bool moved_too_far(std::size_t i, const Vec3& x) const {
-    return norm2(x - positions_at_build_[i]) > 0.25 * skin_ * skin_;
+    return norm2(x - positions_at_build_[i]) > max_move2();
   }
+  /// The squared distance from its position at the build beyond which a grain has moved too far.
+  double max_move2() const { return 0.25 * skin_ * skin_; }
+  /// By grain: where it was at the last build (owned grains).
+  const Vec3* positions_at_build() const { return positions_at_build_.data(); }
 
   /// Non-zero contact histories keyed by (smaller id, larger id), for checkpoints and tests.
   struct StoredHistory {

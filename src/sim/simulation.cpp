@@ -507,14 +507,9 @@ void Simulation::finish_block(std::size_t b, bool closing_kick) {
   for (const auto& field : fields_) field->add_forces(s, time_, {block_begin(b), end}, s.force);
   block_tallies_[b] += tally;  // the walls' entries of a pair tally are zero: no bit moves
   if (!closing_kick) return;
-  const double half = 0.5 * dt;
-  for (std::size_t i = block_begin(b); i < end; ++i) {
-    // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, from the drift's velocity (not by correcting the
-    // prediction v*: that would need a(t) kept per grain, 48 bytes more to write and read).
-    s.velocity[i] = drift_velocity_[i] + half * (s.force[i] * s.inverse_mass[i]);
-    s.angular_velocity[i] =
-        drift_angular_velocity_[i] + half * (s.torque[i] * s.inverse_inertia[i]);
-  }
+  // v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, from the drift's velocity (not by correcting the
+  // prediction v*: that would need a(t) kept per grain, 48 bytes more to write and read).
+  sim::closing_kick(leapfrog_columns(), block_begin(b), end, dt);
 }
 
 // One wall on grains [begin, end) of a block: the distances of the whole block in one call
@@ -619,47 +614,36 @@ void Simulation::reorder_grains() {
   ++reorders_;
 }
 
+sim::LeapfrogColumns Simulation::leapfrog_columns() {
+  ParticleState& s = state_;
+  return {s.position.data(),
+          s.velocity.data(),
+          s.angular_velocity.data(),
+          drift_velocity_.data(),
+          drift_angular_velocity_.data(),
+          s.force.data(),
+          s.torque.data(),
+          s.inverse_mass.data(),
+          s.inverse_inertia.data()};
+}
+
 bool Simulation::drift_block(std::size_t begin, std::size_t end, bool check_moves,
                              bool write_ahead) {
-  ParticleState& s = state_;
-  const double dt = options_.time_step;
-  const double half = 0.5 * dt;
-  // Raw columns in locals: the loop's stores could otherwise be, to the compiler, any of the
-  // vectors, read again for every grain.
-  Vec3* const x = s.position.data();
-  Vec3* const v = s.velocity.data();
-  Vec3* const w = s.angular_velocity.data();
-  Vec3* const drift_v = drift_velocity_.data();
-  Vec3* const drift_w = drift_angular_velocity_.data();
-  const Vec3* const force = s.force.data();
-  const Vec3* const torque = s.torque.data();
-  const double* const inverse_mass = s.inverse_mass.data();
-  const double* const inverse_inertia = s.inverse_inertia.data();
-  bool moves = false;  // written to the shared flags once per block, not per grain
-  for (std::size_t i = begin; i < end; ++i) {
-    // A thread's first blocks are neighbours of the previous thread's last ones, read there in
-    // the pair loop: their lines are asked for ahead, in every block since the schedule decides
-    // which blocks those are (core/prefetch.hpp).
-    if (write_ahead) WriteAhead<Vec3>::at(i, begin, end, x, v, w, drift_v, drift_w);
-    const Vec3 accel = force[i] * inverse_mass[i];
-    const Vec3 alpha = torque[i] * inverse_inertia[i];
-    // Half kick, drift, then predict the end-of-step velocity for the force evaluation (in
-    // registers: each column is read once and written once).
-    const Vec3 v_half = v[i] + half * accel;
-    const Vec3 w_half = w[i] + half * alpha;
-    const Vec3 p = x[i] + dt * v_half;
-    x[i] = p;
-    drift_v[i] = v_half;
-    drift_w[i] = w_half;
-    v[i] = v_half + half * accel;
-    w[i] = w_half + half * alpha;
-    // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the
-    // trajectory independent of when the list happens to be rebuilt, so a resumed run matches
-    // bit for bit: a grain out of the box asks for a rebuild, which wraps it.
-    if (periodic_ && outside_periodic_box(p)) moves = true;
-    if (check_moves && neighbors_.moved_too_far(i, p)) moves = true;
+  // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the trajectory
+  // independent of when the list happens to be rebuilt, so a resumed run matches bit for bit:
+  // a grain out of the box asks for a rebuild, which wraps it.
+  sim::MoveLimits limits;
+  for (int a = 0; a < 3; ++a) limits.periodic[a] = options_.periodic[a];
+  limits.box_lo = options_.box_lo;
+  limits.box_hi = options_.box_hi;
+  if (check_moves) {
+    limits.positions_at_build = neighbors_.positions_at_build();
+    limits.max_move2 = neighbors_.max_move2();
   }
-  return moves;
+  // (A thread's first blocks are neighbours of the previous thread's last ones, read there in
+  // the pair loop: write_ahead asks for their lines, in every block since the schedule decides
+  // which blocks those are.)
+  return sim::drift(leapfrog_columns(), begin, end, options_.time_step, limits, write_ahead);
 }
 
 void Simulation::step() {

@@ -16,6 +16,7 @@
 #include "dynamics/wall.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "sim/energy_ledger.hpp"
+#include "sim/leapfrog.hpp"
 #include "sim/particle_state.hpp"
 
 // One DEM simulation: it owns the grains, the contact law, the neighbour list, the walls and the
@@ -201,6 +202,7 @@ class Simulation {
   /// need a new list. write_ahead: ask for the rows' lines for writing (on two threads and
   /// more).
   bool drift_block(std::size_t begin, std::size_t end, bool check_moves, bool write_ahead);
+  LeapfrogColumns leapfrog_columns();
   /// The pair loop; with finish_with_kick (a team of one), each block is also finished
   /// (finish_block, with the closing kick or not) as soon as its last writer is done.
   template <class Law>
