@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -521,9 +523,18 @@ void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, 
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const std::size_t rows = end - begin;  // at most block_rows (see block_count)
+  // Scratch the wall fills: a byte array, whose Vec3s are created implicitly (C++20), so that
+  // 6 KB of normals are not zeroed per block first (Vec3's members have initialisers).
   double distance[block_rows];
-  Vec3 normal[block_rows];
+  alignas(Vec3) std::byte normal_bytes[block_rows * sizeof(Vec3)];
+  Vec3* const normal = std::launder(reinterpret_cast<Vec3*>(normal_bytes));
   wall.signed_distances(s.position.data() + begin, s.radius.data() + begin, rows, distance, normal);
+  // The tally's sums in locals, in the same order: through the reference, every store to a
+  // force could be one to the tally, and each sum waited on the last one's store.
+  double energy = tally.wall_energy;
+  double damping = tally.wall_damping;
+  double max_ratio = tally.max_overlap_ratio;
+  std::size_t contacts = tally.wall_contacts;
   for (std::size_t k = 0; k < rows; ++k) {
     const std::size_t i = begin + k;
     const double xi = s.radius[i] - distance[k];
@@ -536,11 +547,15 @@ void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, 
     const double f_hertz = contact::hertz_force(xi, kn);
     const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
     s.force[i] += f * n;
-    tally.wall_energy += contact::hertz_energy(xi, kn);
-    tally.wall_damping += (f - f_hertz) * rate * dt;
-    tally.max_overlap_ratio = std::max(tally.max_overlap_ratio, xi / s.radius[i]);
-    ++tally.wall_contacts;
+    energy += contact::hertz_energy(xi, kn);
+    damping += (f - f_hertz) * rate * dt;
+    max_ratio = std::max(max_ratio, xi / s.radius[i]);
+    ++contacts;
   }
+  tally.wall_energy = energy;
+  tally.wall_damping = damping;
+  tally.max_overlap_ratio = max_ratio;
+  tally.wall_contacts = contacts;
 }
 
 void Simulation::start_phase_clock() {
