@@ -88,9 +88,9 @@ struct Columns {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 
-}  // namespace
-
-REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& g) {
+// Both gathers: with or without the geometry (offset, squared distance, radii).
+template <bool Geometry>
+[[gnu::always_inline]] inline void gather(ContactBatch& b, const GrainColumns& g) {
   if (b.size == 0) return;
   const int padded = (b.size + 3) / 4 * 4;
   for (int c = b.size; c < padded; ++c) {
@@ -101,12 +101,14 @@ REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& 
   for (int c = 0; c < padded; c += 4) {
     const std::uint32_t* i = b.grain_i + c;
     const std::uint32_t* j = b.grain_j + c;
-    const Columns offset = minus(columns(g.position, j), columns(g.position, i));
-    store(b.offset_x, b.offset_y, b.offset_z, c, offset);
-    // norm2's order of operations: the touch test's squared distance, to the bit.
-    store(b.distance2, c, offset.x * offset.x + offset.y * offset.y + offset.z * offset.z);
-    store(b.radius_i, c, scalars(g.radius, i));
-    store(b.radius_j, c, scalars(g.radius, j));
+    if constexpr (Geometry) {
+      const Columns offset = minus(columns(g.position, j), columns(g.position, i));
+      store(b.offset_x, b.offset_y, b.offset_z, c, offset);
+      // norm2's order of operations: the touch test's squared distance, to the bit.
+      store(b.distance2, c, offset.x * offset.x + offset.y * offset.y + offset.z * offset.z);
+      store(b.radius_i, c, scalars(g.radius, i));
+      store(b.radius_j, c, scalars(g.radius, j));
+    }
     store(b.inverse_mass_i, c, scalars(g.inverse_mass, i));
     store(b.inverse_mass_j, c, scalars(g.inverse_mass, j));
     store(b.velocity_x, b.velocity_y, b.velocity_z, c,
@@ -138,6 +140,16 @@ REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& 
     store(b.normal_damping_power, c, second[2]);
     store(b.tangential_damping_power, c, second[3]);
   }
+}
+
+}  // namespace
+
+REGOLITH_VECTOR_CLONES void gather_columns(ContactBatch& b, const GrainColumns& g) {
+  gather<true>(b, g);
+}
+
+REGOLITH_VECTOR_CLONES void gather_kinematics(ContactBatch& b, const GrainColumns& g) {
+  gather<false>(b, g);
 }
 
 REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHistory* history) {

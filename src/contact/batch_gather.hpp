@@ -35,6 +35,10 @@ struct GrainColumns {
 /// repeat the last pair: evaluate_batch never reads them.
 void gather_columns(ContactBatch& batch, const GrainColumns& grains);
 
+/// The same but for the geometry (offset, distance2, radius_i, radius_j), which the pair loop's
+/// touch search has written already (sim/touch_search.hpp); those columns are left alone.
+void gather_kinematics(ContactBatch& batch, const GrainColumns& grains);
+
 /// Writes the batch's histories (updated by evaluate_batch) back to their list entries, four
 /// pairs at a time: the same values as one pair at a time, in fewer instructions.
 void scatter_histories(const ContactBatch& batch, ContactHistory* history);

@@ -37,10 +37,12 @@ struct ContactBatch {
   /// effective_modulus is 0. Otherwise 0, and k_n comes from each pair's E* and R*.
   double given_stiffness = 0.0;
 
-  // Inputs: the pair's geometry and velocities (see PairKinematics), gathered from the grains.
-  alignas(64) double offset_x[capacity], offset_y[capacity], offset_z[capacity];  ///< x_j - x_i
-  alignas(64) double distance2[capacity];
-  alignas(64) double radius_i[capacity], radius_j[capacity];
+  // Inputs: the pair's geometry (written by the touch search, sim/touch_search.hpp, with room
+  // for its overshoot) and velocities (see PairKinematics), gathered from the grains.
+  alignas(64) double offset_x[capacity + overshoot], offset_y[capacity + overshoot],
+      offset_z[capacity + overshoot];  ///< x_j - x_i
+  alignas(64) double distance2[capacity + overshoot];
+  alignas(64) double radius_i[capacity + overshoot], radius_j[capacity + overshoot];
   alignas(64) double inverse_mass_i[capacity], inverse_mass_j[capacity];
   alignas(64) double effective_modulus[capacity + overshoot];
   alignas(64) double velocity_x[capacity], velocity_y[capacity],
@@ -71,6 +73,7 @@ struct ContactBatch {
 
   /// Appends touching pair (entry, i, j) with its E* (0 when given_stiffness is set): the rest
   /// of its columns come from gather_columns (contact/batch_gather.hpp) before the batch runs.
+  /// (The pair loop's touch search writes the entries and the geometry itself.)
   void add_pair(std::size_t list_entry, std::size_t i, std::size_t j, double e_star) {
     const int c = size++;
     entry[c] = static_cast<std::uint32_t>(list_entry);

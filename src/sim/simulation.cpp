@@ -329,7 +329,7 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
                                      neighbors_.histories()};
   auto evaluate_and_scatter = [&](contact::ContactTally& block_tally) {
     if (batch.size == 0) return;
-    contact::gather_columns(batch, grains);
+    contact::gather_kinematics(batch, grains);  // the geometry came with the search
     contact::evaluate_batch(law, batch, dt);
     contact::add_tallies(batch, block_tally);
     contact::scatter_histories(batch, neighbors_.histories());
@@ -395,7 +395,9 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
       const int before = batch.size;
       const sim::TouchSearchResult found = sim::search_touching(
           touch_columns, e, stop, contact::ContactBatch::capacity - before,
-          {batch.entry + before, batch.grain_i + before, batch.grain_j + before, ended});
+          {batch.entry + before, batch.grain_i + before, batch.grain_j + before,
+           batch.offset_x + before, batch.offset_y + before, batch.offset_z + before,
+           batch.distance2 + before, batch.radius_i + before, batch.radius_j + before, ended});
       const int total = before + found.touching;
       for (int c = before; c < total; ++c)
         batch.effective_modulus[c] = given_kn
@@ -417,7 +419,9 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
         std::copy_n(batch.entry + first, batch.size, batch.entry);
         std::copy_n(batch.grain_i + first, batch.size, batch.grain_i);
         std::copy_n(batch.grain_j + first, batch.size, batch.grain_j);
-        std::copy_n(batch.effective_modulus + first, batch.size, batch.effective_modulus);
+        for (double* column : {batch.effective_modulus, batch.offset_x, batch.offset_y,
+                               batch.offset_z, batch.distance2, batch.radius_i, batch.radius_j})
+          std::copy_n(column + first, batch.size, column);
       } else {
         batch.size = total;
       }

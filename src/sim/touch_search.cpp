@@ -29,8 +29,9 @@ TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t 
       const std::uint32_t i = c.row[e];
       const std::uint32_t j = c.neighbor[e];
       const Vec3 d = c.position[j] - c.position[i];
+      const double dist2 = norm2(d);
       const double range = c.radius[i] + c.radius[j];
-      if (norm2(d) >= range * range) {
+      if (dist2 >= range * range) {
         if (c.history_flag[e] != 0)
           out.candidates[candidates++] = {static_cast<std::uint32_t>(e),
                                           static_cast<std::uint32_t>(touching)};
@@ -41,6 +42,12 @@ TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t 
       out.entry[touching] = static_cast<std::uint32_t>(e);
       out.grain_i[touching] = i;
       out.grain_j[touching] = j;
+      out.offset_x[touching] = d.x;
+      out.offset_y[touching] = d.y;
+      out.offset_z[touching] = d.z;
+      out.distance2[touching] = dist2;
+      out.radius_i[touching] = c.radius[i];
+      out.radius_j[touching] = c.radius[j];
       ++touching;
     }
   }
@@ -123,8 +130,8 @@ __attribute__((target("avx512f,avx512vl,avx512bw,popcnt"))) TouchSearchResult se
     const __m512d dz = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, valid, j3, x + 2, 8), own.z);
     const __m512d dist2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
                                         _mm512_mul_pd(dz, dz));
-    const __m512d range =
-        _mm512_add_pd(own.radius, _mm512_mask_i32gather_pd(zero, valid, j, c.radius, 8));
+    const __m512d radius_j = _mm512_mask_i32gather_pd(zero, valid, j, c.radius, 8);
+    const __m512d range = _mm512_add_pd(own.radius, radius_j);
     // Touching: not (|d|^2 >= range^2), so a NaN counts as touching, as one pair at a time.
     const __mmask8 touch =
         _mm512_mask_cmp_pd_mask(valid, dist2, _mm512_mul_pd(range, range), _CMP_NGE_UQ);
@@ -147,6 +154,12 @@ __attribute__((target("avx512f,avx512vl,avx512bw,popcnt"))) TouchSearchResult se
                         _mm256_maskz_compress_epi32(touch, i));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.grain_j + touching),
                         _mm256_maskz_compress_epi32(touch, j));
+    _mm512_storeu_pd(out.offset_x + touching, _mm512_maskz_compress_pd(touch, dx));
+    _mm512_storeu_pd(out.offset_y + touching, _mm512_maskz_compress_pd(touch, dy));
+    _mm512_storeu_pd(out.offset_z + touching, _mm512_maskz_compress_pd(touch, dz));
+    _mm512_storeu_pd(out.distance2 + touching, _mm512_maskz_compress_pd(touch, dist2));
+    _mm512_storeu_pd(out.radius_i + touching, _mm512_maskz_compress_pd(touch, own.radius));
+    _mm512_storeu_pd(out.radius_j + touching, _mm512_maskz_compress_pd(touch, radius_j));
     touching += __builtin_popcount(touch);
     e += n;
   }

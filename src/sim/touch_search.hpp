@@ -13,7 +13,8 @@
 // rows' columns, compares, and writes the touching pairs out compressed, with no branch per
 // pair. The test is the one a pair at a time makes (the same subtractions, the same sum for the
 // squared distance, the same comparison, NaN counted as touching), so the same pairs touch, in
-// the same order.
+// the same order. What the test computed (the offset, the squared distance, the radii) goes
+// into the batch with each touching pair, so the gather reads those columns no more.
 
 namespace regolith::sim {
 
@@ -35,12 +36,20 @@ struct EndedCandidate {
   std::uint32_t touching_before;
 };
 
-/// Where the touching pairs go: entry, grain i and grain j, one array each. A call may write
-/// up to touch_search_overshoot pairs past `room` (and, with AVX-512, scratch past those).
+/// Where the touching pairs go: entry, grain i and grain j, and what the test computed for each,
+/// as the contact law's batch takes it (contact/contact_batch.hpp): the offset x_j - x_i, its
+/// squared length and both radii. One array each. A call may write up to
+/// touch_search_overshoot pairs past `room` (and, with AVX-512, scratch past those).
 struct TouchOutput {
   std::uint32_t* entry;
   std::uint32_t* grain_i;
   std::uint32_t* grain_j;
+  double* offset_x;
+  double* offset_y;
+  double* offset_z;
+  double* distance2;
+  double* radius_i;
+  double* radius_j;
   EndedCandidate* candidates;  ///< room for touch_search_span
 };
 

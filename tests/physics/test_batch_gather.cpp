@@ -14,7 +14,8 @@
 // gather_columns (contact/batch_gather.hpp) fills a batch four pairs at a time with shuffles;
 // the pair loop used to fill it one pair at a time with ContactBatch::add. Both must give every
 // input column the same bits, for any batch size (a partial last group of four included), so
-// the engine's results do not depend on which fills the batch.
+// the engine's results do not depend on which fills the batch. gather_kinematics, the pair
+// loop's, leaves the geometry to the touch search and must fill the rest the same.
 
 namespace regolith::testing {
 namespace {
@@ -102,6 +103,21 @@ TEST(BatchGather, FillsEveryColumnAsAddDoesForAnyBatchSize) {
     contact::gather_columns(gathered, g.columns());
     EXPECT_EQ(gathered.size, size);
     EXPECT_TRUE(same_inputs(one_by_one, gathered, size)) << size << " pairs";
+    // The pair loop's gather: the geometry is the touch search's (here the one-by-one batch's),
+    // and everything else as gather_columns gathers it.
+    contact::ContactBatch kinematics;
+    for (int c = 0; c < size; ++c) {
+      kinematics.add_pair(one_by_one.entry[c], one_by_one.grain_i[c], one_by_one.grain_j[c],
+                          one_by_one.effective_modulus[c]);
+      kinematics.offset_x[c] = one_by_one.offset_x[c];
+      kinematics.offset_y[c] = one_by_one.offset_y[c];
+      kinematics.offset_z[c] = one_by_one.offset_z[c];
+      kinematics.distance2[c] = one_by_one.distance2[c];
+      kinematics.radius_i[c] = one_by_one.radius_i[c];
+      kinematics.radius_j[c] = one_by_one.radius_j[c];
+    }
+    contact::gather_kinematics(kinematics, g.columns());
+    EXPECT_TRUE(same_inputs(one_by_one, kinematics, size)) << size << " pairs, kinematics only";
   }
 }
 

@@ -1,11 +1,13 @@
 // The pair loop's search for touching pairs (sim/touch_search.hpp): the AVX-512 search, where
 // the processor has it, against the one-entry-at-a-time search and against the definition
 // (touching: not |x_j - x_i|^2 >= (r_i + r_j)^2), on entries that cross rows, with pairs exactly
-// at contact, a NaN position, tails shorter than a vector and batches that fill mid-group.
+// at contact, a NaN position, tails shorter than a vector and batches that fill mid-group; and
+// the geometry each touching pair takes into the batch, bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -60,6 +62,7 @@ Scene random_scene(unsigned seed) {
 struct Outcome {
   TouchSearchResult result;
   std::vector<std::uint32_t> entry, grain_i, grain_j;
+  std::vector<double> offset_x, offset_y, offset_z, distance2, radius_i, radius_j;
   std::vector<EndedCandidate> candidates;
   std::vector<std::uint8_t> flag;
 };
@@ -71,18 +74,32 @@ Outcome run(Search search, Scene s, std::size_t begin, std::size_t end, int room
   o.entry.assign(size, 0xDEADBEEF);
   o.grain_i.assign(size, 0xDEADBEEF);
   o.grain_j.assign(size, 0xDEADBEEF);
+  for (auto* column :
+       {&o.offset_x, &o.offset_y, &o.offset_z, &o.distance2, &o.radius_i, &o.radius_j})
+    column->assign(size, -1.0);
   o.candidates.assign(touch_search_span, {0, 0});
   const TouchColumns columns{s.position.size(), s.position.data(), s.radius.data(),
                              s.neighbor.data(), s.row.data(),      s.flag.data()};
   o.result = search(columns, begin, end, room,
-                    {o.entry.data(), o.grain_i.data(), o.grain_j.data(), o.candidates.data()});
+                    {o.entry.data(), o.grain_i.data(), o.grain_j.data(), o.offset_x.data(),
+                     o.offset_y.data(), o.offset_z.data(), o.distance2.data(), o.radius_i.data(),
+                     o.radius_j.data(), o.candidates.data()});
   const auto found = static_cast<std::size_t>(o.result.touching);
   o.entry.resize(found);  // past them: scratch
   o.grain_i.resize(found);
   o.grain_j.resize(found);
+  for (auto* column :
+       {&o.offset_x, &o.offset_y, &o.offset_z, &o.distance2, &o.radius_i, &o.radius_j})
+    column->resize(found);
   o.candidates.resize(static_cast<std::size_t>(o.result.candidates));
   o.flag = s.flag;
   return o;
+}
+
+// The same doubles, bit for bit (NaN included).
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 bool touching(const Scene& s, std::size_t e) {
@@ -116,9 +133,18 @@ TEST(TouchSearch, FindsThePairsTheDefinitionFindsInOrderAndKeepsTheFlags) {
     const Outcome o = run(search_touching, after, e, s.neighbor.size(), 1 << 12);
     ASSERT_GT(o.result.next_entry, e);
     EXPECT_EQ(o.result.next_entry, std::min(s.neighbor.size(), e + touch_search_span));
-    for (int k = 0; k < o.result.touching; ++k) {
-      EXPECT_EQ(o.grain_i[k], s.row[o.entry[k]]);
-      EXPECT_EQ(o.grain_j[k], s.neighbor[o.entry[k]]);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(o.result.touching); ++k) {
+      const std::uint32_t i = s.row[o.entry[k]], j = s.neighbor[o.entry[k]];
+      EXPECT_EQ(o.grain_i[k], i);
+      EXPECT_EQ(o.grain_j[k], j);
+      // The geometry the batch takes: the test's own numbers.
+      const Vec3 d = s.position[j] - s.position[i];
+      EXPECT_TRUE(same_bits(o.offset_x[k], d.x) && same_bits(o.offset_y[k], d.y) &&
+                  same_bits(o.offset_z[k], d.z))
+          << "entry " << o.entry[k];
+      EXPECT_TRUE(same_bits(o.distance2[k], norm2(d))) << "entry " << o.entry[k];
+      EXPECT_TRUE(same_bits(o.radius_i[k], s.radius[i]) && same_bits(o.radius_j[k], s.radius[j]))
+          << "entry " << o.entry[k];
     }
     for (const auto& c : o.candidates)
       candidates.push_back({c.entry, c.touching_before + static_cast<std::uint32_t>(found.size())});
@@ -167,6 +193,10 @@ TEST(TouchSearch, StopsAtTheSameEntryAsOneAtATimeOnceTheRoomIsFilled) {
           EXPECT_EQ(a.entry, b.entry);
           EXPECT_EQ(a.grain_i, b.grain_i);
           EXPECT_EQ(a.grain_j, b.grain_j);
+          EXPECT_TRUE(same_bits(a.offset_x, b.offset_x) && same_bits(a.offset_y, b.offset_y) &&
+                      same_bits(a.offset_z, b.offset_z));
+          EXPECT_TRUE(same_bits(a.distance2, b.distance2));
+          EXPECT_TRUE(same_bits(a.radius_i, b.radius_i) && same_bits(a.radius_j, b.radius_j));
           EXPECT_EQ(a.flag, b.flag);
           ASSERT_EQ(a.candidates.size(), b.candidates.size());
           for (std::size_t k = 0; k < a.candidates.size(); ++k) {
