@@ -109,8 +109,10 @@ template <bool Geometry>
       store(b.radius_i, c, scalars(g.radius, i));
       store(b.radius_j, c, scalars(g.radius, j));
     }
-    store(b.inverse_mass_i, c, scalars(g.inverse_mass, i));
-    store(b.inverse_mass_j, c, scalars(g.inverse_mass, j));
+    if (g.inverse_mass != nullptr) {
+      store(b.inverse_mass_i, c, scalars(g.inverse_mass, i));
+      store(b.inverse_mass_j, c, scalars(g.inverse_mass, j));
+    }
     store(b.velocity_x, b.velocity_y, b.velocity_z, c,
           minus(columns(g.velocity, i), columns(g.velocity, j)));
     store(b.spin_i_x, b.spin_i_y, b.spin_i_z, c, columns(g.angular_velocity, i));

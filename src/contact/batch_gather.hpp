@@ -26,6 +26,8 @@ struct GrainColumns {
   const Vec3* drift_velocity;    ///< mid-step velocity (the drift's)
   const Vec3* drift_angular_velocity;
   const double* radius;
+  /// Null where the contact law does not read the masses (ContactLaw::uses_mass): the batch's
+  /// inverse-mass columns are then left as they are.
   const double* inverse_mass;
   const ContactHistory* history;
 };

@@ -48,6 +48,8 @@ struct PairForces {
 
 template <class Damping, LimitForce Limit, bool NoAttraction>
 struct ContactLaw {
+  /// Whether the law reads the pair's inverse masses (only the damping may).
+  static constexpr bool uses_mass = Damping::uses_mass;
   const ContactParameters* parameters;
   double damping_parameter;  ///< gamma_n [kg/s] or the calibrated alpha
 

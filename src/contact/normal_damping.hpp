@@ -10,6 +10,7 @@ namespace regolith::contact {
 /// The paper's linear dashpot: a constant gamma_n [kg/s]. With Hertz the restitution then
 /// depends on the impact speed (it rises toward 1 as the speed grows).
 struct LinearDashpot {
+  static constexpr bool uses_mass = false;  ///< the pair loop then gathers no masses
   static double coefficient(double gamma_n, double /*overlap*/, double /*kn*/, double /*m_eff*/) {
     return gamma_n;
   }
@@ -21,6 +22,7 @@ struct LinearDashpot {
 /// equation, not from Tsuji's fitted curve). It uses the Hertz stiffness only, so it stays
 /// finite when cohesion is on. Here the `gamma` argument carries alpha.
 struct ConstantRestitution {
+  static constexpr bool uses_mass = true;
   static double coefficient(double alpha, double overlap, double kn, double m_eff) {
     return alpha * std::sqrt(m_eff * kn * std::sqrt(overlap));
   }

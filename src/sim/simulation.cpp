@@ -319,13 +319,19 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
   // back in list order.
   contact::ContactBatch batch;  // on this thread's stack
   batch.given_stiffness = given_kn ? contact_.normal_stiffness : 0.0;
+  // A law that never reads the masses (the constant dashpot) gets none gathered; its batch's
+  // mass columns hold zeros, which it reads into an effective mass that it drops.
+  if constexpr (!Law::uses_mass) {
+    std::fill(std::begin(batch.inverse_mass_i), std::end(batch.inverse_mass_i), 0.0);
+    std::fill(std::begin(batch.inverse_mass_j), std::end(batch.inverse_mass_j), 0.0);
+  }
   const contact::GrainColumns grains{s.position.data(),
                                      s.velocity.data(),
                                      s.angular_velocity.data(),
                                      drift_velocity_.data(),
                                      drift_angular_velocity_.data(),
                                      s.radius.data(),
-                                     s.inverse_mass.data(),
+                                     Law::uses_mass ? s.inverse_mass.data() : nullptr,
                                      neighbors_.histories()};
   auto evaluate_and_scatter = [&](contact::ContactTally& block_tally) {
     if (batch.size == 0) return;
