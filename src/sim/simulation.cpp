@@ -372,7 +372,7 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
                                  drift_velocity_.data(), drift_angular_velocity_.data()})
         prefetch_for_read(column + j);
       prefetch_for_read(&s.radius[j]);
-      prefetch_for_read(&s.inverse_mass[j]);
+      if constexpr (Law::uses_mass) prefetch_for_read(&s.inverse_mass[j]);
       prefetch_for_write(&s.force[j]);
       prefetch_for_write(&s.torque[j]);
     }
