@@ -41,6 +41,7 @@ add_executable(regolith_physics_tests
   physics/test_reorder.cpp
   physics/test_threads.cpp
   physics/test_touch_search.cpp
+  physics/test_uniform_gravity.cpp
   physics/test_velocity_dependent_forces.cpp
   physics/test_walls.cpp
 )

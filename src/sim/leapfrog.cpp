@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "core/flat_columns.hpp"
 #include "core/prefetch.hpp"
 #include "core/vector_clones.hpp"
 
@@ -11,51 +12,7 @@ namespace regolith::sim {
 
 namespace {
 
-// GCC's generic vectors, as in contact/batch_gather.cpp: one source for the AVX-512, AVX2 and
-// SSE2 clones. (Internal helpers, always inlined: no call passes a vector by value.)
-#pragma GCC diagnostic ignored "-Wpsabi"
-using Double8 = double __attribute__((vector_size(64)));
-using Mask8 = std::int64_t __attribute__((vector_size(64)));  // a comparison's lanes: 0 or -1
-
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-
-constexpr std::size_t group = 8;  // grains per step of the vector loop: three vectors of a column
-
-// The 24 doubles of eight consecutive grains' vectors, x0 y0 z0 x1 ... z7.
-struct Flat {
-  Double8 part[3];
-};
-
-[[gnu::always_inline]] inline Double8 load8(const double* p) {
-  Double8 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-[[gnu::always_inline]] inline Flat load(const Vec3* a) {
-  const auto* p = reinterpret_cast<const double*>(a);
-  return {{load8(p), load8(p + 8), load8(p + 16)}};
-}
-
-[[gnu::always_inline]] inline void store(Vec3* a, int k, Double8 v) {
-  std::memcpy(reinterpret_cast<double*>(a) + 8 * k, &v, sizeof v);
-}
-
-// Eight grains' scalars, each repeated for its grain's three components.
-[[gnu::always_inline]] inline Flat spread(const double* s) {
-  const Double8 m = load8(s);
-  return {{__builtin_shufflevector(m, m, 0, 0, 0, 1, 1, 1, 2, 2),
-           __builtin_shufflevector(m, m, 2, 3, 3, 3, 4, 4, 4, 5),
-           __builtin_shufflevector(m, m, 5, 5, 6, 6, 6, 7, 7, 7)}};
-}
-
-// A Vec3's three components laid end to end eight times: part k, lane l holds axis (8k + l) % 3.
-[[gnu::always_inline]] inline Flat repeated(const double (&axis)[3]) {
-  Flat f;
-  for (int k = 0; k < 3; ++k)
-    for (int l = 0; l < 8; ++l) f.part[k][l] = axis[(8 * k + l) % 3];
-  return f;
-}
+using namespace flat;
 
 // Whether grain i, drifted to p, crossed the limits: the exact test, for each grain.
 bool crosses(const MoveLimits& limits, std::size_t i, const Vec3& p) {
@@ -94,14 +51,12 @@ REGOLITH_VECTOR_CLONES bool drift(const LeapfrogColumns& c, std::size_t begin, s
   // limit where each squared component is below a third of it (the sum's two roundings leave
   // room to spare at 3.5).
   constexpr double infinity = std::numeric_limits<double>::infinity();
-  const double lo_axes[] = {limits.periodic[0] ? limits.box_lo.x : -infinity,
+  const Flat lo = repeated({limits.periodic[0] ? limits.box_lo.x : -infinity,
                             limits.periodic[1] ? limits.box_lo.y : -infinity,
-                            limits.periodic[2] ? limits.box_lo.z : -infinity};
-  const double hi_axes[] = {limits.periodic[0] ? limits.box_hi.x : infinity,
+                            limits.periodic[2] ? limits.box_lo.z : -infinity});
+  const Flat hi = repeated({limits.periodic[0] ? limits.box_hi.x : infinity,
                             limits.periodic[1] ? limits.box_hi.y : infinity,
-                            limits.periodic[2] ? limits.box_hi.z : infinity};
-  const Flat lo = repeated(lo_axes);
-  const Flat hi = repeated(hi_axes);
+                            limits.periodic[2] ? limits.box_hi.z : infinity});
   const bool check_moved = limits.positions_at_build != nullptr;
   const Double8 component_bound = Double8{} + limits.max_move2 / 3.5;
   const Double8 zero{};

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "core/vec3.hpp"
+
+// Per-grain loops over Vec3 columns, eight grains at a time: a column's 24 doubles for eight
+// consecutive grains are three vectors (x0 y0 z0 x1 ... z7), and a per-grain scalar (a mass, a
+// flag) is spread over its grain's three components by a shuffle. GCC's generic vectors: the
+// same source becomes AVX-512, AVX2 or SSE2 code in the clones of a REGOLITH_VECTOR_CLONES
+// function (core/vector_clones.hpp). Every helper is always inlined, so no call passes a vector
+// by value (GCC's -Wpsabi notes that such a call's ABI differs between those instruction sets).
+
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace regolith::flat {
+
+using Double8 = double __attribute__((vector_size(64)));
+using Mask8 = std::int64_t __attribute__((vector_size(64)));  ///< a comparison's lanes: 0 or -1
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+
+inline constexpr std::size_t group = 8;  ///< grains per step of a flat loop
+
+/// The 24 doubles of eight consecutive grains' vectors, or a per-grain quantity spread to match.
+struct Flat {
+  Double8 part[3];
+};
+struct FlatMask {
+  Mask8 part[3];
+};
+
+[[gnu::always_inline]] inline Double8 load8(const double* p) {
+  Double8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+[[gnu::always_inline]] inline Flat load(const Vec3* a) {
+  const auto* p = reinterpret_cast<const double*>(a);
+  return {{load8(p), load8(p + 8), load8(p + 16)}};
+}
+
+/// Writes part k of a Flat back to the eight grains' vectors from a.
+[[gnu::always_inline]] inline void store(Vec3* a, int k, Double8 v) {
+  std::memcpy(reinterpret_cast<double*>(a) + 8 * k, &v, sizeof v);
+}
+
+/// Eight grains' scalars (a vector), each repeated for its grain's three components.
+template <class V>
+[[gnu::always_inline]] inline auto spread(V m) {
+  struct {
+    V part[3];
+  } f{{__builtin_shufflevector(m, m, 0, 0, 0, 1, 1, 1, 2, 2),
+       __builtin_shufflevector(m, m, 2, 3, 3, 3, 4, 4, 4, 5),
+       __builtin_shufflevector(m, m, 5, 5, 6, 6, 6, 7, 7, 7)}};
+  return f;
+}
+
+/// spread of eight consecutive doubles.
+[[gnu::always_inline]] inline Flat spread(const double* s) {
+  const auto f = spread(load8(s));
+  return {{f.part[0], f.part[1], f.part[2]}};
+}
+
+/// Eight one-byte flags as lanes: -1 where the byte is non-zero, 0 where it is zero.
+[[gnu::always_inline]] inline Mask8 byte_mask(const std::uint8_t* bytes) {
+  std::uint64_t word;
+  std::memcpy(&word, bytes, sizeof word);
+  const Mask8 shift = {0, 8, 16, 24, 32, 40, 48, 56};
+  const Mask8 lanes = (Mask8{} + static_cast<std::int64_t>(word)) >> shift;
+  return (lanes & 0xFF) != 0;
+}
+
+/// The same spread over the grains' three components.
+[[gnu::always_inline]] inline FlatMask spread_mask(Mask8 m) {
+  const auto f = spread(m);
+  return {{f.part[0], f.part[1], f.part[2]}};
+}
+
+/// A Vec3's components laid end to end eight times: part k, lane l holds axis (8k + l) % 3.
+[[gnu::always_inline]] inline Flat repeated(const Vec3& v) {
+  const double axis[] = {v.x, v.y, v.z};
+  Flat f;
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 8; ++l) f.part[k][l] = axis[(8 * k + l) % 3];
+  return f;
+}
+
+/// Lanes of `a` where `m` is set, of `b` elsewhere.
+[[gnu::always_inline]] inline Double8 select(Mask8 m, Double8 a, Double8 b) { return m ? a : b; }
+
+}  // namespace regolith::flat
