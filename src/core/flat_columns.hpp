@@ -88,6 +88,22 @@ template <class V>
   return f;
 }
 
+/// The eight grains' x, y and z components of a Flat, each as one vector.
+struct Components {
+  Double8 x, y, z;
+};
+[[gnu::always_inline]] inline Components components(const Flat& f) {
+  const Double8 &a = f.part[0], &b = f.part[1], &c = f.part[2];
+  // Grain g's x is element 3g of a, b, c laid end to end (0-7 in a, 8-15 in b, 16-23 in c):
+  // first the five or six in a and b, then the rest from c.
+  const Double8 x = __builtin_shufflevector(a, b, 0, 3, 6, 9, 12, 15, 0, 0);
+  const Double8 y = __builtin_shufflevector(a, b, 1, 4, 7, 10, 13, 0, 0, 0);
+  const Double8 z = __builtin_shufflevector(a, b, 2, 5, 8, 11, 14, 0, 0, 0);
+  return {__builtin_shufflevector(x, c, 0, 1, 2, 3, 4, 5, 10, 13),
+          __builtin_shufflevector(y, c, 0, 1, 2, 3, 4, 8, 11, 14),
+          __builtin_shufflevector(z, c, 0, 1, 2, 3, 4, 9, 12, 15)};
+}
+
 /// Lanes of `a` where `m` is set, of `b` elsewhere.
 [[gnu::always_inline]] inline Double8 select(Mask8 m, Double8 a, Double8 b) { return m ? a : b; }
 

@@ -1,8 +1,12 @@
 #include "dynamics/wall.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "core/flat_columns.hpp"
+#include "core/vector_clones.hpp"
 
 namespace regolith::dynamics {
 
@@ -22,12 +26,40 @@ double PlaneWall::signed_distance(const Vec3& x, Vec3& normal) const {
   return dot(x - point_, normal_);
 }
 
+namespace {
+
+// PlaneWall::signed_distances eight grains at a time over the flat columns
+// (core/flat_columns.hpp): dot(x - point, normal) with the same products and sums, in the same
+// order, as a grain at a time (which the portable build kept scalar).
+REGOLITH_VECTOR_CLONES void plane_distances(const Vec3& point, const Vec3& unit_normal,
+                                            const Vec3* x, std::size_t n, double* distance,
+                                            Vec3* normal) {
+  using namespace flat;
+  const Flat p = repeated(point);
+  const Flat u = repeated(unit_normal);
+  std::size_t k = 0;
+  for (; k + group <= n; k += group) {
+    const Flat position = load(x + k);
+    Flat product;
+    for (int part = 0; part < 3; ++part) {
+      product.part[part] = (position.part[part] - p.part[part]) * u.part[part];
+      store(normal + k, part, u.part[part]);
+    }
+    const Components c = components(product);
+    const Double8 d = c.x + c.y + c.z;
+    std::memcpy(distance + k, &d, sizeof d);
+  }
+  for (; k < n; ++k) {
+    normal[k] = unit_normal;
+    distance[k] = dot(x[k] - point, unit_normal);
+  }
+}
+
+}  // namespace
+
 void PlaneWall::signed_distances(const Vec3* x, const double* /*radius*/, std::size_t n,
                                  double* distance, Vec3* normal) const {
-  for (std::size_t k = 0; k < n; ++k) {
-    normal[k] = normal_;
-    distance[k] = dot(x[k] - point_, normal_);
-  }
+  plane_distances(point_, normal_, x, n, distance, normal);
 }
 
 std::string PlaneWall::describe() const {

@@ -39,12 +39,17 @@ class BoundedPlane final : public dynamics::Wall {
 TEST(Walls, DistancesOfABlockMatchOneGrainAtATime) {
   const dynamics::PlaneWall plane({0.1, -0.2, 0.3}, {1.0, 2.0, -0.5});
   const BoundedPlane bounded;
-  const std::vector<Vec3> x{{0.0, 0.0, 0.005}, {0.3, -1.0, 2.0}, {1.0, 0.5, -0.01}};
-  const std::vector<double> radius{0.01, 0.02, 0.015};
-  for (const dynamics::Wall* wall : {static_cast<const dynamics::Wall*>(&plane),
-                                     static_cast<const dynamics::Wall*>(&bounded)}) {
-    double distance[3];
-    Vec3 normal[3];
+  std::vector<Vec3> x{{0.0, 0.0, 0.005}, {0.3, -1.0, 2.0}, {1.0, 0.5, -0.01}};
+  std::vector<double> radius{0.01, 0.02, 0.015};
+  // More grains, so that the plane's loop of eight at a time runs as well as its tail.
+  for (int k = 3; k < 27; ++k) {
+    x.push_back({0.37 * k - 4.0, std::sin(1.3 * k), 0.011 * (k % 5) - 0.02});
+    radius.push_back(0.01 + 0.0003 * k);
+  }
+  for (const dynamics::Wall* wall :
+       {static_cast<const dynamics::Wall*>(&plane), static_cast<const dynamics::Wall*>(&bounded)}) {
+    double distance[27];
+    Vec3 normal[27];
     wall->signed_distances(x.data(), radius.data(), x.size(), distance, normal);
     for (std::size_t k = 0; k < x.size(); ++k) {
       if (!wall->may_touch(x[k], radius[k])) {
