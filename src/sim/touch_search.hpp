@@ -9,7 +9,7 @@
 // the loop branched on each pair's test, whose outcome is random for the quarter of the bed's
 // pairs that do not touch, and a profile put a fifth of the step in this search. With AVX-512
 // the search takes eight entries per instruction, across rows (each entry knows its row,
-// NeighborList::rows): it gathers grain j's position and radius, picks grain i's out of its
+// NeighborList::rows): it loads grain j's position and radius, picks grain i's out of its
 // rows' columns, compares, and writes the touching pairs out compressed, with no branch per
 // pair. The test is the one a pair at a time makes (the same subtractions, the same sum for the
 // squared distance, the same comparison, NaN counted as touching), so the same pairs touch, in
