@@ -1,6 +1,7 @@
 #include "bare_kernel.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <memory>
 
 #include "contact/hertz.hpp"
@@ -90,12 +91,22 @@ ContactPass bed_contact_pass(const sim::ParticleState& bed, const BedBox& box) {
 double contact_pass(const BedLaw& law, ContactPass& pass, double dt) {
   std::fill(pass.force.begin(), pass.force.end(), Vec3{});
   std::fill(pass.torque.begin(), pass.torque.end(), Vec3{});
-  // The end-of-step velocities stand in for the mid-step ones: the same work.
-  const contact::GrainColumns grains{pass.position.data(),         pass.velocity.data(),
-                                     pass.angular_velocity.data(), pass.velocity.data(),
-                                     pass.angular_velocity.data(), pass.radius.data(),
-                                     pass.inverse_mass.data(),     pass.history.data()};
+  // The end-of-step velocities stand in for the mid-step ones: the same work. No masses for a
+  // law that does not read them, as in the engine's pair loop.
+  const bool masses = BedLaw::uses_mass;
+  const contact::GrainColumns grains{pass.position.data(),
+                                     pass.velocity.data(),
+                                     pass.angular_velocity.data(),
+                                     pass.velocity.data(),
+                                     pass.angular_velocity.data(),
+                                     pass.radius.data(),
+                                     masses ? pass.inverse_mass.data() : nullptr,
+                                     pass.history.data()};
   contact::ContactBatch batch;
+  if (!masses) {
+    std::fill(std::begin(batch.inverse_mass_i), std::end(batch.inverse_mass_i), 0.0);
+    std::fill(std::begin(batch.inverse_mass_j), std::end(batch.inverse_mass_j), 0.0);
+  }
   contact::ContactTally tally;
   auto run_batch = [&] {
     contact::gather_columns(batch, grains);
