@@ -10,7 +10,7 @@ namespace regolith::dynamics {
 namespace {
 
 // force[i] += m_i g on the free grains of [begin, end), eight at a time over the flat columns
-// (core/flat_columns.hpp): a grain at a time the portable build kept it scalar. The same
+// (core/flat_columns.hpp): written a grain at a time, the portable build kept it scalar. The same
 // product and sum per component, so the same bits.
 REGOLITH_VECTOR_CLONES void add_weights(const double* mass, const std::uint8_t* fixed,
                                         const Vec3& g, Vec3* force, std::size_t begin,
