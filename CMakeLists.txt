@@ -30,7 +30,11 @@ option(REGOLITH_PYTHON "Build the pybind11 Python module and its tests" ON)
 option(REGOLITH_TESTS "Build the tests" ON)
 
 add_library(regolith_warnings INTERFACE)
-target_compile_options(regolith_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${REGOLITH_WERROR}>:-Werror>)
+# -Wno-psabi: the vector loops (contact/batch_gather.cpp, core/flat_columns.hpp, the touch
+# search) pass GCC vectors by value only between always-inlined helpers, so the ABI note GCC
+# prints for such parameters (which a pragma does not silence) concerns no call that exists.
+target_compile_options(regolith_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-psabi
+                                                   $<$<BOOL:${REGOLITH_WERROR}>:-Werror>)
 if(REGOLITH_SANITIZE)
   target_compile_options(regolith_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(regolith_warnings INTERFACE -fsanitize=address,undefined)

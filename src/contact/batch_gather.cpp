@@ -9,10 +9,8 @@ namespace regolith::contact {
 namespace {
 
 // GCC's generic vectors: the same source becomes AVX-512, AVX2 or SSE2 code in the clones of
-// gather_columns, with no intrinsics and no processor test of our own. GCC warns that passing
-// 32-byte vectors by value differs between the baseline and AVX ABIs; these helpers are
-// internal and always inlined, so no such call exists.
-#pragma GCC diagnostic ignored "-Wpsabi"
+// gather_columns, with no intrinsics and no processor test of our own. (The helpers pass
+// vectors by value and are always inlined: -Wno-psabi, CMakeLists.txt.)
 using Double2 = double __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 

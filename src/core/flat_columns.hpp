@@ -10,9 +10,7 @@
 // flag) is spread over its grain's three components by a shuffle. GCC's generic vectors: the
 // same source becomes AVX-512, AVX2 or SSE2 code in the clones of a REGOLITH_VECTOR_CLONES
 // function (core/vector_clones.hpp). Every helper is always inlined, so no call passes a vector
-// by value (GCC's -Wpsabi notes that such a call's ABI differs between those instruction sets).
-
-#pragma GCC diagnostic ignored "-Wpsabi"
+// by value (hence -Wno-psabi in CMakeLists.txt: GCC's note on such calls' ABI concerns none).
 
 namespace regolith::flat {
 

@@ -60,8 +60,7 @@ TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t 
 namespace {
 
 // (The helpers below pass vectors by value; they are always inlined, so no call with the
-// AVX-512 ABI exists.)
-#pragma GCC diagnostic ignored "-Wpsabi"
+// AVX-512 ABI exists: -Wno-psabi, CMakeLists.txt.)
 // GCC 12 reports its own intrinsics' deliberately undefined pass-through operands
 // (_mm512_undefined_*) as maybe uninitialized once they are inlined here.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
