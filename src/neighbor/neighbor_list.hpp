@@ -65,7 +65,8 @@ class NeighborList {
     return builds_ > 0 && state.owned == owned_at_build_ && state.size() == size_at_build_;
   }
   /// Whether grain i, now at x, has moved more than half the skin since the last build (needs
-  /// built_for): needs_rebuild one grain at a time, for loops that visit the grains anyway.
+  /// built_for): needs_rebuild one grain at a time. (The drift tests the same limit through
+  /// sim::MoveLimits, from max_move2 and positions_at_build.)
   bool moved_too_far(std::size_t i, const Vec3& x) const {
     return norm2(x - positions_at_build_[i]) > max_move2();
   }

@@ -14,15 +14,21 @@ namespace {
 
 using namespace flat;
 
-// Whether grain i, drifted to p, crossed the limits: the exact test, for each grain.
-bool crosses(const MoveLimits& limits, std::size_t i, const Vec3& p) {
-  const double x[] = {p.x, p.y, p.z};
-  const double lo[] = {limits.box_lo.x, limits.box_lo.y, limits.box_lo.z};
-  const double hi[] = {limits.box_hi.x, limits.box_hi.y, limits.box_hi.z};
-  for (int a = 0; a < 3; ++a)
-    if (limits.periodic[a] && !(x[a] >= lo[a] && x[a] < hi[a])) return true;
-  return limits.positions_at_build != nullptr &&
-         norm2(p - limits.positions_at_build[i]) > limits.max_move2;
+// F/m and torque / I of eight grains from i, for the drift and the kick alike.
+struct Accelerations {
+  Flat linear, angular;
+};
+[[gnu::always_inline]] inline Accelerations accelerations(const LeapfrogColumns& c, std::size_t i) {
+  const Flat f = load(c.force + i);
+  const Flat t = load(c.torque + i);
+  const Flat inverse_mass = spread(c.inverse_mass + i);
+  const Flat inverse_inertia = spread(c.inverse_inertia + i);
+  Accelerations a;
+  for (int k = 0; k < 3; ++k) {
+    a.linear.part[k] = f.part[k] * inverse_mass.part[k];
+    a.angular.part[k] = t.part[k] * inverse_inertia.part[k];
+  }
+  return a;
 }
 
 // A grain at a time, as the vector loop computes each component: the loop's end.
@@ -45,9 +51,9 @@ REGOLITH_VECTOR_CLONES bool drift(const LeapfrogColumns& c, std::size_t begin, s
                                   double dt, const MoveLimits& limits, bool write_ahead) {
   const double half = 0.5 * dt;
   // The vector loop only screens the grains, with tests that pass every grain the exact test
-  // (crosses) passes, and some more; where one of its grains fails them, the exact test is run
-  // on each. A periodic axis's faces: inside where (x - lo)(hi - x) > 0 (false at x = lo, which
-  // is inside, and for NaN); a closed axis's are at infinity. The distance moved: below the
+  // (MoveLimits::crossed) passes, and some more; where one of its grains fails them, the exact test
+  // is run on each. A periodic axis's faces: inside where (x - lo)(hi - x) > 0 (false at x = lo,
+  // which is inside, and for NaN); a closed axis's are at infinity. The distance moved: below the
   // limit where each squared component is below a third of it (the sum's two roundings leave
   // room to spare at 3.5).
   constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -66,16 +72,13 @@ REGOLITH_VECTOR_CLONES bool drift(const LeapfrogColumns& c, std::size_t begin, s
     if (write_ahead)
       WriteAhead<Vec3>::at(i, begin, end, c.position, c.velocity, c.angular_velocity,
                            c.drift_velocity, c.drift_angular_velocity);
-    const Flat f = load(c.force + i);
-    const Flat t = load(c.torque + i);
+    const Accelerations a = accelerations(c, i);
     const Flat x = load(c.position + i);
     const Flat v = load(c.velocity + i);
     const Flat w = load(c.angular_velocity + i);
-    const Flat inverse_mass = spread(c.inverse_mass + i);
-    const Flat inverse_inertia = spread(c.inverse_inertia + i);
     for (int k = 0; k < 3; ++k) {
-      const Double8 accel = f.part[k] * inverse_mass.part[k];
-      const Double8 alpha = t.part[k] * inverse_inertia.part[k];
+      const Double8 accel = a.linear.part[k];
+      const Double8 alpha = a.angular.part[k];
       const Double8 v_half = v.part[k] + half * accel;
       const Double8 w_half = w.part[k] + half * alpha;
       const Double8 p = x.part[k] + dt * v_half;
@@ -95,13 +98,13 @@ REGOLITH_VECTOR_CLONES bool drift(const LeapfrogColumns& c, std::size_t begin, s
   for (int l = 0; l < 8; ++l) all_passed = all_passed && passed[l] != 0;
   bool moves = false;
   for (std::size_t g = all_passed ? i : begin; g < i && !moves; ++g)
-    moves = crosses(limits, g, c.position[g]);
+    moves = limits.crossed(g, c.position[g]);
   for (; i < end; ++i) {
     if (write_ahead)
       WriteAhead<Vec3>::at(i, begin, end, c.position, c.velocity, c.angular_velocity,
                            c.drift_velocity, c.drift_angular_velocity);
     drift_one(c, i, dt);
-    if (crosses(limits, i, c.position[i])) moves = true;
+    if (limits.crossed(i, c.position[i])) moves = true;
   }
   return moves;
 }
@@ -111,16 +114,12 @@ REGOLITH_VECTOR_CLONES void closing_kick(const LeapfrogColumns& c, std::size_t b
   const double half = 0.5 * dt;
   std::size_t i = begin;
   for (; i + group <= end; i += group) {
-    const Flat f = load(c.force + i);
-    const Flat t = load(c.torque + i);
+    const Accelerations a = accelerations(c, i);
     const Flat v_half = load(c.drift_velocity + i);
     const Flat w_half = load(c.drift_angular_velocity + i);
-    const Flat inverse_mass = spread(c.inverse_mass + i);
-    const Flat inverse_inertia = spread(c.inverse_inertia + i);
     for (int k = 0; k < 3; ++k) {
-      store(c.velocity + i, k, v_half.part[k] + half * (f.part[k] * inverse_mass.part[k]));
-      store(c.angular_velocity + i, k,
-            w_half.part[k] + half * (t.part[k] * inverse_inertia.part[k]));
+      store(c.velocity + i, k, v_half.part[k] + half * a.linear.part[k]);
+      store(c.angular_velocity + i, k, w_half.part[k] + half * a.angular.part[k]);
     }
   }
   for (; i < end; ++i) {

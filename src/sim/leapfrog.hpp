@@ -37,6 +37,21 @@ struct MoveLimits {
   /// squared distance from its entry here exceeds max_move2.
   const Vec3* positions_at_build = nullptr;
   double max_move2 = 0.0;  ///< [m^2]
+
+  /// Whether x lies outside the box along a periodic axis (it is then to be wrapped).
+  bool outside_box(const Vec3& x) const {
+    const double c[] = {x.x, x.y, x.z};
+    const double lo[] = {box_lo.x, box_lo.y, box_lo.z};
+    const double hi[] = {box_hi.x, box_hi.y, box_hi.z};
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a] && !(c[a] >= lo[a] && c[a] < hi[a])) return true;
+    return false;
+  }
+  /// Whether grain i, now at x, crossed the limits: out of the box, or moved too far.
+  bool crossed(std::size_t i, const Vec3& x) const {
+    return outside_box(x) ||
+           (positions_at_build != nullptr && norm2(x - positions_at_build[i]) > max_move2);
+  }
 };
 
 /// Drifts grains [begin, end) by a step dt, from their forces F(t) and velocities v(t):

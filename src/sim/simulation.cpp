@@ -148,8 +148,9 @@ void Simulation::wrap_positions() {
   ParticleState& s = state_;
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
   const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
+  const MoveLimits limits = move_limits(false);
   for (std::size_t i = 0; i < s.owned; ++i) {
-    if (!outside_periodic_box(s.position[i])) continue;
+    if (!limits.outside_box(s.position[i])) continue;
     double* x[] = {&s.position[i].x, &s.position[i].y, &s.position[i].z};
     for (int a = 0; a < 3; ++a) {
       // An axis already inside the box gets floor(...) = 0: it is left as it is.
@@ -657,7 +658,15 @@ bool Simulation::drift_block(std::size_t begin, std::size_t end, bool check_move
   // Wrapping as soon as a grain crosses a face (not only at list builds) keeps the trajectory
   // independent of when the list happens to be rebuilt, so a resumed run matches bit for bit:
   // a grain out of the box asks for a rebuild, which wraps it.
-  sim::MoveLimits limits;
+  // (A thread's first blocks are neighbours of the previous thread's last ones, read there in
+  // the pair loop: write_ahead asks for their lines, in every block since the schedule decides
+  // which blocks those are.)
+  return sim::drift(leapfrog_columns(), begin, end, options_.time_step, move_limits(check_moves),
+                    write_ahead);
+}
+
+MoveLimits Simulation::move_limits(bool check_moves) const {
+  MoveLimits limits;
   for (int a = 0; a < 3; ++a) limits.periodic[a] = options_.periodic[a];
   limits.box_lo = options_.box_lo;
   limits.box_hi = options_.box_hi;
@@ -665,10 +674,7 @@ bool Simulation::drift_block(std::size_t begin, std::size_t end, bool check_move
     limits.positions_at_build = neighbors_.positions_at_build();
     limits.max_move2 = neighbors_.max_move2();
   }
-  // (A thread's first blocks are neighbours of the previous thread's last ones, read there in
-  // the pair loop: write_ahead asks for their lines, in every block since the schedule decides
-  // which blocks those are.)
-  return sim::drift(leapfrog_columns(), begin, end, options_.time_step, limits, write_ahead);
+  return limits;
 }
 
 void Simulation::step() {

@@ -172,15 +172,9 @@ class Simulation {
   double interaction_range() const;
   /// Wraps owned grains that left the periodic box back into it.
   void wrap_positions();
-  /// Whether x lies outside the box along a periodic axis (wrap_positions would move it).
-  bool outside_periodic_box(const Vec3& x) const {  // inline: the drift loop calls it per grain
-    const auto out = [&](int axis, double c, double lo, double hi) {
-      return options_.periodic[axis] && !(c >= lo && c < hi);
-    };
-    return out(0, x.x, options_.box_lo.x, options_.box_hi.x) ||
-           out(1, x.y, options_.box_lo.y, options_.box_hi.y) ||
-           out(2, x.z, options_.box_lo.z, options_.box_hi.z);
-  }
+  /// The box's periodic faces and, with check_moves, the list's limit on a grain's move: what
+  /// sends a drifted grain to a rebuild (sim/leapfrog.hpp).
+  MoveLimits move_limits(bool check_moves) const;
   /// Makes the ghost images of the grains near the periodic faces.
   void make_ghosts();
   /// Moves ghost g with its owner.

@@ -72,7 +72,8 @@ __attribute__((target("avx512f"), always_inline)) inline __m512d pick(__m512d a,
                               _mm512_permutex2var_pd(a, index, b), _mm512_permutexvar_pd(index, d));
 }
 
-struct RowSide {
+// One side of eight pairs: a grain's position and radius in each lane.
+struct PairSide {
   __m512d x, y, z, radius;
 };
 
@@ -80,7 +81,7 @@ struct RowSide {
 // consecutive rows: where those span fewer than eight, the rows' positions are read with three
 // loads and each lane's picked out by permutes (a gather costs a load per lane); otherwise, or
 // where eight rows would run past the columns, they are gathered.
-__attribute__((target("avx512f,avx512vl,avx512bw"), always_inline)) inline RowSide row_side(
+__attribute__((target("avx512f,avx512vl,avx512bw"), always_inline)) inline PairSide row_side(
     const TouchColumns& c, const double* x, __m256i i, __mmask8 valid, std::uint32_t first_row,
     std::uint32_t last_row) {
   if (last_row - first_row < 8 && first_row + std::size_t{8} <= c.grains) {
@@ -104,10 +105,6 @@ __attribute__((target("avx512f,avx512vl,avx512bw"), always_inline)) inline RowSi
           _mm512_mask_i32gather_pd(zero, valid, i, c.radius, 8)};
 }
 
-struct NeighborSide {
-  __m512d x, y, z, radius;
-};
-
 // Lanes first, first + 2, first + 4 and first + 6 (128 bits each) of the positions' doubles
 // from `offset` on: (x, y) or (y, z) of four grains.
 __attribute__((target("avx512f,avx512dq"), always_inline)) inline __m512d four_pairs(
@@ -123,7 +120,7 @@ __attribute__((target("avx512f,avx512dq"), always_inline)) inline __m512d four_p
 // (x, y) and (y, z), put together by inserts and unpacks, the radius from eight loads. (Four
 // gathers took longer: the pair phase 54.2 -> 52.2 ns per grain-step without them.) A lane past
 // the group's end has j = 0 and reads grain 0: its result is masked off.
-__attribute__((target("avx512f,avx512dq"), always_inline)) inline NeighborSide neighbor_side(
+__attribute__((target("avx512f,avx512dq"), always_inline)) inline PairSide neighbor_side(
     const double* x, const double* radius, __m256i j) {
   alignas(32) std::uint32_t k[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(k), j);
@@ -153,16 +150,15 @@ search_avx512(const TouchColumns& c, std::size_t begin, std::size_t end, int roo
     const auto valid = static_cast<__mmask8>(n == group ? 0xFF : (1u << n) - 1u);
     const __m256i j = _mm256_maskz_loadu_epi32(valid, c.neighbor + e);
     const __m256i i = _mm256_maskz_loadu_epi32(valid, c.row + e);
-    const RowSide own = row_side(c, x, i, valid, c.row[e], c.row[e + n - 1]);
+    const PairSide own = row_side(c, x, i, valid, c.row[e], c.row[e + n - 1]);
     // d = x_j - x_i and |d|^2 = (dx dx + dy dy) + dz dz, as norm2 sums it.
-    const NeighborSide other = neighbor_side(x, c.radius, j);
+    const PairSide other = neighbor_side(x, c.radius, j);
     const __m512d dx = _mm512_sub_pd(other.x, own.x);
     const __m512d dy = _mm512_sub_pd(other.y, own.y);
     const __m512d dz = _mm512_sub_pd(other.z, own.z);
     const __m512d dist2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
                                         _mm512_mul_pd(dz, dz));
-    const __m512d radius_j = other.radius;
-    const __m512d range = _mm512_add_pd(own.radius, radius_j);
+    const __m512d range = _mm512_add_pd(own.radius, other.radius);
     // Touching: not (|d|^2 >= range^2), so a NaN counts as touching, as one pair at a time.
     const __mmask8 touch =
         _mm512_mask_cmp_pd_mask(valid, dist2, _mm512_mul_pd(range, range), _CMP_NGE_UQ);
@@ -190,7 +186,7 @@ search_avx512(const TouchColumns& c, std::size_t begin, std::size_t end, int roo
     _mm512_storeu_pd(out.offset_z + touching, _mm512_maskz_compress_pd(touch, dz));
     _mm512_storeu_pd(out.distance2 + touching, _mm512_maskz_compress_pd(touch, dist2));
     _mm512_storeu_pd(out.radius_i + touching, _mm512_maskz_compress_pd(touch, own.radius));
-    _mm512_storeu_pd(out.radius_j + touching, _mm512_maskz_compress_pd(touch, radius_j));
+    _mm512_storeu_pd(out.radius_j + touching, _mm512_maskz_compress_pd(touch, other.radius));
     touching += __builtin_popcount(touch);
     e += n;
   }
@@ -209,8 +205,8 @@ const bool use_avx512 = processor_has_avx512();
 
 TouchSearchResult search_touching(const TouchColumns& c, std::size_t begin, std::size_t end,
                                   int room, const TouchOutput& out) {
-  // The gathers index the columns by 3 k in a signed 32-bit lane: beyond 2^31 / 3 grains (some
-  // 700 GB of them) one entry at a time.
+  // row_side's gathers index the columns by 3 k in a signed 32-bit lane: beyond 2^31 / 3 grains
+  // (some 700 GB of them) one entry at a time.
   constexpr std::size_t gatherable = (std::size_t{1} << 31) / 3;
   return use_avx512 && c.grains < gatherable ? search_avx512(c, begin, end, room, out)
                                              : search_touching_one_by_one(c, begin, end, room, out);
