@@ -32,6 +32,8 @@ class ExternalField {
   virtual double potential_energy(const sim::ParticleState& state, double time) const = 0;
   /// [W] power the field removes from the grains (a drag); 0 for conservative fields.
   virtual double dissipated_power(const sim::ParticleState& /*state*/) const { return 0.0; }
+  /// Whether dissipated_power can be other than 0 (the step then reads it at both ends).
+  virtual bool dissipates() const { return false; }
   virtual std::string describe() const = 0;
 };
 

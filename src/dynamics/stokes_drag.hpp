@@ -19,6 +19,7 @@ class StokesDrag final : public ExternalField {
   }
   /// [W] sum of m v^2 / tau over the free grains.
   double dissipated_power(const sim::ParticleState& state) const override;
+  bool dissipates() const override { return true; }
   std::string describe() const override;
   double relaxation_time() const { return tau_; }
 

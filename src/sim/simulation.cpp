@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <new>
 #include <numeric>
-#include <optional>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -21,6 +20,10 @@
 #include "core/prefetch.hpp"
 #include "sim/spatial_order.hpp"
 #include "sim/touch_search.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace regolith::sim {
 
@@ -135,7 +138,8 @@ std::size_t Simulation::heap_bytes() const {
          regolith::heap_bytes(e_star_, e_star_wall_, drift_velocity_, drift_angular_velocity_,
                               cross_slot_, cross_offsets_, cross_force_, cross_torque_,
                               ghost_offsets_, ghosts_by_owner_, block_tallies_, block_moves_,
-                              last_writer_);
+                              writer_offsets_, writers_) +
+         block_done_blocks_ * sizeof(std::atomic<std::uint64_t>);
 }
 
 double Simulation::interaction_range() const {
@@ -258,16 +262,25 @@ void Simulation::index_cross_entries() {
   const std::size_t blocks = block_count();
   cross_slot_.assign(entries, contact::no_slot);
   cross_offsets_.assign(s.size() + 1, 0);
-  // The last block whose pairs write to each block's grains, directly, in slots, or in their
-  // ghosts' slots (at least the block itself).
+  // The blocks whose pairs write to each block's grains, directly, in slots, or in their
+  // ghosts' slots (at least the block itself): each (target, writer) once, writers in order.
   std::vector<std::uint32_t> block_of(s.owned);
   for (std::size_t b = 0; b < blocks; ++b)
     std::fill(block_of.begin() + static_cast<std::ptrdiff_t>(block_begin(b)),
               block_of.begin() + static_cast<std::ptrdiff_t>(block_end(b)),
               static_cast<std::uint32_t>(b));
-  last_writer_.resize(blocks);
-  std::iota(last_writer_.begin(), last_writer_.end(), 0u);
+  struct Write {
+    std::uint32_t target, writer;
+  };
+  std::vector<Write> writes;
+  std::vector<std::uint32_t> last_writer(blocks, ~0u);  // the last writer listed, per target
+  auto add_write = [&](std::uint32_t target, std::uint32_t writer) {
+    if (last_writer[target] == writer) return;
+    last_writer[target] = writer;
+    writes.push_back({target, writer});
+  };
   for (std::size_t b = 0; b < blocks; ++b) {
+    add_write(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b));
     const std::size_t begin = block_begin(b);
     const std::size_t end = block_end(b);
     for (std::size_t i = begin; i < end; ++i) {
@@ -277,10 +290,20 @@ void Simulation::index_cross_entries() {
         cross_slot_[e] = 0;                   // numbered below
         ++cross_offsets_[j + 1];
         const std::size_t owner = j < s.owned ? j : s.ghost_owner[j - s.owned];
-        std::uint32_t& last = last_writer_[block_of[owner]];
-        last = std::max(last, static_cast<std::uint32_t>(b));
+        add_write(block_of[owner], static_cast<std::uint32_t>(b));
       }
     }
+  }
+  // Grouped by target, by a counting sort (stable: each target's writers stay in order).
+  writer_offsets_.assign(blocks + 1, 0);
+  for (const Write& w : writes) ++writer_offsets_[w.target + 1];
+  for (std::size_t b = 0; b < blocks; ++b) writer_offsets_[b + 1] += writer_offsets_[b];
+  writers_.resize(writes.size());
+  std::vector<std::uint32_t> next(writer_offsets_.begin(), writer_offsets_.end() - 1);
+  for (const Write& w : writes) writers_[next[w.target]++] = w.writer;
+  if (block_done_blocks_ != blocks) {
+    block_done_ = std::make_unique<std::atomic<std::uint64_t>[]>(blocks);  // all 0: no pass yet
+    block_done_blocks_ = blocks;
   }
   for (std::size_t g = 0; g < s.size(); ++g) cross_offsets_[g + 1] += cross_offsets_[g];
   const std::uint32_t slots = cross_offsets_.back();
@@ -296,6 +319,14 @@ void Simulation::index_cross_entries() {
 }
 
 namespace {
+// In a loop that waits on another thread: tells the core so (and a sibling thread gets the
+// issue slots).
+inline void cpu_relax() {
+#if defined(__x86_64__)
+  _mm_pause();
+#endif
+}
+
 // Grains above which the pair loop asks for its rows ahead (13 MB at the engine's 670 bytes
 // per grain): between the 5000-grain bed (3.3 MB), which the caches hold, and the 5e4-grain
 // one (34 MB), whose pair loop cost twice as much per grain without the asks.
@@ -307,7 +338,7 @@ constexpr std::size_t far_neighbor = ask_ahead / 2;
 }  // namespace
 
 template <class Law>
-void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kick) {
+void Simulation::pair_forces(const Law& law, bool closing_kick) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
   const bool given_kn = contact_.normal_stiffness > 0.0;
@@ -436,8 +467,30 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
       e = found.next_entry;
     }
   };
-  std::size_t finished = 0;  // blocks finished here (finish_with_kick): all before this one
-#pragma omp for schedule(static)
+  // A block is finished (finish_block) by its thread as soon as every block whose pairs write to
+  // its grains is done, on whichever thread, while its grains are still in the cache: not in a
+  // sweep after a barrier, which read them all again. No pair still to come reads what
+  // finishing writes (the kick's velocities): a pair reads grain j only where it also writes to
+  // it, and ghosts keep the velocities they were given.
+  const std::uint64_t pass = pair_passes_;
+  const bool clock_thread = omp_get_thread_num() == 0;     // (lap is for one thread)
+  static thread_local std::vector<std::uint32_t> pending;  // this thread's done, not finished
+  pending.clear();
+  auto writers_done = [&](std::uint32_t p) {
+    for (std::uint32_t k = writer_offsets_[p]; k < writer_offsets_[p + 1]; ++k)
+      if (block_done_[writers_[k]].load(std::memory_order_acquire) != pass) return false;
+    return true;
+  };
+  auto finish_ready = [&] {
+    const auto ready = std::stable_partition(pending.begin(), pending.end(),
+                                             [&](std::uint32_t p) { return writers_done(p); });
+    if (ready == pending.begin()) return;
+    if (clock_thread) lap(phase_times_.pair_forces);
+    for (auto p = pending.begin(); p != ready; ++p) finish_block(*p, closing_kick);
+    if (clock_thread) lap(phase_times_.walls_and_fields);
+    pending.erase(pending.begin(), ready);
+  };
+#pragma omp for schedule(static) nowait
   for (std::size_t b = 0; b < blocks; ++b) {
     contact::ContactTally tally;  // on this thread's stack: no cache line shared with another
     // Every slot is zero here (the last reduction cleared it): only the touching pairs write.
@@ -464,29 +517,22 @@ void Simulation::pair_forces(const Law& law, std::optional<bool> finish_with_kic
     }
     evaluate_and_scatter(tally);
     block_tallies_[b] = tally;
-    if (!finish_with_kick) continue;
-    // Alone in the team: a block whose pairs are all done is finished now, while its grains are
-    // in the cache, rather than in a second sweep (finish_block's sums run in the same order).
-    // No pair still to come reads what finishing writes: a later block's rows list grains of
-    // later blocks only (the half list's j > i), and ghosts keep the velocities they were given.
-    if (finished < blocks && last_writer_[finished] <= b) {
-      lap(phase_times_.pair_forces);
-      while (finished < blocks && last_writer_[finished] <= b)
-        finish_block(finished++, *finish_with_kick);
-      lap(phase_times_.walls_and_fields);
-    }
+    block_done_[b].store(pass, std::memory_order_release);
+    pending.push_back(static_cast<std::uint32_t>(b));
+    // (A block of the first rows waits for the last ones, whose rows list its ghosts: the
+    // blocks after it need not wait with it.)
+    finish_ready();
+  }
+  // The rest wait for blocks of the other threads, which wait for nothing: no deadlock.
+  while (!pending.empty()) {
+    if (!writers_done(pending.front())) cpu_relax();
+    finish_ready();
   }
 }
 
-// By the blocks of the pair loop (a grain's data stays with one thread), after it: what the
-// pairs did to grains outside their blocks, then walls, then fields. Each grain's force adds up
-// in the same order (pairs, slots, walls, fields) on any thread count. A block's forces are then
-// complete, so a step's closing kick runs here too, while the block is in cache.
-void Simulation::cross_wall_and_field_forces(bool closing_kick) {
-#pragma omp for schedule(static)
-  for (std::size_t b = 0; b < block_count(); ++b) finish_block(b, closing_kick);
-}
-
+// What the pairs did to block b's grains from outside it, then walls, then fields: each grain's
+// force adds up in the same order (pairs, slots, walls, fields) on any thread count. Its forces
+// are then complete, so a step's closing kick runs here too, while the block is in cache.
 void Simulation::finish_block(std::size_t b, bool closing_kick) {
   ParticleState& s = state_;
   const double dt = options_.time_step;
@@ -582,55 +628,45 @@ void Simulation::lap(double& bucket) {
 
 void Simulation::compute_forces() {
   start_phase_clock();
+  for (const auto& wall : walls_) wall->set_time(time_);
+  block_tallies_.resize(block_count());
+  ++pair_passes_;
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp single
     prepare_forces();
     forces_in_team(false);
   }
+  sum_tallies();
 }
 
 void Simulation::prepare_forces() {
   if (indexed_build_ != neighbors_.builds()) index_cross_entries();
-  tally_ = {};
-  block_tallies_.assign(block_count(), contact::ContactTally{});
-  for (const auto& wall : walls_) wall->set_time(time_);
+  // (block_tallies_ is sized before the team starts, and the pair loop sets every block's; the
+  // walls are moved to the time before it too.)
 }
 
+bool Simulation::forces_prepared_apart() const { return indexed_build_ == neighbors_.builds(); }
+
 // Run by every thread of a team: the loops are shared out (the same contiguous share of grains
-// to a thread in each), the serial parts run on one thread between the loops' barriers.
+// to a thread in each), the serial parts run on one thread between the loops' barriers. It
+// meets no barrier: the team's end is one, and what follows (sum_tallies) runs after it.
 void Simulation::forces_in_team(bool closing_kick) {
-  // On one thread the pair loop finishes each block as soon as its pairs are done; on more,
-  // a block's last writer may be another thread, so they are finished after the loop's barrier.
-  // On the 5e5-grain bed, whose columns come from memory, the second sweep read them all again:
-  // finished in the loop, walls and fields took 19.0 ns per grain-step against 25.3 (the step
-  // +5 %, five interleaved rounds); on the 5000-grain bed, which the caches hold, +1 %.
-  const bool alone = omp_get_num_threads() == 1;
-  std::visit(
-      [&](const auto& law) {
-        pair_forces(law, alone ? std::optional<bool>(closing_kick) : std::nullopt);
-      },
-      law_);
-  if (options_.time_phases) {  // the same on every thread, so all or none meet the barrier
-#pragma omp single
-    lap(phase_times_.pair_forces);
-  }
-  if (!alone) cross_wall_and_field_forces(closing_kick);
-    // Only the tally and the clock here: the team goes on without waiting (nothing after this
-    // reads them before the team's next barrier).
-#pragma omp single nowait
-  {
-    for (const auto& t : block_tallies_) tally_ += t;
-    lap(phase_times_.walls_and_fields);
-    max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
-    if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
-      overlap_warned_ = true;
-      warnings_.push_back(fmt::format(
-          "at t = {:.6g} s an overlap reached {:.3g} % of a grain radius (threshold {:.3g} %): "
-          "the grains are soft for these impacts (raise the stiffness) or the time step is too "
-          "large",
-          time_, 100.0 * tally_.max_overlap_ratio, 100.0 * options_.overlap_warning));
-    }
+  std::visit([&](const auto& law) { pair_forces(law, closing_kick); }, law_);
+}
+
+void Simulation::sum_tallies() {
+  tally_ = {};
+  for (const auto& t : block_tallies_) tally_ += t;
+  lap(phase_times_.walls_and_fields);
+  max_overlap_ratio_ = std::max(max_overlap_ratio_, tally_.max_overlap_ratio);
+  if (!overlap_warned_ && tally_.max_overlap_ratio > options_.overlap_warning) {
+    overlap_warned_ = true;
+    warnings_.push_back(fmt::format(
+        "at t = {:.6g} s an overlap reached {:.3g} % of a grain radius (threshold {:.3g} %): "
+        "the grains are soft for these impacts (raise the stiffness) or the time step is too "
+        "large",
+        time_, 100.0 * tally_.max_overlap_ratio, 100.0 * options_.overlap_warning));
   }
 }
 
@@ -692,14 +728,24 @@ void Simulation::step() {
   // Whether the list can be kept is found by the drift loop, each block noting whether a grain
   // of it left the periodic box or moved too far.
   const bool check_moves = !reorder && neighbors_.built_for(s);
-  block_moves_.resize(blocks);            // each block writes its own flag
+  block_moves_.resize(blocks);    // each block writes its own flag
+  block_tallies_.resize(blocks);  // and its own tally, in the pair loop
+  ++pair_passes_;
   const bool shared_rows = threads_ > 1;  // (on one thread the write asks would only cost)
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
   for (const auto& field : fields_) field_power += field->dissipated_power(s);
-    // One team for the whole step: its threads wait at the loops' barriers instead of being put
-    // to sleep and woken for every loop.
+  // The clock and the walls move to the step's end now: nothing before the blocks' finishing
+  // (walls and fields, at t + dt) reads them, and a team need not wait for it to be done.
+  time_ += dt;
+  for (const auto& wall : walls_) wall->set_time(time_);
+  // A drag's power at the end is read from the predicted velocities, between the drift and the
+  // first closing kick (at the finish of a block, by any thread): that needs a barrier.
+  const bool power_after_drift = std::any_of(fields_.begin(), fields_.end(),
+                                             [](const auto& field) { return field->dissipates(); });
+  // One team for the whole step: its threads wait at the loops' barriers instead of being put
+  // to sleep and woken for every loop.
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static)
@@ -716,29 +762,30 @@ void Simulation::step() {
     // The flags are read after the loop's barrier.
     const bool rebuild = !check_moves || std::any_of(block_moves_.begin(), block_moves_.end(),
                                                      [](unsigned char m) { return m != 0; });
-    auto ready_for_forces = [&] {
-      lap(phase_times_.neighbors);
-      for (const auto& field : fields_) field_power += field->dissipated_power(s);
-      prepare_forces();
-    };
+    if (rebuild || !forces_prepared_apart() || power_after_drift) {
 #pragma omp single
-    {
-      time_ += dt;
-      lap(phase_times_.integration);
-      if (rebuild) {
-        prepare_rebuild();
-      } else {
-        ready_for_forces();
+      {
+        lap(phase_times_.integration);
+        if (rebuild) prepare_rebuild();
       }
-    }
-    if (rebuild) {
-      // The team shares the search; a step without a rebuild meets no more barriers for it.
-      neighbors_.rebuild(s);
+      // The team shares the search.
+      if (rebuild) neighbors_.rebuild(s);
 #pragma omp single
-      ready_for_forces();
+      {
+        lap(phase_times_.neighbors);
+        for (const auto& field : fields_) field_power += field->dissipated_power(s);
+        prepare_forces();
+      }
+    } else {
+      // Otherwise the team goes on from the drift's barrier to the pair loop without another
+      // (a barrier costs some 1.5 us on this kind of VM, 1 % of the 5000-grain bed's step on
+      // two threads).
+#pragma omp masked  // the thread that runs the phase clock in the pair loop
+      lap(phase_times_.integration);
     }
     forces_in_team(true);  // with the closing kick
   }
+  sum_tallies();
   lap(phase_times_.integration);
   dissipated_.dissipated_normal_damping += tally_.normal_damping;
   dissipated_.dissipated_tangential_damping += tally_.tangential_damping;

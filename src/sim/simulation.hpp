@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -159,9 +160,13 @@ class Simulation {
   static LawVariant law_for(const contact::ContactParameters& p, double damping);
 
   void compute_forces();
-  /// Serial, before forces_in_team: the slots after a list rebuild, cleared tallies, the walls
-  /// moved to the current time.
+  /// Serial, before forces_in_team: the slots after a list rebuild.
   void prepare_forces();
+  /// Whether prepare_forces has nothing to do (no slots to index), so that a team need not
+  /// wait for it.
+  bool forces_prepared_apart() const;
+  /// After the team: the blocks' tallies summed in block order, and the overlap warning.
+  void sum_tallies();
   /// closing_kick: also the step's last half kick, block by block as the forces are complete
   /// (step() only; the fields must then read no other block's velocities).
   void forces_in_team(bool closing_kick);
@@ -197,15 +202,14 @@ class Simulation {
   /// more).
   bool drift_block(std::size_t begin, std::size_t end, bool check_moves, bool write_ahead);
   LeapfrogColumns leapfrog_columns();
-  /// The pair loop; with finish_with_kick (a team of one), each block is also finished
-  /// (finish_block, with the closing kick or not) as soon as its last writer is done.
+  /// The pair loop, run by every thread of a team; each block is also finished (finish_block,
+  /// with the closing kick or not) as soon as every block that writes to it is done.
   template <class Law>
-  void pair_forces(const Law& law, std::optional<bool> finish_with_kick);
+  void pair_forces(const Law& law, bool closing_kick);
   /// After a list rebuild: the slots of the entries that reach outside their row's block.
   void index_cross_entries();
   void add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
                        contact::ContactTally& tally);
-  void cross_wall_and_field_forces(bool closing_kick);
   /// Block b's slots, walls and fields, then (closing_kick) the step's last half kick.
   void finish_block(std::size_t b, bool closing_kick);
 
@@ -251,10 +255,16 @@ class Simulation {
   }
   std::size_t block_end(std::size_t b) const { return block_begin(b + 1); }
   int threads_ = 1;
-  std::size_t indexed_build_ = 0;             ///< the list build the slots were made for
-  std::vector<std::uint32_t> cross_slot_;     ///< per list entry: its slot, or contact::no_slot
-  std::vector<std::uint32_t> last_writer_;    ///< per block: the last block whose pairs write to it
-  std::vector<std::uint32_t> cross_offsets_;  ///< per grain (and one past): its first slot
+  std::size_t indexed_build_ = 0;          ///< the list build the slots were made for
+  std::vector<std::uint32_t> cross_slot_;  ///< per list entry: its slot, or contact::no_slot
+  /// Per block (and one past), where its writers_ begin: the blocks whose pairs write to its
+  /// grains (itself included), in order.
+  std::vector<std::uint32_t> writer_offsets_, writers_;
+  /// Per block: the last pair pass (pair_passes_) whose pairs of the block are all done.
+  std::unique_ptr<std::atomic<std::uint64_t>[]> block_done_;
+  std::size_t block_done_blocks_ = 0;
+  std::uint64_t pair_passes_ = 0;  ///< pair loops begun (a pass number no block_done_ holds yet)
+  std::vector<std::uint32_t> cross_offsets_;      ///< per grain (and one past): its first slot
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target
   std::vector<std::uint32_t> ghost_offsets_;      ///< per owned grain: where its ghosts are listed
   std::vector<std::uint32_t> ghosts_by_owner_;    ///< ghost indices grouped by owner

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "core/input_error.hpp"
@@ -34,6 +36,37 @@ TEST(Threads, ARunGivesTheSameBitsOnOneTwoAndThreeThreads) {
     const auto b = many->energy();
     EXPECT_EQ(std::memcmp(&a, &b, sizeof(a)), 0) << threads << ": the energy ledger differs";
     EXPECT_EQ(one->last_tally().contacts, many->last_tally().contacts);
+  }
+}
+
+// A block's grains are finished (their slots summed, the closing kick) once every block that
+// writes to them is done, on whichever thread: one finished early would miss a pair's force on
+// it until the next step, and the pair's two forces would then act in different steps. Along x
+// and y nothing acts but the pairs (the floor is frictionless, gravity along z), so that the
+// momentum is kept to round-off only if each pair's two forces act in the same step.
+TEST(Threads, ForcesAcrossBlocksActInTheirOwnStep) {
+  for (const int threads : {1, 2}) {
+    auto bed = falling_bed(threads);
+    auto momentum = [&] {
+      Vec3 p;
+      for (std::size_t i = 0; i < bed->state().owned; ++i)
+        p += bed->state().mass[i] * bed->state().velocity[i];
+      return p;
+    };
+    double scale = 0.0;  // the momentum of every grain at 1 m/s
+    for (std::size_t i = 0; i < bed->state().owned; ++i) scale += bed->state().mass[i];
+    const Vec3 p0 = momentum();
+    std::size_t most_contacts = 0;
+    for (int k = 0; k < 20; ++k) {
+      bed->run(100);
+      most_contacts = std::max(most_contacts, bed->last_tally().contacts);
+      const Vec3 p = momentum();
+      ASSERT_LT(std::abs(p.x - p0.x), 1e-13 * scale)
+          << threads << " threads, step " << bed->steps_taken();
+      ASSERT_LT(std::abs(p.y - p0.y), 1e-13 * scale)
+          << threads << " threads, step " << bed->steps_taken();
+    }
+    ASSERT_GT(most_contacts, 300u);
   }
 }
 
