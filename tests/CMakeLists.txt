@@ -31,6 +31,7 @@ add_executable(regolith_physics_tests
   physics/test_damped_pile.cpp
   physics/test_lune_building_blocks.cpp
   physics/test_lune_scenario.cpp
+  physics/test_lune_vector_loops.cpp
   physics/test_leapfrog.cpp
   physics/test_memory.cpp
   physics/test_neighbor_list.cpp

@@ -102,6 +102,18 @@ struct Components {
           __builtin_shufflevector(z, c, 0, 1, 2, 3, 4, 9, 12, 15)};
 }
 
+/// The inverse of components: eight grains' x, y and z back into their vectors' order.
+[[gnu::always_inline]] inline Flat interleave(const Components& c) {
+  // Part 0 is x0 y0 z0 x1 y1 z1 x2 y2, part 1 z2 x3 y3 z3 x4 y4 z4 x5, part 2 y5 z5 x6 y6 z6 x7
+  // y7 z7: the x and y of each, then the z put in (lanes not yet placed are any: 0).
+  const Double8 xy0 = __builtin_shufflevector(c.x, c.y, 0, 8, 0, 1, 9, 0, 2, 10);
+  const Double8 xy1 = __builtin_shufflevector(c.x, c.y, 0, 3, 11, 0, 4, 12, 0, 5);
+  const Double8 xy2 = __builtin_shufflevector(c.x, c.y, 13, 0, 6, 14, 0, 7, 15, 0);
+  return {{__builtin_shufflevector(xy0, c.z, 0, 1, 8, 3, 4, 9, 6, 7),
+           __builtin_shufflevector(xy1, c.z, 10, 1, 2, 11, 4, 5, 12, 7),
+           __builtin_shufflevector(xy2, c.z, 0, 13, 2, 3, 14, 5, 6, 15)}};
+}
+
 /// Lanes of `a` where `m` is set, of `b` elsewhere.
 [[gnu::always_inline]] inline Double8 select(Mask8 m, Double8 a, Double8 b) { return m ? a : b; }
 

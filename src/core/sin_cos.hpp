@@ -36,9 +36,8 @@ constexpr double inverse_factorial(int n) {
 
 // -1/F! + x^2/(F+2)! - x^4/(F+4)! + ... + x^18/(F+18)! by Estrin's scheme: the pairs, then their
 // pairs, are independent, so the sum takes five dependent steps instead of Horner's ten.
-template <int F>
-[[gnu::always_inline]] inline double alternating_series(double x2, double x4, double x8,
-                                                        double x16) {
+template <int F, class T>
+[[gnu::always_inline]] inline T alternating_series(T x2, T x4, T x8, T x16) {
   static constexpr std::array<double, 10> c = [] {
     std::array<double, 10> a{};
     for (int k = 0; k < 10; ++k) a[k] = inverse_factorial(F + 2 * k);
@@ -49,19 +48,32 @@ template <int F>
 }
 }  // namespace detail
 
-[[gnu::always_inline]] inline SinCos sin_cos(double x) {
-  if (!(std::abs(x) <= sin_cos_series_range)) return {std::sin(x), std::cos(x)};
-  const double x2 = x * x;
-  const double x4 = x2 * x2;
-  const double x8 = x4 * x4;
-  const double x16 = x8 * x8;
+template <class T>
+struct SinCosOf {
+  T sin, cos;
+};
+
+/// The series of sin_cos alone, for |x| <= sin_cos_series_range, on a double or on a vector of
+/// them (core/flat_columns.hpp's Double8): each lane sees sin_cos's operations, so its bits.
+template <class T>
+[[gnu::always_inline]] inline SinCosOf<T> sin_cos_series(T x) {
+  const T x2 = x * x;
+  const T x4 = x2 * x2;
+  const T x8 = x4 * x4;
+  const T x16 = x8 * x8;
   // sin x = x + x^3 s, s = -1/3! + x^2/5! - ... + x^18/21!; the next term, x^23/23!, is below
   // 1.6e-17 at |x| = 1.75.
-  const double s = detail::alternating_series<3>(x2, x4, x8, x16);
+  const T s = detail::alternating_series<3>(x2, x4, x8, x16);
   // cos x = (1 - x^2/2) - x^4 c, c = -1/4! + x^2/6! - ... + x^18/22!; the next, x^24/24!, is
   // below 1.2e-18. (x^2/2 is exact, and so is 1 - x^2/2 where it exceeds 1/2.)
-  const double c = detail::alternating_series<4>(x2, x4, x8, x16);
+  const T c = detail::alternating_series<4>(x2, x4, x8, x16);
   return {x + x * (x2 * s), (1.0 - 0.5 * x2) - x4 * c};
+}
+
+[[gnu::always_inline]] inline SinCos sin_cos(double x) {
+  if (!(std::abs(x) <= sin_cos_series_range)) return {std::sin(x), std::cos(x)};
+  const SinCosOf<double> series = sin_cos_series(x);
+  return {series.sin, series.cos};
 }
 
 }  // namespace regolith

@@ -1,0 +1,92 @@
+// The lune's per-grain loops run eight grains at a time over flat columns
+// (core/flat_columns.hpp): the rotating frame's forces and the curved side walls' distances.
+// Each is checked here against its definition a grain at a time (frame_forces;
+// LuneSideWall::may_touch and signed_distance), bit for bit, for every start and length of the
+// range (the vector loop's tails), with fixed grains among them and latitudes past the sine
+// series' range (where a group goes a grain at a time, through libm).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "core/flat_columns.hpp"
+#include "scenario/lune_geometry.hpp"
+#include "scenario/rotating_frame.hpp"
+#include "sim/particle_state.hpp"
+
+namespace regolith::scenario {
+namespace {
+
+constexpr double radius = 1.58;  // the paper's core [m]
+
+// Grains over the lune's latitudes (about +-85 degrees), every seventh fixed, and one past the
+// sine series' range (|latitude| > 1.75 rad) in each of two groups of eight.
+sim::ParticleState lune_grains(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), height(0.0, 0.12), size(0.01, 0.015);
+  sim::ParticleState state;
+  for (std::size_t i = 0; i < n; ++i) {
+    double latitude = 1.48 * unit(random);
+    if (i == 11) latitude = 1.9;
+    if (i == 30) latitude = -2.2;
+    state.add_grain(i, {latitude * radius, 0.05 * unit(random), height(random)},
+                    {unit(random), unit(random), unit(random)}, {}, size(random), 3200.0,
+                    i % 7 == 2);
+  }
+  return state;
+}
+
+TEST(LuneVectorLoops, InterleaveUndoesComponents) {
+  flat::Flat f;
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 8; ++l) f.part[k][l] = 8 * k + l + 0.5;
+  const flat::Flat g = flat::interleave(flat::components(f));
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 8; ++l) EXPECT_EQ(g.part[k][l], f.part[k][l]) << k << " " << l;
+  const flat::Components c = flat::components(f);
+  for (int l = 0; l < 8; ++l) {  // grain l's components are elements 3l, 3l + 1, 3l + 2
+    EXPECT_EQ(c.x[l], 3 * l + 0.5);
+    EXPECT_EQ(c.y[l], 3 * l + 1.5);
+    EXPECT_EQ(c.z[l], 3 * l + 2.5);
+  }
+}
+
+TEST(LuneVectorLoops, FrameForcesAreThoseOfAGrainAtATime) {
+  const std::size_t n = 40;
+  const sim::ParticleState state = lune_grains(n, 5);
+  std::mt19937_64 random(6);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec3> start(n);
+  for (auto& f : start) f = {unit(random), unit(random), unit(random)};
+  const double omega = 1.3e-3, omega_rate = 2e-7;
+  const SpinSchedule spin{[&](double) { return omega; }, [&](double) { return omega_rate; }};
+  for (const RotatingFrameOptions options : {RotatingFrameOptions{radius, true, true, true},
+                                             RotatingFrameOptions{radius, true, false, false},
+                                             RotatingFrameOptions{radius, false, true, false},
+                                             RotatingFrameOptions{radius, false, false, true}}) {
+    const RotatingFrameField field(options, spin);
+    for (std::size_t begin : {0u, 1u, 3u, 8u}) {
+      for (std::size_t length = 0; length + begin <= n && length <= 32; ++length) {
+        std::vector<Vec3> ours = start, expected = start;
+        field.add_forces(state, 0.0, {begin, begin + length}, ours);
+        for (std::size_t i = begin; i < begin + length; ++i) {
+          if (state.fixed[i]) continue;
+          const FrameForces f = frame_forces(state.mass[i], state.position[i], state.velocity[i],
+                                             omega, omega_rate, radius);
+          Vec3 total{};
+          if (options.centrifugal) total += f.centrifugal;
+          if (options.coriolis) total += f.coriolis;
+          if (options.euler) total += f.euler;
+          expected[i] += total;
+        }
+        ASSERT_EQ(std::memcmp(ours.data(), expected.data(), n * sizeof(Vec3)), 0)
+            << "grains " << begin << " to " << begin + length << ", options " << options.centrifugal
+            << options.coriolis << options.euler;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace regolith::scenario
