@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "core/flat_columns.hpp"
 #include "core/input_error.hpp"
 #include "core/sin_cos.hpp"
+#include "core/vector_clones.hpp"
 
 namespace regolith::scenario {
 
@@ -35,36 +38,135 @@ void LuneSideWall::set_time(double time) {
                 : 1.0;
 }
 
+namespace {
+
+using SideWallShape = LuneSideWall::Shape;
+
+[[gnu::always_inline]] inline double square_root(double x) { return std::sqrt(x); }
+[[gnu::always_inline]] inline flat::Double8 square_root(flat::Double8 x) {
+  for (std::size_t l = 0; l < flat::group; ++l) x[l] = std::sqrt(x[l]);
+  return x;
+}
+
+template <class T>
+struct WallDistance {
+  T distance, normal_x, normal_y, normal_z;
+};
+
+// signed_distance on one grain or eight (T = flat::Double8), from the latitude's sine and cosine:
+// one text for both, so that every lane performs the scalar's operations.
+template <class T>
+[[gnu::always_inline]] inline WallDistance<T> wall_distance(const SideWallShape& w, T x_y, T x_z,
+                                                            T sin, T cos) {
+  const T w_lune = (w.radius + x_z) * cos * w.half;
+  const T width = w.closed * w_lune + (1.0 - w.closed) * w.start_half_width;
+  const T w_x = -w.closed * (w.radius + x_z) / w.radius * sin * w.half;
+  const T w_z = w.closed * cos * w.half;
+  // f = w - s y is positive inside; its gradient (w_x, -s, w_z) points into the lune.
+  const double g_y = -w.side;
+  const T length = square_root(w_x * w_x + g_y * g_y + w_z * w_z);
+  return {(width - w.side * x_y) / length, w_x / length, g_y / length, w_z / length};
+}
+
+template <class T>
+struct WallReach {
+  T margin;  ///< a lower bound of w - s y
+  T reach2;  ///< radius^2 times an upper bound of |grad|^2
+};
+
+// may_touch's bounds (see the header), on one grain or eight: no contact where margin > 0 and
+// margin^2 >= reach2.
+template <class T>
+[[gnu::always_inline]] inline WallReach<T> wall_reach(const SideWallShape& w, T x_x, T x_y, T x_z,
+                                                      T radius) {
+  const T delta = x_x / w.radius;
+  const T cos_lower = 1.0 - 0.5 * delta * delta;
+  const T w_lower =
+      w.closed * (w.radius + x_z) * cos_lower * w.half + (1.0 - w.closed) * w.start_half_width;
+  // |grad| <= sqrt(1 + (closed half)^2 ((r / R)^2 + 1)), as |sin|, |cos| <= 1.
+  const T scale = (w.radius + x_z) / w.radius;
+  const T g2 = 1.0 + w.closed * w.closed * w.half * w.half * (scale * scale + 1.0);
+  return {w_lower - w.side * x_y, radius * radius * g2};
+}
+
+void one_wall_distance(const SideWallShape& w, const Vec3& x, double radius, double& distance,
+                       Vec3& normal) {
+  const WallReach<double> reach = wall_reach(w, x.x, x.y, x.z, radius);
+  if (reach.margin > 0.0 && reach.margin * reach.margin >= reach.reach2) {
+    distance = radius;
+    normal = {};
+    return;
+  }
+  const SinCos trig = sin_cos(x.x / w.radius);
+  const WallDistance<double> d = wall_distance(w, x.y, x.z, trig.sin, trig.cos);
+  distance = d.distance;
+  normal = {d.normal_x, d.normal_y, d.normal_z};
+}
+
+// Eight grains at a time over the flat columns (core/flat_columns.hpp), touching or not, the
+// distance kept where may_touch says so: a grain at a time, the side walls were a seventh of a
+// one-thread step of the paper's lune. A group with a latitude past the sine series' range goes
+// a grain at a time.
+REGOLITH_VECTOR_CLONES void side_wall_distances(const SideWallShape& w, const Vec3* x,
+                                                const double* radius, std::size_t n,
+                                                double* distance, Vec3* normal) {
+  using namespace flat;
+  std::size_t k = 0;
+  for (; k + group <= n; k += group) {
+    const Components p = components(load(x + k));
+    const Double8 latitude = p.x / w.radius;
+    const Mask8 in_range = (latitude <= sin_cos_series_range) & (latitude >= -sin_cos_series_range);
+    bool all_in_range = true;
+    for (std::size_t l = 0; l < group; ++l) all_in_range = all_in_range && in_range[l] != 0;
+    if (!all_in_range) {
+      for (std::size_t g = k; g < k + group; ++g)
+        one_wall_distance(w, x[g], radius[g], distance[g], normal[g]);
+      continue;
+    }
+    const Double8 r = load8(radius + k);
+    const WallReach<Double8> reach = wall_reach(w, p.x, p.y, p.z, r);
+    const Mask8 apart = (reach.margin > 0.0) & (reach.margin * reach.margin >= reach.reach2);
+    const Double8 zero{};
+    bool all_apart = true;
+    for (std::size_t l = 0; l < group; ++l) all_apart = all_apart && apart[l] != 0;
+    if (all_apart) {  // most groups: eight neighbours in space, away from the wall
+      std::memcpy(distance + k, &r, sizeof r);
+      for (int part = 0; part < 3; ++part) store(normal + k, part, zero);
+      continue;
+    }
+    const auto [sin, cos] = sin_cos_series(latitude);
+    const WallDistance<Double8> d = wall_distance(w, p.y, p.z, sin, cos);
+    const Double8 kept = select(apart, r, d.distance);
+    std::memcpy(distance + k, &kept, sizeof kept);
+    const Flat n_flat =
+        interleave({select(apart, zero, d.normal_x), select(apart, zero, d.normal_y),
+                    select(apart, zero, d.normal_z)});
+    for (int part = 0; part < 3; ++part) store(normal + k, part, n_flat.part[part]);
+  }
+  for (; k < n; ++k) one_wall_distance(w, x[k], radius[k], distance[k], normal[k]);
+}
+
+}  // namespace
+
+LuneSideWall::Shape LuneSideWall::shape() const {
+  return {lune_.radius, 0.5 * lune_.width_angle, side_, closed_, closing_.start_half_width};
+}
+
 double LuneSideWall::signed_distance(const Vec3& x, Vec3& n) const {
-  const double half = 0.5 * lune_.width_angle;
   const SinCos trig = sin_cos(lune_.latitude(x.x));
-  const double w_lune = (lune_.radius + x.z) * trig.cos * half;
-  const double w = closed_ * w_lune + (1.0 - closed_) * closing_.start_half_width;
-  const double w_x = -closed_ * (lune_.radius + x.z) / lune_.radius * trig.sin * half;
-  const double w_z = closed_ * trig.cos * half;
-  // f = w - s y is positive inside; its gradient points into the lune.
-  const Vec3 gradient{w_x, -side_, w_z};
-  const double length = norm(gradient);
-  n = gradient / length;
-  return (w - side_ * x.y) / length;
+  const WallDistance<double> d = wall_distance(shape(), x.y, x.z, trig.sin, trig.cos);
+  n = {d.normal_x, d.normal_y, d.normal_z};
+  return d.distance;
 }
 
 bool LuneSideWall::may_touch(const Vec3& x, double radius) const {
-  const double half = 0.5 * lune_.width_angle;
-  const double delta = lune_.latitude(x.x);
-  const double cos_lower = 1.0 - 0.5 * delta * delta;
-  const double w_lower = closed_ * (lune_.radius + x.z) * cos_lower * half +
-                         (1.0 - closed_) * closing_.start_half_width;
-  // |grad| <= sqrt(1 + (closed half)^2 ((r / R)^2 + 1)), as |sin|, |cos| <= 1.
-  const double scale = (lune_.radius + x.z) / lune_.radius;
-  const double g2 = 1.0 + closed_ * closed_ * half * half * (scale * scale + 1.0);
-  const double margin = w_lower - side_ * x.y;
-  return !(margin > 0.0 && margin * margin >= radius * radius * g2);
+  const WallReach<double> reach = wall_reach(shape(), x.x, x.y, x.z, radius);
+  return !(reach.margin > 0.0 && reach.margin * reach.margin >= reach.reach2);
 }
 
 void LuneSideWall::signed_distances(const Vec3* x, const double* radius, std::size_t n,
                                     double* distance, Vec3* normal) const {
-  dynamics::signed_distances_of(*this, x, radius, n, distance, normal);
+  side_wall_distances(shape(), x, radius, n, distance, normal);
 }
 
 std::string LuneSideWall::describe() const {

@@ -50,6 +50,12 @@ class LuneSideWall final : public dynamics::Wall {
                         Vec3* normal) const override;
   /// 0 while the walls are at their start, 1 once they form the lune.
   double closed_fraction() const { return closed_; }
+  /// What the distances read, at the current time: R, d_lambda / 2, the side (+-1), the
+  /// closed fraction and the start half-width.
+  struct Shape {
+    double radius, half, side, closed, start_half_width;
+  };
+  Shape shape() const;
 
  private:
   LuneGeometry lune_;

@@ -88,5 +88,48 @@ TEST(LuneVectorLoops, FrameForcesAreThoseOfAGrainAtATime) {
   }
 }
 
+TEST(LuneVectorLoops, SideWallDistancesAreThoseOfAGrainAtATime) {
+  const std::size_t n = 40;
+  sim::ParticleState state = lune_grains(n, 7);
+  std::mt19937_64 random(8);
+  std::uniform_real_distribution<double> across(-0.22, 0.22);
+  for (auto& x : state.position) x.y = across(random);  // about half of them near a wall
+  const LuneGeometry lune{radius, 0.1};
+  for (const int side : {1, -1}) {
+    // Closing from |y| = 0.3 m over 2 s, seen half-way and once closed.
+    LuneSideWall wall(lune, side, {0.3, 0.0, 2.0});
+    for (const double time : {1.0, 3.0}) {
+      wall.set_time(time);
+      std::size_t near = 0, apart = 0;
+      for (std::size_t begin : {0u, 1u, 3u, 8u}) {
+        for (std::size_t length = 0; length + begin <= n && length <= 32; ++length) {
+          std::vector<double> ours(n, -1.0), expected(n, -1.0);
+          std::vector<Vec3> our_normals(n, Vec3{-1.0, -1.0, -1.0}), normals = our_normals;
+          wall.signed_distances(state.position.data() + begin, state.radius.data() + begin, length,
+                                ours.data() + begin, our_normals.data() + begin);
+          for (std::size_t i = begin; i < begin + length; ++i) {
+            if (wall.may_touch(state.position[i], state.radius[i])) {
+              expected[i] = wall.signed_distance(state.position[i], normals[i]);
+              ++near;
+            } else {
+              expected[i] = state.radius[i];
+              normals[i] = {};
+              ++apart;
+            }
+          }
+          ASSERT_EQ(std::memcmp(ours.data(), expected.data(), n * sizeof(double)), 0)
+              << "side " << side << ", t = " << time << ", grains " << begin << " to "
+              << begin + length;
+          ASSERT_EQ(std::memcmp(our_normals.data(), normals.data(), n * sizeof(Vec3)), 0)
+              << "side " << side << ", t = " << time << ", grains " << begin << " to "
+              << begin + length;
+        }
+      }
+      EXPECT_GT(near, 100u);  // both branches taken, often
+      EXPECT_GT(apart, 100u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace regolith::scenario
