@@ -41,9 +41,10 @@ TEST(Threads, ARunGivesTheSameBitsOnOneTwoAndThreeThreads) {
 
 // A block's grains are finished (their slots summed, the closing kick) once every block that
 // writes to them is done, on whichever thread: one finished early would miss a pair's force on
-// it until the next step, and the pair's two forces would then act in different steps. Along x
-// and y nothing acts but the pairs (the floor is frictionless, gravity along z), so that the
-// momentum is kept to round-off only if each pair's two forces act in the same step.
+// it (a step late, or lost where the pair writes its slot again), and the pair's two forces
+// would not act in the same step. Along x and y nothing acts but the pairs (the floor is
+// frictionless, gravity along z), so that the momentum is kept to round-off only if each pair's
+// two forces act in the same step.
 TEST(Threads, ForcesAcrossBlocksActInTheirOwnStep) {
   for (const int threads : {1, 2}) {
     auto bed = falling_bed(threads);
