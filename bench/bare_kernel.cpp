@@ -1,7 +1,6 @@
 #include "bare_kernel.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <memory>
 
 #include "contact/hertz.hpp"
@@ -103,10 +102,7 @@ double contact_pass(const BedLaw& law, ContactPass& pass, double dt) {
                                      masses ? pass.inverse_mass.data() : nullptr,
                                      pass.history.data()};
   contact::ContactBatch batch;
-  if (!masses) {
-    std::fill(std::begin(batch.inverse_mass_i), std::end(batch.inverse_mass_i), 0.0);
-    std::fill(std::begin(batch.inverse_mass_j), std::end(batch.inverse_mass_j), 0.0);
-  }
+  if (!masses) batch.zero_masses();
   contact::ContactTally tally;
   auto run_batch = [&] {
     contact::gather_columns(batch, grains);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 
 #include "contact/contact_history.hpp"
 #include "contact/contact_law.hpp"
@@ -70,6 +71,13 @@ struct ContactBatch {
       grain_j[capacity + overshoot];
 
   bool full() const { return size == capacity; }
+
+  /// Zeros the mass columns once, for a law that reads no masses (ContactLaw::uses_mass): its
+  /// pairs then gather none, and the effective mass it computes from them (1 / 0) goes unread.
+  void zero_masses() {
+    std::fill(std::begin(inverse_mass_i), std::end(inverse_mass_i), 0.0);
+    std::fill(std::begin(inverse_mass_j), std::end(inverse_mass_j), 0.0);
+  }
 
   /// Appends touching pair (entry, i, j) with its E* (0 when given_stiffness is set): the rest
   /// of its columns come from gather_columns (contact/batch_gather.hpp) before the batch runs.

@@ -114,6 +114,14 @@ struct Components {
            __builtin_shufflevector(xy2, c.z, 0, 13, 2, 3, 14, 5, 6, 15)}};
 }
 
+/// Whether every lane of m is set. (Lane by lane: GCC makes a mask test of it; shuffling the
+/// halves together measured slower in the lune's loops.)
+[[gnu::always_inline]] inline bool all_set(Mask8 m) {
+  bool all = true;
+  for (std::size_t l = 0; l < group; ++l) all = all && m[l] != 0;
+  return all;
+}
+
 /// Lanes of `a` where `m` is set, of `b` elsewhere.
 [[gnu::always_inline]] inline Double8 select(Mask8 m, Double8 a, Double8 b) { return m ? a : b; }
 

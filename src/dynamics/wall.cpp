@@ -18,7 +18,15 @@ PlaneWall::PlaneWall(const Vec3& point, const Vec3& normal) : point_(point) {
 
 void Wall::signed_distances(const Vec3* x, const double* radius, std::size_t n, double* distance,
                             Vec3* normal) const {
-  signed_distances_of(*this, x, radius, n, distance, normal);
+  // (A wall of many grains overrides this with a loop of its own: two virtual calls per grain.)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (may_touch(x[k], radius[k])) {
+      distance[k] = signed_distance(x[k], normal[k]);
+    } else {
+      distance[k] = radius[k];
+      normal[k] = {};
+    }
+  }
 }
 
 double PlaneWall::signed_distance(const Vec3& x, Vec3& normal) const {

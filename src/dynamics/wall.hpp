@@ -32,21 +32,6 @@ class Wall {
                                 double* distance, Vec3* normal) const;
 };
 
-/// Wall::signed_distances for a wall of type W: called with a final W, its may_touch and
-/// signed_distance are resolved at compile time and inlined (no virtual call per grain).
-template <class W>
-void signed_distances_of(const W& wall, const Vec3* x, const double* radius, std::size_t n,
-                         double* distance, Vec3* normal) {
-  for (std::size_t k = 0; k < n; ++k) {
-    if (wall.may_touch(x[k], radius[k])) {
-      distance[k] = wall.signed_distance(x[k], normal[k]);
-    } else {
-      distance[k] = radius[k];
-      normal[k] = {};
-    }
-  }
-}
-
 /// The plane through `point` with unit `normal` pointing into the domain.
 class PlaneWall final : public Wall {
  public:

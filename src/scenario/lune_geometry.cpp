@@ -77,9 +77,8 @@ struct WallReach {
 // may_touch's bounds (see the header), on one grain or eight: no contact where margin > 0 and
 // margin^2 >= reach2.
 template <class T>
-[[gnu::always_inline]] inline WallReach<T> wall_reach(const SideWallShape& w, T x_x, T x_y, T x_z,
+[[gnu::always_inline]] inline WallReach<T> wall_reach(const SideWallShape& w, T delta, T x_y, T x_z,
                                                       T radius) {
-  const T delta = x_x / w.radius;
   const T cos_lower = 1.0 - 0.5 * delta * delta;
   const T w_lower =
       w.closed * (w.radius + x_z) * cos_lower * w.half + (1.0 - w.closed) * w.start_half_width;
@@ -91,13 +90,14 @@ template <class T>
 
 void one_wall_distance(const SideWallShape& w, const Vec3& x, double radius, double& distance,
                        Vec3& normal) {
-  const WallReach<double> reach = wall_reach(w, x.x, x.y, x.z, radius);
+  const double latitude = x.x / w.radius;
+  const WallReach<double> reach = wall_reach(w, latitude, x.y, x.z, radius);
   if (reach.margin > 0.0 && reach.margin * reach.margin >= reach.reach2) {
     distance = radius;
     normal = {};
     return;
   }
-  const SinCos trig = sin_cos(x.x / w.radius);
+  const SinCos trig = sin_cos(latitude);
   const WallDistance<double> d = wall_distance(w, x.y, x.z, trig.sin, trig.cos);
   distance = d.distance;
   normal = {d.normal_x, d.normal_y, d.normal_z};
@@ -116,20 +116,16 @@ REGOLITH_VECTOR_CLONES void side_wall_distances(const SideWallShape& w, const Ve
     const Components p = components(load(x + k));
     const Double8 latitude = p.x / w.radius;
     const Mask8 in_range = (latitude <= sin_cos_series_range) & (latitude >= -sin_cos_series_range);
-    bool all_in_range = true;
-    for (std::size_t l = 0; l < group; ++l) all_in_range = all_in_range && in_range[l] != 0;
-    if (!all_in_range) {
+    if (!all_set(in_range)) {
       for (std::size_t g = k; g < k + group; ++g)
         one_wall_distance(w, x[g], radius[g], distance[g], normal[g]);
       continue;
     }
     const Double8 r = load8(radius + k);
-    const WallReach<Double8> reach = wall_reach(w, p.x, p.y, p.z, r);
+    const WallReach<Double8> reach = wall_reach(w, latitude, p.y, p.z, r);
     const Mask8 apart = (reach.margin > 0.0) & (reach.margin * reach.margin >= reach.reach2);
     const Double8 zero{};
-    bool all_apart = true;
-    for (std::size_t l = 0; l < group; ++l) all_apart = all_apart && apart[l] != 0;
-    if (all_apart) {  // most groups: eight neighbours in space, away from the wall
+    if (all_set(apart)) {  // most groups: eight neighbours in space, away from the wall
       std::memcpy(distance + k, &r, sizeof r);
       for (int part = 0; part < 3; ++part) store(normal + k, part, zero);
       continue;
@@ -160,7 +156,7 @@ double LuneSideWall::signed_distance(const Vec3& x, Vec3& n) const {
 }
 
 bool LuneSideWall::may_touch(const Vec3& x, double radius) const {
-  const WallReach<double> reach = wall_reach(shape(), x.x, x.y, x.z, radius);
+  const WallReach<double> reach = wall_reach(shape(), lune_.latitude(x.x), x.y, x.z, radius);
   return !(reach.margin > 0.0 && reach.margin * reach.margin >= reach.reach2);
 }
 

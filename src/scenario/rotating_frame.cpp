@@ -33,38 +33,22 @@ struct FrameLoop {
   bool centrifugal, coriolis, euler;
 };
 
+// The sum of the enabled forces of frame_parts (rotating_frame.hpp) on one grain or on eight, in
+// the order the scalar loop summed them, from a total of zero.
 template <class T>
-struct Components3 {
-  T x, y, z;
-};
-
-// The sum of the enabled forces of frame_forces (rotating_frame.hpp) on one grain or on eight
-// (T = flat::Double8), from its latitude's sine and cosine: written once for both, so that every
-// lane performs frame_forces' operations (0 * v included, as IEEE arithmetic keeps it), in the
-// order the scalar loop summed them, from a total of zero.
-template <class T>
-[[gnu::always_inline]] inline Components3<T> frame_total(const FrameLoop& a, T m, T x_z, T v_x,
-                                                         T v_y, T v_z, T s, T c) {
-  const T r = a.reference_radius + x_z;
-  Components3<T> t{0.0 * m, 0.0 * m, 0.0 * m};  // (+0: m is positive)
-  if (a.centrifugal) {                          // m r omega^2 (-s c, 0, c^2)
-    const T k = m * r * a.omega * a.omega;
-    t.x = t.x + (-s * c) * k;
-    t.y = t.y + 0.0 * k;
-    t.z = t.z + (c * c) * k;
-  }
-  if (a.coriolis) {  // -2 m omega (axis x v), axis = (c, 0, s)
-    const T k = -2.0 * m * a.omega;
-    t.x = t.x + (0.0 * v_z - s * v_y) * k;
-    t.y = t.y + (s * v_x - c * v_z) * k;
-    t.z = t.z + (c * v_y - 0.0 * v_x) * k;
-  }
-  if (a.euler) {  // -m domega/dt (axis x r z^)
-    const T k = -m * a.omega_rate;
-    t.x = t.x + (0.0 * r - s * 0.0) * k;
-    t.y = t.y + (s * 0.0 - c * r) * k;
-    t.z = t.z + (c * 0.0 - 0.0 * 0.0) * k;
-  }
+[[gnu::always_inline]] inline FrameComponents<T> frame_total(const FrameLoop& a, T m, T x_z, T v_x,
+                                                             T v_y, T v_z, T s, T c) {
+  const FrameParts<T> p =
+      frame_parts(m, x_z, v_x, v_y, v_z, s, c, a.omega, a.omega_rate, a.reference_radius);
+  FrameComponents<T> t{0.0 * m, 0.0 * m, 0.0 * m};  // (+0: m is positive)
+  auto add = [&t](const FrameComponents<T>& f) {
+    t.x = t.x + f.x;
+    t.y = t.y + f.y;
+    t.z = t.z + f.z;
+  };
+  if (a.centrifugal) add(p.centrifugal);
+  if (a.coriolis) add(p.coriolis);
+  if (a.euler) add(p.euler);
   return t;
 }
 
@@ -90,9 +74,7 @@ REGOLITH_VECTOR_CLONES void add_frame_forces(const FrameLoop& a, std::size_t beg
     const Components x = components(load(a.position + i));
     const Double8 latitude = x.x / a.reference_radius;
     const Mask8 in_range = (latitude <= sin_cos_series_range) & (latitude >= -sin_cos_series_range);
-    bool all_in_range = true;
-    for (std::size_t l = 0; l < group; ++l) all_in_range = all_in_range && in_range[l] != 0;
-    if (!all_in_range) {
+    if (!all_set(in_range)) {
       for (std::size_t k = i; k < i + group; ++k) add_frame_force(a, k);
       continue;
     }

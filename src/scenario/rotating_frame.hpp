@@ -40,19 +40,40 @@ struct FrameForces {
   Vec3 coriolis;
   Vec3 euler;
 };
-/// Inline: the field's loop calls it for every free grain at every step, and a call returning
-/// three vectors through memory cost as much as the forces.
+template <class T>
+struct FrameComponents {
+  T x, y, z;
+};
+template <class T>
+struct FrameParts {
+  FrameComponents<T> centrifugal, coriolis, euler;
+};
+/// The three forces' components on one grain, or on eight lanes (T = flat::Double8, in the
+/// field's loop), from the latitude's sine s and cosine c: one text for both, so that each lane
+/// has the scalar's bits. Each is a factor times a vector, the products written out as Vec3's
+/// operators form them (0 * v included: IEEE arithmetic keeps it).
+template <class T>
+[[gnu::always_inline]] inline FrameParts<T> frame_parts(T m, T x_z, T v_x, T v_y, T v_z, T s, T c,
+                                                        double omega, double omega_rate,
+                                                        double reference_radius) {
+  const T r = reference_radius + x_z;
+  const T k_centrifugal = m * r * omega * omega;  // times (-s c, 0, c^2)
+  const T k_coriolis = -2.0 * m * omega;          // times axis x v, axis = (c, 0, s)
+  const T k_euler = -m * omega_rate;              // times axis x (0, 0, r)
+  return {{(-s * c) * k_centrifugal, 0.0 * k_centrifugal, (c * c) * k_centrifugal},
+          {(0.0 * v_z - s * v_y) * k_coriolis, (s * v_x - c * v_z) * k_coriolis,
+           (c * v_y - 0.0 * v_x) * k_coriolis},
+          {(0.0 * r - s * 0.0) * k_euler, (s * 0.0 - c * r) * k_euler,
+           (c * 0.0 - 0.0 * 0.0) * k_euler}};
+}
 inline FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double omega,
                                 double omega_rate, double reference_radius) {
-  const double latitude = x.x / reference_radius;
-  const auto [s, c] = sin_cos(latitude);  // (core/sin_cos.hpp: not libm's call)
-  const double r = reference_radius + x.z;
-  const Vec3 axis{c, 0.0, s};
-  FrameForces f;
-  f.centrifugal = m * r * omega * omega * Vec3{-s * c, 0.0, c * c};
-  f.coriolis = -2.0 * m * omega * cross(axis, v);
-  f.euler = -m * omega_rate * cross(axis, Vec3{0.0, 0.0, r});
-  return f;
+  const auto [s, c] = sin_cos(x.x / reference_radius);  // (core/sin_cos.hpp: not libm's call)
+  const FrameParts<double> p =
+      frame_parts(m, x.z, v.x, v.y, v.z, s, c, omega, omega_rate, reference_radius);
+  return {{p.centrifugal.x, p.centrifugal.y, p.centrifugal.z},
+          {p.coriolis.x, p.coriolis.y, p.coriolis.z},
+          {p.euler.x, p.euler.y, p.euler.z}};
 }
 
 class RotatingFrameField final : public dynamics::ExternalField {

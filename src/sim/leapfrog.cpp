@@ -94,10 +94,8 @@ REGOLITH_VECTOR_CLONES bool drift(const LeapfrogColumns& c, std::size_t begin, s
       }
     }
   }
-  bool all_passed = true;
-  for (int l = 0; l < 8; ++l) all_passed = all_passed && passed[l] != 0;
   bool moves = false;
-  for (std::size_t g = all_passed ? i : begin; g < i && !moves; ++g)
+  for (std::size_t g = all_set(passed) ? i : begin; g < i && !moves; ++g)
     moves = limits.crossed(g, c.position[g]);
   for (; i < end; ++i) {
     if (write_ahead)

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstddef>
 #include <new>
-#include <numeric>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -138,8 +137,7 @@ std::size_t Simulation::heap_bytes() const {
          regolith::heap_bytes(e_star_, e_star_wall_, drift_velocity_, drift_angular_velocity_,
                               cross_slot_, cross_offsets_, cross_force_, cross_torque_,
                               ghost_offsets_, ghosts_by_owner_, block_tallies_, block_moves_,
-                              writer_offsets_, writers_) +
-         block_done_blocks_ * sizeof(std::atomic<std::uint64_t>);
+                              writer_offsets_, writers_, block_done_);
 }
 
 double Simulation::interaction_range() const {
@@ -301,10 +299,8 @@ void Simulation::index_cross_entries() {
   writers_.resize(writes.size());
   std::vector<std::uint32_t> next(writer_offsets_.begin(), writer_offsets_.end() - 1);
   for (const Write& w : writes) writers_[next[w.target]++] = w.writer;
-  if (block_done_blocks_ != blocks) {
-    block_done_ = std::make_unique<std::atomic<std::uint64_t>[]>(blocks);  // all 0: no pass yet
-    block_done_blocks_ = blocks;
-  }
+  if (block_done_.size() != blocks)  // (atomics cannot be resized in place, only replaced)
+    block_done_ = std::vector<std::atomic<std::uint64_t>>(blocks);  // all 0: no pass yet
   for (std::size_t g = 0; g < s.size(); ++g) cross_offsets_[g + 1] += cross_offsets_[g];
   const std::uint32_t slots = cross_offsets_.back();
   std::vector<std::uint32_t> fill(cross_offsets_.begin(), cross_offsets_.end() - 1);
@@ -353,10 +349,7 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
   batch.given_stiffness = given_kn ? contact_.normal_stiffness : 0.0;
   // A law that never reads the masses (the constant dashpot) gets none gathered; its batch's
   // mass columns hold zeros, which it reads into an effective mass that it drops.
-  if constexpr (!Law::uses_mass) {
-    std::fill(std::begin(batch.inverse_mass_i), std::end(batch.inverse_mass_i), 0.0);
-    std::fill(std::begin(batch.inverse_mass_j), std::end(batch.inverse_mass_j), 0.0);
-  }
+  if constexpr (!Law::uses_mass) batch.zero_masses();
   const contact::GrainColumns grains{s.position.data(),
                                      s.velocity.data(),
                                      s.angular_velocity.data(),
@@ -481,14 +474,22 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
       if (block_done_[writers_[k]].load(std::memory_order_acquire) != pass) return false;
     return true;
   };
+  // Finishes the pending blocks that are ready, in order, and keeps the rest in order (in place:
+  // std::stable_partition may allocate a buffer at every call).
   auto finish_ready = [&] {
-    const auto ready = std::stable_partition(pending.begin(), pending.end(),
-                                             [&](std::uint32_t p) { return writers_done(p); });
-    if (ready == pending.begin()) return;
-    if (clock_thread) lap(phase_times_.pair_forces);
-    for (auto p = pending.begin(); p != ready; ++p) finish_block(*p, closing_kick);
-    if (clock_thread) lap(phase_times_.walls_and_fields);
-    pending.erase(pending.begin(), ready);
+    std::size_t kept = 0;
+    bool finished_any = false;
+    for (const std::uint32_t p : pending) {
+      if (!writers_done(p)) {
+        pending[kept++] = p;
+        continue;
+      }
+      if (clock_thread && !finished_any) lap(phase_times_.pair_forces);
+      finished_any = true;
+      finish_block(p, closing_kick);
+    }
+    pending.resize(kept);
+    if (clock_thread && finished_any) lap(phase_times_.walls_and_fields);
   };
 #pragma omp for schedule(static) nowait
   for (std::size_t b = 0; b < blocks; ++b) {

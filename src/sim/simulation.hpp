@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
-#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -261,8 +260,7 @@ class Simulation {
   /// grains (itself included), in order.
   std::vector<std::uint32_t> writer_offsets_, writers_;
   /// Per block: the last pair pass (pair_passes_) whose pairs of the block are all done.
-  std::unique_ptr<std::atomic<std::uint64_t>[]> block_done_;
-  std::size_t block_done_blocks_ = 0;
+  std::vector<std::atomic<std::uint64_t>> block_done_;
   std::uint64_t pair_passes_ = 0;  ///< pair loops begun (a pass number no block_done_ holds yet)
   std::vector<std::uint32_t> cross_offsets_;      ///< per grain (and one past): its first slot
   std::vector<Vec3> cross_force_, cross_torque_;  ///< per slot: force and torque on the target

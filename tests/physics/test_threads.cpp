@@ -54,6 +54,9 @@ TEST(Threads, ForcesAcrossBlocksActInTheirOwnStep) {
         p += bed->state().mass[i] * bed->state().velocity[i];
       return p;
     };
+    // The tolerance: the round-off of 2000 steps' kicks summed over 1350 grains, which stays
+    // below 1e-16 of this scale here (measured); one pair's force acting a step late or lost
+    // moved the sum by 2.5e-5 of the scale in a mutated build.
     double scale = 0.0;  // the momentum of every grain at 1 m/s
     for (std::size_t i = 0; i < bed->state().owned; ++i) scale += bed->state().mass[i];
     const Vec3 p0 = momentum();
