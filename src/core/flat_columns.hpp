@@ -9,8 +9,9 @@
 // consecutive grains are three vectors (x0 y0 z0 x1 ... z7), and a per-grain scalar (a mass, a
 // flag) is spread over its grain's three components by a shuffle. GCC's generic vectors: the
 // same source becomes AVX-512, AVX2 or SSE2 code in the clones of a REGOLITH_VECTOR_CLONES
-// function (core/vector_clones.hpp). Every helper is always inlined, so no call passes a vector
-// by value (hence -Wno-psabi in CMakeLists.txt: GCC's note on such calls' ABI concerns none).
+// function, or in the versions of one that compares (core/vector_clones.hpp; no helper here
+// compares). Every helper is always inlined, so no call passes a vector by value (hence
+// -Wno-psabi in CMakeLists.txt: GCC's note on such calls' ABI concerns none).
 
 namespace regolith::flat {
 
@@ -62,13 +63,15 @@ template <class V>
   return {{f.part[0], f.part[1], f.part[2]}};
 }
 
-/// Eight one-byte flags as lanes: -1 where the byte is non-zero, 0 where it is zero.
+/// Eight one-byte flags as lanes: -1 where the byte is non-zero, 0 where it is zero. (Bitwise:
+/// the sign of b | -b, b in [0, 255], is set exactly where b is not zero. A comparison here
+/// would be compiled lane by lane in a clone, core/vector_clones.hpp.)
 [[gnu::always_inline]] inline Mask8 byte_mask(const std::uint8_t* bytes) {
   std::uint64_t word;
   std::memcpy(&word, bytes, sizeof word);
   const Mask8 shift = {0, 8, 16, 24, 32, 40, 48, 56};
-  const Mask8 lanes = (Mask8{} + static_cast<std::int64_t>(word)) >> shift;
-  return (lanes & 0xFF) != 0;
+  const Mask8 lanes = ((Mask8{} + static_cast<std::int64_t>(word)) >> shift) & 0xFF;
+  return (lanes | -lanes) >> 63;
 }
 
 /// The same spread over the grains' three components.
@@ -114,15 +117,20 @@ struct Components {
            __builtin_shufflevector(xy2, c.z, 0, 13, 2, 3, 14, 5, 6, 15)}};
 }
 
-/// Whether every lane of m is set. (Lane by lane: GCC makes a mask test of it; shuffling the
-/// halves together measured slower in the lune's loops.)
+/// Whether every lane of m (each 0 or -1) is set. (The lanes' AND, without a short cut: GCC
+/// reduces it in a few vector instructions; `all = all && m[l]` stored the mask and tested it a
+/// lane at a time in a loop.)
 [[gnu::always_inline]] inline bool all_set(Mask8 m) {
-  bool all = true;
-  for (std::size_t l = 0; l < group; ++l) all = all && m[l] != 0;
-  return all;
+  std::int64_t all = -1;
+  for (std::size_t l = 0; l < group; ++l) all &= m[l];
+  return all != 0;
 }
 
-/// Lanes of `a` where `m` is set, of `b` elsewhere.
-[[gnu::always_inline]] inline Double8 select(Mask8 m, Double8 a, Double8 b) { return m ? a : b; }
+/// Lanes of `a` where `m` is set, of `b` elsewhere: their bits, picked by the mask's. (Bitwise,
+/// where `m ? a : b` in a helper inlined into a clone became a branch per lane.)
+[[gnu::always_inline]] inline Double8 select(Mask8 m, Double8 a, Double8 b) {
+  return reinterpret_cast<Double8>((reinterpret_cast<Mask8>(a) & m) |
+                                   (reinterpret_cast<Mask8>(b) & ~m));
+}
 
 }  // namespace regolith::flat

@@ -65,30 +65,10 @@ void add_frame_force(const FrameLoop& a, std::size_t i) {
 
 // Eight grains at a time over the flat columns (core/flat_columns.hpp): a grain at a time, the
 // loop was an eighth of a one-thread step of the paper's lune. A group with a latitude past
-// the sine series' range (none in a lune) goes a grain at a time.
-REGOLITH_VECTOR_CLONES void add_frame_forces(const FrameLoop& a, std::size_t begin,
-                                             std::size_t end) {
-  using namespace flat;
-  std::size_t i = begin;
-  for (; i + group <= end; i += group) {
-    const Components x = components(load(a.position + i));
-    const Double8 latitude = x.x / a.reference_radius;
-    const Mask8 in_range = (latitude <= sin_cos_series_range) & (latitude >= -sin_cos_series_range);
-    if (!all_set(in_range)) {
-      for (std::size_t k = i; k < i + group; ++k) add_frame_force(a, k);
-      continue;
-    }
-    const Components v = components(load(a.velocity + i));
-    const auto [s, c] = sin_cos_series(latitude);
-    const auto t = frame_total(a, load8(a.mass + i), x.z, v.x, v.y, v.z, s, c);
-    const Flat total = interleave({t.x, t.y, t.z});
-    const FlatMask held = spread_mask(byte_mask(a.fixed + i));
-    const Flat f = load(a.force + i);
-    for (int k = 0; k < 3; ++k)
-      store(a.force + i, k, select(held.part[k], f.part[k], f.part[k] + total.part[k]));
-  }
-  for (; i < end; ++i) add_frame_force(a, i);
-}
+// the sine series' range (none in a lune) goes a grain at a time. The loop is in
+// frame_force_loop.inc, compiled once per instruction set.
+#define REGOLITH_VECTOR_VERSIONED "scenario/frame_force_loop.inc"
+#include "core/vector_versions.inc"
 
 }  // namespace
 
