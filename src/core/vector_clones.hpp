@@ -13,6 +13,12 @@
 // REGOLITH_VECTOR_VERSION (a target attribute): compiled in its own target from the start, its
 // comparisons are one instruction each. A helper it calls must not compare (flat::select and
 // flat::byte_mask are bitwise for that reason).
+//
+// Neither a clone nor a version calls a function compiled for the baseline: its scalar helpers
+// are always inlined. On some paths to such a call (and to the return after it) GCC 12 left out
+// the vzeroupper that clears the vector registers' upper halves, and the baseline code that ran
+// next, in SSE encodings that merge into those registers, ran several times slower: the lune's
+// shell gravity went from 2 % to 12 % of a step behind a wall loop that called its scalar tail.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define REGOLITH_VECTOR_CLONES \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))

@@ -52,7 +52,7 @@ template <class T>
   return t;
 }
 
-void add_frame_force(const FrameLoop& a, std::size_t i) {
+[[gnu::always_inline]] inline void add_frame_force(const FrameLoop& a, std::size_t i) {
   if (a.fixed[i]) return;
   const Vec3& x = a.position[i];
   const Vec3& v = a.velocity[i];

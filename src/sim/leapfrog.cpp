@@ -32,7 +32,7 @@ struct Accelerations {
 }
 
 // A grain at a time, as the vector loop computes each component: the loop's end.
-void drift_one(const LeapfrogColumns& c, std::size_t i, double dt) {
+[[gnu::always_inline]] inline void drift_one(const LeapfrogColumns& c, std::size_t i, double dt) {
   const double half = 0.5 * dt;
   const Vec3 accel = c.force[i] * c.inverse_mass[i];
   const Vec3 alpha = c.torque[i] * c.inverse_inertia[i];
