@@ -39,6 +39,7 @@ add_library(regolith_dem
   sim/spatial_order.cpp
   sim/time_step.cpp
   sim/touch_search.cpp
+  sim/wall_contacts.cpp
 )
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE OpenMP::OpenMP_CXX regolith_warnings)

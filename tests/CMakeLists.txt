@@ -44,6 +44,7 @@ add_executable(regolith_physics_tests
   physics/test_touch_search.cpp
   physics/test_uniform_gravity.cpp
   physics/test_velocity_dependent_forces.cpp
+  physics/test_wall_contacts.cpp
   physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -124,6 +125,19 @@ struct Components {
   std::int64_t all = -1;
   for (std::size_t l = 0; l < group; ++l) all &= m[l];
   return all != 0;
+}
+
+/// Whether any lane of m (each 0 or -1) is set.
+[[gnu::always_inline]] inline bool any_set(Mask8 m) {
+  std::int64_t any = 0;
+  for (std::size_t l = 0; l < group; ++l) any |= m[l];
+  return any != 0;
+}
+
+/// The square root of each lane (one vector instruction: the build does not set errno).
+[[gnu::always_inline]] inline Double8 square_root(Double8 x) {
+  for (std::size_t l = 0; l < group; ++l) x[l] = std::sqrt(x[l]);
+  return x;
 }
 
 /// Lanes of `a` where `m` is set, of `b` elsewhere: their bits, picked by the mask's. (Bitwise,

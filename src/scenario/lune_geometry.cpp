@@ -42,11 +42,9 @@ namespace {
 
 using SideWallShape = LuneSideWall::Shape;
 
+// One name for both types in the templates below (flat::square_root is the vector's).
 [[gnu::always_inline]] inline double square_root(double x) { return std::sqrt(x); }
-[[gnu::always_inline]] inline flat::Double8 square_root(flat::Double8 x) {
-  for (std::size_t l = 0; l < flat::group; ++l) x[l] = std::sqrt(x[l]);
-  return x;
-}
+using flat::square_root;
 
 template <class T>
 struct WallDistance {
@@ -88,8 +86,9 @@ template <class T>
   return {w_lower - w.side * x_y, radius * radius * g2};
 }
 
-void one_wall_distance(const SideWallShape& w, const Vec3& x, double radius, double& distance,
-                       Vec3& normal) {
+[[gnu::always_inline]] inline void one_wall_distance(const SideWallShape& w, const Vec3& x,
+                                                     double radius, double& distance,
+                                                     Vec3& normal) {
   const double latitude = x.x / w.radius;
   const WallReach<double> reach = wall_reach(w, latitude, x.y, x.z, radius);
   if (reach.margin > 0.0 && reach.margin * reach.margin >= reach.reach2) {

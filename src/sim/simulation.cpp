@@ -19,6 +19,7 @@
 #include "core/prefetch.hpp"
 #include "sim/spatial_order.hpp"
 #include "sim/touch_search.hpp"
+#include "sim/wall_contacts.hpp"
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -573,13 +574,11 @@ void Simulation::finish_block(std::size_t b, bool closing_kick) {
 }
 
 // One wall on grains [begin, end) of a block: the distances of the whole block in one call
-// (one virtual call per block, not two per grain), then the force on the grains that touch.
-// (Computing it branch-free for every grain, touching or not, measured slower: two square roots
-// and a division per grain, in a loop the compiler leaves scalar.)
+// (one virtual call per block, not two per grain), then the force on the grains that touch
+// (sim/wall_contacts.hpp).
 void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
                                  contact::ContactTally& tally) {
   ParticleState& s = state_;
-  const double dt = options_.time_step;
   const std::size_t rows = end - begin;  // at most block_rows (see block_count)
   // Scratch the wall fills: a byte array, whose Vec3s are created implicitly (C++20), so that
   // 6 KB of normals are not zeroed per block first (Vec3's members have initialisers).
@@ -587,33 +586,16 @@ void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, 
   alignas(Vec3) std::byte normal_bytes[block_rows * sizeof(Vec3)];
   Vec3* const normal = std::launder(reinterpret_cast<Vec3*>(normal_bytes));
   wall.signed_distances(s.position.data() + begin, s.radius.data() + begin, rows, distance, normal);
-  // The tally's sums in locals, in the same order: through the reference, every store to a
-  // force could be one to the tally, and each sum waited on the last one's store.
-  double energy = tally.wall_energy;
-  double damping = tally.wall_damping;
-  double max_ratio = tally.max_overlap_ratio;
-  std::size_t contacts = tally.wall_contacts;
-  for (std::size_t k = 0; k < rows; ++k) {
-    const std::size_t i = begin + k;
-    const double xi = s.radius[i] - distance[k];
-    if (xi <= 0.0 || s.fixed[i]) continue;
-    const Vec3& n = normal[k];
-    const double kn = wall_.normal_stiffness > 0.0
-                          ? wall_.normal_stiffness
-                          : contact::hertz_stiffness(e_star_wall_[s.material[i]], s.radius[i]);
-    const double rate = -dot(s.velocity[i], n);
-    const double f_hertz = contact::hertz_force(xi, kn);
-    const double f = std::max(0.0, f_hertz + wall_.normal_damping * rate);
-    s.force[i] += f * n;
-    energy += contact::hertz_energy(xi, kn);
-    damping += (f - f_hertz) * rate * dt;
-    max_ratio = std::max(max_ratio, xi / s.radius[i]);
-    ++contacts;
-  }
-  tally.wall_energy = energy;
-  tally.wall_damping = damping;
-  tally.max_overlap_ratio = max_ratio;
-  tally.wall_contacts = contacts;
+  const sim::WallContactColumns columns{s.radius.data(),
+                                        s.velocity.data(),
+                                        s.fixed.data(),
+                                        s.material.data(),
+                                        e_star_wall_.data(),
+                                        wall_.normal_stiffness,
+                                        wall_.normal_damping,
+                                        options_.time_step,
+                                        s.force.data()};
+  sim::add_wall_contacts(columns, begin, end, distance, normal, tally);
 }
 
 void Simulation::start_phase_clock() {
