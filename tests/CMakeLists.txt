@@ -61,3 +61,14 @@ add_executable(regolith_long_tests
 )
 target_link_libraries(regolith_long_tests PRIVATE regolith_lune GTest::gtest_main regolith_warnings)
 gtest_discover_tests(regolith_long_tests PROPERTIES LABELS "long" DISCOVERY_TIMEOUT 60)
+
+# The optimised engine's AVX code clears the vector registers' upper halves before every call and
+# return (tests/build/check_vector_registers.py; why: core/vector_clones.hpp). GCC on x86-64 only,
+# where the clones and versions exist; objdump comes with the compiler's binutils.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
+  add_test(NAME vector_registers_clean
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build/check_vector_registers.py
+            $<TARGET_FILE:regolith>)
+  set_tests_properties(vector_registers_clean PROPERTIES LABELS build)
+endif()
