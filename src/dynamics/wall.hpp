@@ -28,8 +28,15 @@ class Wall {
   virtual bool may_touch(const Vec3& /*x*/, double /*radius*/) const { return true; }
   /// signed_distance of n grains at x[0..n) with radii radius[0..n), into distance and normal;
   /// a grain that may_touch rules out gets its radius as distance (no overlap) and a zero normal.
+  /// A wall of several faces writes each face's: face f of grain k at f * n + k (and overrides
+  /// this, which knows one face).
   virtual void signed_distances(const Vec3* x, const double* radius, std::size_t n,
                                 double* distance, Vec3* normal) const;
+  /// Surfaces that share their work at a grain are one wall of several faces (the lune's two
+  /// side walls: one latitude's sine and cosine for both). For such a wall, signed_distance is
+  /// the nearest face's and may_touch is true where any face may touch.
+  virtual std::size_t faces() const { return 1; }
+  static constexpr std::size_t max_faces = 2;  ///< the most a simulation takes (its scratch)
 };
 
 /// The plane through `point` with unit `normal` pointing into the domain.

@@ -484,9 +484,10 @@ class Driver {
     if (st.close_walls) {
       closing = {d_.start_half_width, d_.stage_start_time, c_.settle.closing_time};
     }
-    for (int side : {1, -1}) {
-      setup.walls.push_back(std::make_unique<scenario::LuneSideWall>(c_.lune(), side, closing));
-    }
+    // Both side walls as one wall of two faces (+ then -): the same forces, in the same order,
+    // as two walls, from half the trigonometry.
+    setup.walls.push_back(std::make_unique<scenario::LuneSideWall>(
+        c_.lune(), scenario::LuneSideWall::BothSides{}, closing));
     if (d_.lid > 0.0) {
       setup.walls.push_back(
           std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, d_.lid}, Vec3{0, 0, -1}));

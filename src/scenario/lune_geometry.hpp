@@ -34,10 +34,14 @@ struct WallClosing {
 
 /// The side wall at y = +w (side = +1) or y = -w (side = -1), as a signed-distance surface:
 /// d ~ (w - |y|) / |grad|, accurate to first order in the wall's slope, which is below
-/// d_lambda / 2 everywhere.
+/// d_lambda / 2 everywhere. Or both (BothSides): one wall of two faces, y = +w then y = -w,
+/// which share the work at each grain (its latitude's sine and cosine, the gradient): the same
+/// distances as two walls of one side each, in half the time.
 class LuneSideWall final : public dynamics::Wall {
  public:
+  struct BothSides {};
   LuneSideWall(const LuneGeometry& lune, int side, WallClosing closing = {});
+  LuneSideWall(const LuneGeometry& lune, BothSides, WallClosing closing = {});
   double signed_distance(const Vec3& x, Vec3& normal) const override;
   std::string describe() const override;
   void set_time(double time) override;
@@ -48,18 +52,20 @@ class LuneSideWall final : public dynamics::Wall {
   /// calls per grain (the side walls took 8-10 % of a lune step on one thread).
   void signed_distances(const Vec3* x, const double* radius, std::size_t n, double* distance,
                         Vec3* normal) const override;
+  std::size_t faces() const override { return faces_; }
   /// 0 while the walls are at their start, 1 once they form the lune.
   double closed_fraction() const { return closed_; }
-  /// What the distances read, at the current time: R, d_lambda / 2, the side (+-1), the
-  /// closed fraction and the start half-width.
+  /// What the distances read, at the current time: R, d_lambda / 2, the closed fraction and the
+  /// start half-width.
   struct Shape {
-    double radius, half, side, closed, start_half_width;
+    double radius, half, closed, start_half_width;
   };
   Shape shape() const;
 
  private:
   LuneGeometry lune_;
-  double side_;
+  double sides_[2];  ///< +-1 of each face
+  std::size_t faces_;
   WallClosing closing_;
   double closed_ = 1.0;
 };

@@ -78,6 +78,12 @@ Simulation::Simulation(SimulationSetup setup)
       law_(make_law(contact_)),
       neighbors_(options_.skin > 0.0 ? options_.skin : default_skin(state_)) {
   require_positive("time_step", options_.time_step, "s");
+  for (const auto& wall : walls_) {
+    if (wall->faces() < 1 || wall->faces() > dynamics::Wall::max_faces)
+      throw std::invalid_argument(fmt::format("{} has {} faces: a wall has 1 to {}",
+                                              wall->describe(), wall->faces(),
+                                              dynamics::Wall::max_faces));
+  }
   if (options_.threads < 0) {
     throw InputError(
         fmt::format("threads = {}: must be 0 (one per 2000 grains) or positive", options_.threads));
@@ -573,29 +579,26 @@ void Simulation::finish_block(std::size_t b, bool closing_kick) {
   sim::closing_kick(leapfrog_columns(), block_begin(b), end, dt);
 }
 
-// One wall on grains [begin, end) of a block: the distances of the whole block in one call
-// (one virtual call per block, not two per grain), then the force on the grains that touch
-// (sim/wall_contacts.hpp).
+// One wall on grains [begin, end) of a block: the distances of the whole block to each of its
+// faces in one call (one virtual call per block, not two per grain and face), then the force on
+// the grains that touch (sim/wall_contacts.hpp).
 void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
                                  contact::ContactTally& tally) {
   ParticleState& s = state_;
   const std::size_t rows = end - begin;  // at most block_rows (see block_count)
   // Scratch the wall fills: a byte array, whose Vec3s are created implicitly (C++20), so that
   // 6 KB of normals are not zeroed per block first (Vec3's members have initialisers).
-  double distance[block_rows];
-  alignas(Vec3) std::byte normal_bytes[block_rows * sizeof(Vec3)];
+  double distance[dynamics::Wall::max_faces * block_rows];
+  alignas(Vec3) std::byte normal_bytes[dynamics::Wall::max_faces * block_rows * sizeof(Vec3)];
   Vec3* const normal = std::launder(reinterpret_cast<Vec3*>(normal_bytes));
   wall.signed_distances(s.position.data() + begin, s.radius.data() + begin, rows, distance, normal);
-  const sim::WallContactColumns columns{s.radius.data(),
-                                        s.velocity.data(),
-                                        s.fixed.data(),
-                                        s.material.data(),
-                                        e_star_wall_.data(),
-                                        wall_.normal_stiffness,
-                                        wall_.normal_damping,
-                                        options_.time_step,
-                                        s.force.data()};
-  sim::add_wall_contacts(columns, begin, end, distance, normal, tally);
+  const sim::WallContactColumns columns{
+      s.radius.data(),      s.velocity.data(),   s.fixed.data(),
+      s.material.data(),    e_star_wall_.data(), wall_.normal_stiffness,
+      wall_.normal_damping, options_.time_step,  s.force.data()};
+  // Face by face, each over the whole block: the order of as many walls of one face.
+  for (std::size_t f = 0; f < wall.faces(); ++f)
+    sim::add_wall_contacts(columns, begin, end, distance + f * rows, normal + f * rows, tally);
 }
 
 void Simulation::start_phase_clock() {

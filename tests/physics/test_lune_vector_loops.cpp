@@ -3,7 +3,8 @@
 // Each is checked here against its definition a grain at a time (frame_forces;
 // LuneSideWall::may_touch and signed_distance), bit for bit, for every start and length of the
 // range (the vector loop's tails), with fixed grains among them and latitudes past the sine
-// series' range (where a group goes a grain at a time, through libm).
+// series' range (where a group goes a grain at a time, through libm); and both side walls as one
+// wall of two faces against the two one-sided walls.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -127,6 +128,56 @@ TEST(LuneVectorLoops, SideWallDistancesAreThoseOfAGrainAtATime) {
       }
       EXPECT_GT(near, 100u);  // both branches taken, often
       EXPECT_GT(apart, 100u);
+    }
+  }
+}
+
+// Both side walls as one wall of two faces give, face by face, the two one-sided walls'
+// distances and normals, bit for bit; its single-grain answers are the nearer face's.
+TEST(LuneVectorLoops, BothSideWallsAreTheTwoSides) {
+  const std::size_t n = 40;
+  sim::ParticleState state = lune_grains(n, 9);
+  std::mt19937_64 random(10);
+  std::uniform_real_distribution<double> across(-0.22, 0.22);
+  for (auto& x : state.position) x.y = across(random);
+  const LuneGeometry lune{radius, 0.1};
+  const WallClosing closing{0.3, 0.0, 2.0};
+  LuneSideWall both(lune, LuneSideWall::BothSides{}, closing);
+  LuneSideWall plus(lune, 1, closing), minus(lune, -1, closing);
+  ASSERT_EQ(both.faces(), 2u);
+  ASSERT_EQ(plus.faces(), 1u);
+  for (const double time : {1.0, 3.0}) {
+    for (LuneSideWall* wall : {&both, &plus, &minus}) wall->set_time(time);
+    for (std::size_t begin : {0u, 1u, 5u}) {
+      for (std::size_t length = 0; length + begin <= n && length <= 27; ++length) {
+        const Vec3* x = state.position.data() + begin;
+        const double* r = state.radius.data() + begin;
+        std::vector<double> d_both(2 * length), d_plus(length), d_minus(length);
+        std::vector<Vec3> n_both(2 * length), n_plus(length), n_minus(length);
+        both.signed_distances(x, r, length, d_both.data(), n_both.data());
+        plus.signed_distances(x, r, length, d_plus.data(), n_plus.data());
+        minus.signed_distances(x, r, length, d_minus.data(), n_minus.data());
+        for (std::size_t k = 0; k < length; ++k) {
+          ASSERT_EQ(std::memcmp(&d_both[k], &d_plus[k], sizeof(double)), 0) << begin << " " << k;
+          ASSERT_EQ(std::memcmp(&d_both[length + k], &d_minus[k], sizeof(double)), 0)
+              << begin << " " << k;
+          ASSERT_EQ(n_both[k], n_plus[k]) << begin << " " << k;
+          ASSERT_EQ(n_both[length + k], n_minus[k]) << begin << " " << k;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& x = state.position[i];
+      Vec3 n_two, n_one;
+      const double d_two = both.signed_distance(x, n_two);
+      const double d_plus = plus.signed_distance(x, n_one);
+      Vec3 n_other;
+      const double d_minus = minus.signed_distance(x, n_other);
+      EXPECT_EQ(d_two, std::min(d_plus, d_minus)) << i;
+      EXPECT_EQ(n_two, d_minus < d_plus ? n_other : n_one) << i;
+      EXPECT_EQ(both.may_touch(x, state.radius[i]),
+                plus.may_touch(x, state.radius[i]) || minus.may_touch(x, state.radius[i]))
+          << i;
     }
   }
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,28 @@ TEST(Walls, SurfaceWallOfAPlaneMatchesThePlaneWallBitForBit) {
   EXPECT_TRUE(bounced);
   EXPECT_EQ(plane->state().position[0], surface->state().position[0]);
   EXPECT_EQ(plane->state().velocity[0], surface->state().velocity[0]);
+}
+
+// A wall of more faces than the force loop has room for is refused when the simulation is set
+// up, by name, not written past its scratch.
+class ManyFacedWall final : public dynamics::Wall {
+ public:
+  double signed_distance(const Vec3& x, Vec3& normal) const override {
+    normal = {0.0, 0.0, 1.0};
+    return x.z;
+  }
+  std::string describe() const override { return "three-faced test wall"; }
+  std::size_t faces() const override { return 3; }
+};
+
+TEST(Walls, AWallOfTooManyFacesIsRefusedByName) {
+  try {
+    falling_grain(std::make_unique<ManyFacedWall>(), {0, 0, 0.05});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("three-faced test wall has 3 faces"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A grain inside a spherical bowl (a curved SurfaceWall) bounces about without damping: it never
