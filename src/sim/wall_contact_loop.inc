@@ -32,9 +32,9 @@ REGOLITH_VECTOR_VERSION void wall_contacts_loop(const WallContactColumns& c, std
     const Double8 energy = 0.4 * kn * xi * xi * root;  // contact::hertz_energy
     const Double8 lost = (f - f_hertz) * rate * c.time_step;
     const Double8 ratio = xi / r;
-    // The touching grains' forces written one by one: a store of all eight grains' vectors
-    // made the next field's reads of single components wait (the lune's shell gravity 2 -> 12 %
-    // of a step), as a load cannot take its value from part of a wider store in flight.
+    // The touching grains' forces and tallies added one by one: writing all eight grains'
+    // forces (selected) and summing +0 for the grains apart, branch-free, measured slower on
+    // the bed (its walls-and-fields phase 8.5-8.8 against 8.0-8.6 ns per grain-step).
     for (std::size_t l = 0; l < group; ++l) {
       if (touching[l] == 0) continue;
       c.force[i + l] += Vec3{push.x[l], push.y[l], push.z[l]};
