@@ -64,7 +64,7 @@ gtest_discover_tests(regolith_long_tests PROPERTIES LABELS "long" DISCOVERY_TIME
 
 # The optimised engine's AVX code clears the vector registers' upper halves before every call and
 # return (tests/build/check_vector_registers.py; why: core/vector_clones.hpp). GCC on x86-64 only,
-# where the clones and versions exist; objdump comes with the compiler's binutils.
+# where the clones and versions exist; objdump is binutils' (scripts/setup.sh).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
    AND CMAKE_BUILD_TYPE STREQUAL "Release" AND Python_EXECUTABLE)
   add_test(NAME vector_registers_clean

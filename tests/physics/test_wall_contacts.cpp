@@ -120,11 +120,13 @@ TEST(WallContacts, GiveTheHertzForceOfAGrainAtRest) {
   contact::ContactTally t;
   add_wall_contacts(c, 0, 8, distance.data(), normal.data(), t);
   const double kn = 4.0 / 3.0 * e_star * std::sqrt(r);
-  // (The distance r - xi carries a rounding of r's size: xi is known to about 1e-12 of itself.)
-  EXPECT_NEAR(force[5].z, kn * std::pow(xi, 1.5), 1e-11 * kn * std::pow(xi, 1.5));
+  // The tolerance: the loop sees xi as r - (r - xi), off by up to half an ulp of r (9e-19 m,
+  // 4e-15 of xi), which xi^(3/2) and xi^(5/2) turn into 7e-15 and 1.1e-14; with the formulas'
+  // few roundings each, below 2e-14. 1e-13 leaves room, and a wrong power or factor is far out.
+  EXPECT_NEAR(force[5].z, kn * std::pow(xi, 1.5), 1e-13 * kn * std::pow(xi, 1.5));
   EXPECT_EQ(force[5].x, 0.0);
   EXPECT_EQ(force[5].y, 0.0);
-  EXPECT_NEAR(t.wall_energy, 0.4 * kn * std::pow(xi, 2.5), 1e-11 * kn * std::pow(xi, 2.5));
+  EXPECT_NEAR(t.wall_energy, 0.4 * kn * std::pow(xi, 2.5), 1e-13 * kn * std::pow(xi, 2.5));
   EXPECT_EQ(t.wall_damping, 0.0);
   EXPECT_EQ(t.wall_contacts, 1u);
   for (std::size_t i = 0; i < 8; ++i) {
