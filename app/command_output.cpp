@@ -11,7 +11,17 @@ void OutputOptions::add_to(CLI::App& command) {
       ->default_val("table");
   command.add_option("--output", output,
                      "Write to this file (atomically: a failed run leaves an earlier file intact) "
-                     "instead of standard output");
+                     "instead of standard output")
+      ->check(CLI::Validator(
+          [](std::string& path) -> std::string {
+            try {
+              io::check_output_file(path, "--output");
+            } catch (const std::exception& e) {
+              return e.what();
+            }
+            return {};
+          },
+          "FILE"));
 }
 
 io::OutputFormat OutputOptions::parsed_format() const { return io::parse_output_format(format); }

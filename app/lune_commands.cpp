@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <ranges>
 #include <string>
 
@@ -12,6 +13,7 @@
 
 #include "core/input_error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_folder.hpp"
 #include "lune/lune_run.hpp"
 #include "lune/repose_angle.hpp"
 #include "lune/tensile_strength.hpp"
@@ -29,6 +31,8 @@ struct LuneOptions {
   bool quiet = false;
   double progress_interval = 0.0;
   double stop_at_time = -1.0;
+  bool overwrite = false;
+  bool accept_config_change = false;
 };
 
 void run_lune(const LuneOptions& o, bool with_run) {
@@ -38,12 +42,14 @@ void run_lune(const LuneOptions& o, bool with_run) {
   options.progress_interval = o.progress_interval;
   if (o.stop_at_time >= 0.0) options.stop_at_time = o.stop_at_time;
   options.stop_requested = &stop_requested();
+  options.overwrite = o.overwrite;
+  options.accept_config_change = o.accept_config_change;
   StopOnSignals signals;
   lune::DriverResult result;
   if (!o.resume.empty()) {
-    if (!o.config.empty() || !o.out.empty()) {
+    if (!o.config.empty() || !o.out.empty() || o.overwrite) {
       throw InputError(
-          "--resume DIR takes no CONFIG nor --out: the run's settings are in "
+          "--resume DIR takes no CONFIG, --out nor --overwrite: the run's settings are in "
           "DIR/config.resolved.toml");
     }
     result = lune::resume_lune_run(o.resume, options);
@@ -51,6 +57,10 @@ void run_lune(const LuneOptions& o, bool with_run) {
     if (o.config.empty() || o.out.empty()) {
       throw InputError("give CONFIG and --out DIR (or --resume DIR)");
     }
+    if (o.accept_config_change) {
+      throw InputError("--accept-config-change goes with --resume DIR only");
+    }
+    io::OutputFolder::check_new(o.out, "lune", o.overwrite);  // before any work
     lune::LuneConfig config = lune::load_lune_config(o.config);  // before DIR is touched
     result = lune::start_lune_run(config, o.out, options);
   }
@@ -64,10 +74,13 @@ struct CalibrateOptions {
   std::size_t seeds = 3;
   double gravity = 9.81;
   bool quiet = false;
+  bool overwrite = false;
 };
 
 void run_calibrate(const CalibrateOptions& o) {
   const lune::LuneConfig config = lune::load_lune_config(o.config);
+  std::optional<io::OutputFolder> folder;  // claimed (and locked) before the measurement
+  if (!o.out.empty()) folder.emplace(io::OutputFolder::claim(o.out, "calibration", o.overwrite));
   lune::ReposeSettings settings;
   settings.seeds = o.seeds;
   settings.gravity = o.gravity;
@@ -125,7 +138,7 @@ void run_calibrate(const CalibrateOptions& o) {
                {"cohesion_pa", cohesion},
                {"theory_cohesion_pa", theory_cohesion}};
   }
-  if (o.out.empty()) return;
+  if (!folder) return;
   nlohmann::json j = {{"method",
                        "column collapse (dam break), heap slope fitted between 20 and 80 % "
                        "of its height"},
@@ -142,11 +155,13 @@ void run_calibrate(const CalibrateOptions& o) {
                              {"fit_error_deg", result.fit_errors[k] * deg},
                              {"grains", result.grains[k]}});
   }
-  std::filesystem::create_directories(o.out);
-  io::write_file_atomically(std::filesystem::path(o.out) / "calibration.json", j.dump(2) + "\n");
   std::string profile = "x_m,heap_top_m\n";
   for (const auto& [x, h] : result.profile) profile += fmt::format("{:.6g},{:.6g}\n", x, h);
-  io::write_file_atomically(std::filesystem::path(o.out) / "repose_profile.csv", profile);
+  folder->record("repose_profile.csv");
+  io::write_file_atomically(folder->path() / "repose_profile.csv", profile);
+  folder->record("calibration.json");
+  io::write_file_atomically(folder->path() / "calibration.json", j.dump(2) + "\n");
+  folder->complete();
 }
 
 void add_calibrate_command(CLI::App& app) {
@@ -164,6 +179,8 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--gravity", o->gravity, "Gravity of the test [m/s^2] (default 9.81)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Replace an earlier calibration in --out (only the files it wrote)");
   cmd->callback([o] { run_calibrate(*o); });
 }
 
@@ -172,9 +189,16 @@ void add_lune_command(CLI::App& app, const char* name, const char* description, 
   CLI::App* cmd = app.add_subcommand(name, description);
   cmd->add_option("config", o->config, "Lune config (TOML); see examples/lune/ and docs/lune.md")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "Output folder (must not hold a run yet)");
+  cmd->add_option("--out", o->out,
+                  "Output folder: new, empty, or an earlier lune output (with --overwrite)");
   cmd->add_option("--resume", o->resume, "Continue the interrupted run in this folder")
       ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Replace the earlier lune output in --out (only the files it wrote)");
+  cmd->add_flag("--accept-config-change", o->accept_config_change,
+                fmt::format("With --resume: continue although config.resolved.toml was edited "
+                            "since the checkpoint, if only {} changed (recorded in events.jsonl)",
+                            fmt::join(lune::resumable_config_changes(), ", ")));
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   cmd->add_option("--progress-interval", o->progress_interval,
                   "Seconds (wall clock) between progress lines; default 2 on a terminal, 30 "

@@ -1,8 +1,11 @@
 // The `regolith` command line: the analytic failure theory, its figures, the DEM scene runner and
 // the asteroid lune runs.
 
+#include <cmath>
+#include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -12,12 +15,34 @@
 #include "lune_commands.hpp"
 #include "reproduce_command.hpp"
 #include "run_command.hpp"
+#include "sim/health_check.hpp"
 #include "theory_commands.hpp"
 
 namespace {
 
 // Bad input of any kind exits with this code, as the CLI's contract says.
 constexpr int usage_error = 2;
+// A run that went non-finite or blew up: stopped with a diagnosis, its last good checkpoint kept.
+constexpr int diverged = 4;
+
+// CLI11 reads "nan", "inf" and 1e999 as doubles and "" as 0; no option of regolith takes any of
+// them, so every floating-point option of every command is checked here, in one place.
+void require_finite_numbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        if (text.empty()) return "an empty string is not a number";
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(value)) return "'" + text + "' is not a finite number";
+        return {};
+      },
+      "finite number");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().find("FLOAT") != std::string::npos) option->check(finite);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) require_finite_numbers(*sub);
+}
 
 }  // namespace
 
@@ -34,8 +59,16 @@ int main(int argc, char** argv) {
   regolith::app::add_run_command(app);
   regolith::app::add_lune_commands(app);
   regolith::app::add_reproduce_command(app);
+  require_finite_numbers(app);
 
   try {
+    for (int k = 1; k < argc; ++k) {
+      if (argv[k][0] == '\0') {
+        throw CLI::ValidationError(fmt::format(
+            "argument {} is empty (after '{}'): an empty string is neither a value nor a path", k,
+            k > 1 ? argv[k - 1] : "regolith"));
+      }
+    }
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -52,6 +85,9 @@ int main(int argc, char** argv) {
   } catch (const regolith::InputError& e) {
     fmt::print(stderr, "regolith: error: {}\n", e.what());
     return usage_error;
+  } catch (const regolith::sim::RunDiverged& e) {
+    fmt::print(stderr, "regolith: error: {}\n", e.what());
+    return diverged;
   } catch (const std::exception& e) {
     fmt::print(stderr, "regolith: error: {}\n", e.what());
     return 1;

@@ -11,6 +11,8 @@
 #include <toml++/toml.h>
 
 #include "core/input_error.hpp"
+#include "io/input_file.hpp"
+#include "io/output_folder.hpp"
 #include "figures_command.hpp"
 #include "lune/lune_config.hpp"
 #include "lune_cases.hpp"
@@ -38,11 +40,7 @@ constexpr const char* reduced_lune =
     "[body]\ncore_radius = 0.3\nregolith_thickness = 0.1\n[grains]\ncount = 500\n";
 
 std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the config", path.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return io::read_input_file(path, "--config", std::size_t{1} << 24);
 }
 
 toml::table parse_base(const std::string& text, const std::string& source) {
@@ -103,12 +101,18 @@ std::string case_config(const std::string& base, const std::string& source, cons
 std::string seed_suffix(std::size_t k) { return k == 0 ? "" : fmt::format("_seed{}", k + 1); }
 
 void reproduce(const ReproduceOptions& o) {
-  const fs::path out = fs::absolute(o.out);
+  // The folder is checked first; it is this command's own (a second call continues it), locked
+  // while the command runs.
+  io::OutputFolder::check_new(o.out, "reproduce", false, "--out", true);
   const std::string base = o.config.empty() ? std::string(reduced_lune) : read_text(o.config);
   const std::string source = o.config.empty() ? "reproduce base" : o.config;
   const fs::path base_dir =
       o.config.empty() ? fs::current_path() : fs::absolute(o.config).parent_path();
-  fs::create_directories(out);
+  io::OutputFolder folder = io::OutputFolder::claim(o.out, "reproduce", false, "--out", true);
+  for (const char* name : {"settled*/*", "B_*/*", "logs/*", "cases/*", "report.md", "*.png"}) {
+    folder.record(name);
+  }
+  const fs::path out = folder.path();
   // One settled bed per seed (frictionless and cohesionless, so every case of a seed shares it),
   // then every case of every seed; a hold list replaces the spin-up by one hold per spin.
   std::vector<LuneCase> beds, cases;

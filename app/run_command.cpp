@@ -1,120 +1,298 @@
 #include "run_command.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include "core/input_error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/input_file.hpp"
+#include "io/output_folder.hpp"
+#include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "sim/health_check.hpp"
 #include "sim/simulation.hpp"
+#include "stop_on_signals.hpp"
 
 namespace regolith::app {
 
 namespace {
 
 namespace fs = std::filesystem;
+using json = nlohmann::json;
 
 struct RunOptions {
   std::string scene;
   std::string out;
+  std::string resume;
+  bool overwrite = false;
   bool quiet = false;
 };
 
-// Outputs go to a staging folder beside DIR that replaces DIR only when the run has finished,
-// so an interrupted or failed run never leaves partial output in DIR nor damages an earlier one.
-class StagedDirectory {
+// A run's outputs are written into DIR/.partial-run and moved into DIR only when the run has
+// finished, so an interrupted or failed run never leaves partial output among the finished
+// files nor damages an earlier output. The checkpoint there (written at every output and on
+// SIGINT/SIGTERM) lets --resume continue bit for bit.
+constexpr const char* staging_name = ".partial-run";
+constexpr const char* checkpoint_name = "checkpoint.ckpt";
+constexpr int stopped_exit = 3;
+
+// The run's place in its outputs, carried by the checkpoint.
+struct Progress {
+  std::string run_id;
+  std::size_t output_index = 0;
+  std::uint64_t energy_bytes = 0;
+  std::uint64_t contact_bytes = 0;
+  std::vector<std::pair<double, std::string>> series;
+  double reference_total = 0.0;  // the health check's start, so a resume judges the same way
+  double health_scale = 0.0;
+
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(Progress, run_id, output_index, energy_bytes, contact_bytes,
+                                 series, reference_total, health_scale)
+};
+
+std::string scene_identity(const fs::path& scene_file, const sim::ParticleState& bed) {
+  return io::content_hash(io::read_input_file(scene_file, "scene")) + "-" + io::bed_hash(bed);
+}
+
+class SceneRun {
  public:
-  explicit StagedDirectory(const fs::path& target)
-      : target_(fs::absolute(target)),
-        staging_(target_.parent_path() /
-                 fmt::format(".{}.partial-{}", target_.filename().string(), ::getpid())) {
-    fs::create_directories(target_.parent_path());
-    fs::remove_all(staging_);
-    fs::create_directory(staging_);
+  SceneRun(io::OutputFolder folder, io::Scene scene, const RunOptions& o)
+      : folder_(std::move(folder)), settings_(scene.run), o_(o) {
+    staging_ = folder_.path() / staging_name;
+    initial_bed_ = scene.setup.grains;
+    sim_ = std::make_unique<sim::Simulation>(std::move(scene.setup));
   }
-  ~StagedDirectory() {
-    if (!committed_) {
-      std::error_code ignored;
-      fs::remove_all(staging_, ignored);
+
+  // A new run: the staging folder starts empty, the first output and checkpoint come at once.
+  void start(const fs::path& scene_file) {
+    std::error_code ignored;
+    if (fs::is_directory(fs::symlink_status(staging_, ignored))) {
+      for (const auto& entry : fs::directory_iterator(staging_)) {
+        if (entry.is_regular_file() && !entry.is_symlink()) fs::remove(entry.path(), ignored);
+      }
+    } else {
+      fs::create_directory(staging_);
+    }
+    progress_.run_id = io::new_run_id();
+    json& partial = folder_.manifest()["partial"];
+    partial = {{"run_id", progress_.run_id},
+               {"scene", fs::absolute(scene_file).string()},
+               {"scene_identity", scene_identity(scene_file, initial_bed_)}};
+    folder_.save();
+    const sim::EnergyLedger start = sim_->energy();
+    health_.emplace(sim_->state(), start, settings_.max_impact_speed);
+    progress_.reference_total = start.total();
+    progress_.health_scale = health_->scale();
+    energy_.emplace(staging_ / "energy.csv");
+    contacts_.emplace(staging_ / "contacts.csv");
+    write_output();
+    write_checkpoint();
+  }
+
+  void resume(const io::Checkpoint& checkpoint, const std::string& where) {
+    try {
+      progress_ = json::parse(checkpoint.attachments.at("run")).get<Progress>();
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("checkpoint {}: its run state is unreadable ({})", where,
+                                   e.what()));
+    }
+    const std::string expected = folder_.manifest()["partial"].value("run_id", "");
+    if (progress_.run_id != expected) {
+      throw InputError(fmt::format(
+          "checkpoint {}: it belongs to run {}, but this folder's run is {}; refusing it", where,
+          progress_.run_id, expected));
+    }
+    sim_->restore(checkpoint.snapshot);
+    health_.emplace(progress_.reference_total, progress_.health_scale);
+    energy_.emplace(staging_ / "energy.csv", static_cast<std::int64_t>(progress_.energy_bytes));
+    contacts_.emplace(staging_ / "contacts.csv",
+                      static_cast<std::int64_t>(progress_.contact_bytes));
+    if (!o_.quiet) {
+      fmt::print(stderr, "resuming {} at t = {:.6g} s (step {}, output {})\n",
+                 folder_.path().string(), sim_->time(), sim_->steps_taken(),
+                 progress_.output_index);
     }
   }
-  const fs::path& path() const { return staging_; }
-  void commit() {
-    const fs::path old =
-        target_.parent_path() / fmt::format(".{}.old-{}", target_.filename().string(), ::getpid());
-    if (fs::exists(target_)) fs::rename(target_, old);
-    fs::rename(staging_, target_);
-    committed_ = true;
-    std::error_code ignored;
-    fs::remove_all(old, ignored);
+
+  // Returns the exit status: 0 finished, 3 stopped by a signal (checkpoint written).
+  int loop() {
+    const double dt = sim_->time_step();
+    const auto total_steps =
+        static_cast<std::size_t>(std::ceil(settings_.duration / dt - 1e-9));
+    const auto output_every = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::llround(settings_.output_interval / dt)));
+    const std::size_t grains = sim_->state().owned;
+    StopOnSignals signals;
+    using clock = std::chrono::steady_clock;
+    const auto session_start = clock::now();
+    const std::size_t first_step = sim_->steps_taken();
+    auto last_report = session_start;
+    std::size_t warnings_shown = 0;
+    for (std::size_t step = first_step + 1; step <= total_steps; ++step) {
+      sim_->step();
+      if (step % health_every == 0) health_->require(sim_->state(), sim_->energy(), step);
+      if (step % output_every == 0 || step == total_steps) {
+        write_output();
+        write_checkpoint();
+      }
+      for (; warnings_shown < sim_->warnings().size(); ++warnings_shown) {
+        fmt::print(stderr, "warning: {}\n", sim_->warnings()[warnings_shown]);
+      }
+      if (stop_requested().load() && step < total_steps) {
+        write_checkpoint();
+        fmt::print(stderr,
+                   "stopped at t = {:.6g} s after a checkpoint; continue with: regolith run "
+                   "--resume {}\n",
+                   sim_->time(), folder_.path().string());
+        return stopped_exit;
+      }
+      const auto now = clock::now();
+      if (!o_.quiet && (now - last_report > std::chrono::seconds(2) || step == total_steps)) {
+        last_report = now;
+        const double elapsed = std::chrono::duration<double>(now - session_start).count();
+        const double rate = static_cast<double>(step - first_step) / std::max(elapsed, 1e-9);
+        fmt::print(stderr,
+                   "t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s\n",
+                   sim_->time(), settings_.duration,
+                   100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
+                   rate * static_cast<double>(grains),
+                   static_cast<double>(total_steps - step) / rate);
+      }
+    }
+    commit();
+    return 0;
   }
 
  private:
-  fs::path target_;
+  static constexpr std::size_t health_every = 500;
+
+  void write_output() {
+    health_->require(sim_->state(), sim_->energy(), sim_->steps_taken());
+    const std::string stem = fmt::format("grains_{:06d}", progress_.output_index++);
+    io::write_grain_csv(staging_ / (stem + ".csv"), sim_->state());
+    io::write_grain_vtp(staging_ / (stem + ".vtp"), sim_->state());
+    progress_.series.emplace_back(sim_->time(), stem + ".vtp");
+    energy_->append(sim_->energy());
+    contacts_->append(sim_->time(), sim_->last_tally(), sim_->state().owned,
+                      sim_->neighbors().builds());
+  }
+
+  void write_checkpoint() {
+    health_->require(sim_->state(), sim_->energy(), sim_->steps_taken());
+    energy_->file().sync();
+    contacts_->file().sync();
+    progress_.energy_bytes = energy_->file().size();
+    progress_.contact_bytes = contacts_->file().size();
+    io::write_checkpoint(staging_ / checkpoint_name, sim_->snapshot(),
+                         {{"run", json(progress_).dump()}});
+  }
+
+  // The finished run's files replace the earlier output's (only the files that one wrote), then
+  // the manifest, written last, says the folder holds a complete output.
+  void commit() {
+    io::PvdSeries series;
+    for (const auto& [time, file] : progress_.series) series.add(time, file);
+    series.write(staging_ / "grains.pvd");
+    std::error_code ignored;
+    fs::remove(staging_ / checkpoint_name, ignored);
+    const json partial = folder_.manifest()["partial"];
+    if (folder_.manifest().value("complete", false)) folder_.remove_recorded_files();
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(staging_)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    json files = json::array({io::manifest_file_name, io::lock_file_name});
+    for (const auto& name : names) {
+      fs::rename(staging_ / name, folder_.path() / name);
+      files.push_back(name);
+    }
+    fs::remove(staging_, ignored);
+    io::sync_directory(folder_.path());
+    json& m = folder_.manifest();
+    m["files"] = files;
+    m["run_id"] = partial.value("run_id", "");
+    m["scene"] = partial.value("scene", "");
+    m["scene_identity"] = partial.value("scene_identity", "");
+    m.erase("partial");
+    folder_.complete();
+    if (!o_.quiet) fmt::print(stderr, "wrote {}\n", folder_.path().string());
+  }
+
+  io::OutputFolder folder_;
+  io::RunSettings settings_;
+  const RunOptions& o_;
   fs::path staging_;
-  bool committed_ = false;
+  sim::ParticleState initial_bed_;
+  std::unique_ptr<sim::Simulation> sim_;
+  Progress progress_;
+  std::optional<sim::HealthCheck> health_;
+  std::optional<io::EnergyCsv> energy_;
+  std::optional<io::ContactCsv> contacts_;
 };
 
-void run_scene(const RunOptions& o) {
-  io::Scene scene = io::load_scene(o.scene);  // all validation happens before DIR is touched
-  const io::RunSettings settings = scene.run;
-  auto sim = std::make_unique<sim::Simulation>(std::move(scene.setup));
-  const double dt = sim->time_step();
-  const auto total_steps = static_cast<std::size_t>(std::ceil(settings.duration / dt - 1e-9));
-  const auto output_every = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::llround(settings.output_interval / dt)));
-  const std::size_t grains = sim->state().owned;
-  if (!o.quiet) {
-    fmt::print(stderr, "regolith run: {} grains, {:.6g} s simulated in {} steps\n", grains,
-               settings.duration, total_steps);
-    fmt::print(stderr, "time step: {}\n", settings.time_step_reason);
-  }
+void announce(const io::Scene& scene, std::size_t grains, const RunOptions& o) {
+  if (o.quiet) return;
+  const double dt = scene.setup.options.time_step;
+  fmt::print(stderr, "regolith run: {} grains, {:.6g} s simulated in {} steps\n", grains,
+             scene.run.duration,
+             static_cast<std::size_t>(std::ceil(scene.run.duration / dt - 1e-9)));
+  fmt::print(stderr, "time step: {}\n", scene.run.time_step_reason);
+}
 
-  StagedDirectory dir(o.out);
-  io::EnergyCsv energy(dir.path() / "energy.csv");
-  io::ContactCsv contacts(dir.path() / "contacts.csv");
-  io::PvdSeries series;
-  std::size_t output_index = 0;
-  auto write_output = [&] {
-    const std::string stem = fmt::format("grains_{:06d}", output_index++);
-    io::write_grain_csv(dir.path() / (stem + ".csv"), sim->state());
-    io::write_grain_vtp(dir.path() / (stem + ".vtp"), sim->state());
-    series.add(sim->time(), stem + ".vtp");
-    energy.append(sim->energy());
-    contacts.append(sim->time(), sim->last_tally(), grains, sim->neighbors().builds());
-  };
-  write_output();
+int start_run(const RunOptions& o) {
+  if (o.scene.empty() || o.out.empty()) throw InputError("give SCENE and --out DIR (or --resume DIR)");
+  io::require_regular_file(o.scene, "scene");
+  // Everything is checked before DIR is touched: the scene, then the folder.
+  io::Scene scene = io::load_scene(o.scene);
+  io::OutputFolder::check_new(o.out, "run", o.overwrite);
+  announce(scene, scene.setup.grains.owned, o);
+  io::OutputFolder folder = io::OutputFolder::claim(o.out, "run", o.overwrite);
+  SceneRun run(std::move(folder), std::move(scene), o);
+  run.start(o.scene);
+  return run.loop();
+}
 
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto last_report = start;
-  std::size_t warnings_shown = 0;
-  for (std::size_t step = 1; step <= total_steps; ++step) {
-    sim->step();
-    if (step % output_every == 0 || step == total_steps) write_output();
-    for (; warnings_shown < sim->warnings().size(); ++warnings_shown) {
-      fmt::print(stderr, "warning: {}\n", sim->warnings()[warnings_shown]);
-    }
-    const auto now = clock::now();
-    if (!o.quiet && (now - last_report > std::chrono::seconds(2) || step == total_steps)) {
-      last_report = now;
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double rate = static_cast<double>(step) / std::max(elapsed, 1e-9);
-      fmt::print(stderr, "t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s\n",
-                 sim->time(), settings.duration,
-                 100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
-                 rate * static_cast<double>(grains),
-                 static_cast<double>(total_steps - step) / rate);
-    }
+int resume_run(const RunOptions& o) {
+  if (!o.scene.empty() || !o.out.empty()) {
+    throw InputError("--resume DIR takes no SCENE nor --out: the run's scene is in its manifest");
   }
-  series.write(dir.path() / "grains.pvd");
-  dir.commit();
-  if (!o.quiet) fmt::print(stderr, "wrote {}\n", fs::absolute(o.out).string());
+  io::OutputFolder folder = io::OutputFolder::reopen(o.resume, "run");
+  const json partial = folder.manifest().value("partial", json());
+  if (!partial.is_object()) {
+    throw InputError(fmt::format("--resume {}: no unfinished run there (its output is complete)",
+                                 o.resume));
+  }
+  const fs::path scene_file = partial.value("scene", "");
+  io::Scene scene = io::load_scene(scene_file);
+  if (scene_identity(scene_file, scene.setup.grains) != partial.value("scene_identity", "")) {
+    throw InputError(fmt::format(
+        "--resume {}: the scene {} (or its grains file) has changed since the run started; "
+        "resuming it would mix two runs (start a new run instead)",
+        o.resume, scene_file.string()));
+  }
+  const fs::path staging = folder.path() / staging_name;
+  io::remove_stale_temporaries(staging);
+  const fs::path file = staging / checkpoint_name;
+  io::require_regular_file(file, "checkpoint");
+  io::Checkpoint checkpoint = io::read_checkpoint_file(file);
+  announce(scene, scene.setup.grains.owned, o);
+  scene.setup.grains = checkpoint.snapshot.grains;
+  scene.setup.grains.clear_ghosts();
+  SceneRun run(std::move(folder), std::move(scene), o);
+  run.resume(checkpoint, file.string());
+  return run.loop();
 }
 
 }  // namespace
@@ -125,13 +303,21 @@ void add_run_command(CLI::App& app) {
       "run",
       "Run a DEM scene (TOML) and write grain states (CSV, VTK .vtp/.pvd), energy.csv and "
       "contacts.csv");
-  run->add_option("scene", o->scene, "Scene file (TOML); see examples/")
-      ->required()
-      ->check(CLI::ExistingFile);
-  run->add_option("--out", o->out, "Output folder (replaced only when the run completes)")
-      ->required();
+  run->add_option("scene", o->scene, "Scene file (TOML); see examples/");
+  run->add_option("--out", o->out,
+                  "Output folder: new, empty, or an earlier run's (with --overwrite); the "
+                  "outputs appear in it only when the run completes");
+  run->add_option("--resume", o->resume,
+                  "Continue the interrupted run in this folder (stopped by SIGINT/SIGTERM or "
+                  "killed), bit for bit");
+  run->add_flag("--overwrite", o->overwrite,
+                "Replace the earlier run output in --out (only the files it wrote; once the new "
+                "run has completed)");
   run->add_flag("--quiet", o->quiet, "No progress lines");
-  run->callback([o] { run_scene(*o); });
+  run->callback([o] {
+    const int status = o->resume.empty() ? start_run(*o) : resume_run(*o);
+    if (status != 0) throw CLI::RuntimeError(status);
+  });
 }
 
 }  // namespace regolith::app

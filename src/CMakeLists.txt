@@ -18,7 +18,11 @@ add_library(regolith_theory
 target_link_libraries(regolith_theory PUBLIC regolith_core PRIVATE regolith_warnings)
 
 add_library(regolith_io
+  io/append_file.cpp
   io/atomic_file.cpp
+  io/input_file.cpp
+  io/folder_lock.cpp
+  io/output_folder.cpp
   io/csv_reader.cpp
   io/lcdb_catalog.cpp
   io/record_format.cpp
@@ -33,6 +37,7 @@ add_library(regolith_dem
   dynamics/stokes_drag.cpp
   dynamics/wall.cpp
   neighbor/neighbor_list.cpp
+  sim/health_check.cpp
   sim/leapfrog.cpp
   sim/particle_state.cpp
   sim/simulation.cpp
@@ -48,6 +53,7 @@ target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE OpenMP::OpenMP_C
 add_library(regolith_dem_io
   io/checkpoint.cpp
   io/contact_table.cpp
+  io/run_identity.cpp
   io/run_output.cpp
   io/scene.cpp
   io/toml_reader.cpp

@@ -133,7 +133,7 @@ def test_existing_run_and_finished_run_are_protected(cli, uninterrupted):
     a, _ = uninterrupted
     before = (a / "final_grains.csv").read_bytes()
     proc = run(cli, "simulate", str(TINY), "--out", str(a))
-    assert proc.returncode == 2 and "already holds a run" in proc.stderr
+    assert proc.returncode == 2 and "already holds a lune output" in proc.stderr
     proc = run(cli, "simulate", "--resume", str(a))
     assert proc.returncode == 2 and "has finished" in proc.stderr
     assert (a / "final_grains.csv").read_bytes() == before
@@ -165,7 +165,7 @@ def test_only_corrupt_checkpoints_refuse_the_resume(cli, tmp_path):
         checkpoint.write_bytes(bytes(data))
     proc = run(cli, "settle", "--resume", str(b))
     assert proc.returncode == 2
-    assert "checksum mismatch" in proc.stderr and "no readable checkpoint" in proc.stderr
+    assert "checksum mismatch" in proc.stderr and "no usable checkpoint" in proc.stderr
 
 
 def test_fast_spin_lofts_grains_onto_escape_orbits_and_loses_them(cli, tmp_path, uninterrupted):

@@ -1,5 +1,7 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -10,6 +12,7 @@
 
 #include "core/input_error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/input_file.hpp"
 
 namespace regolith::io {
 
@@ -140,9 +143,7 @@ void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s,
 }
 
 Checkpoint read_checkpoint_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("checkpoint {}: cannot open the file", path.string()));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = read_input_file(path, "checkpoint");
   Reader header(bytes, path.string());
   char m[8];
   for (char& c : m) c = header.value<char>();
@@ -202,6 +203,26 @@ Checkpoint read_checkpoint_file(const std::filesystem::path& path) {
       g.owned != n) {
     r.fail("inconsistent grain arrays");
   }
+  // A file can pass its checksum and still hold what no run could continue from (written by a
+  // run that went wrong, or forged): refuse it here, so the caller tries an older one.
+  std::vector<std::uint64_t> ids(g.id.begin(), g.id.end());
+  std::sort(ids.begin(), ids.end());
+  if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) r.fail("two grains share an id");
+  auto finite = [](const Vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!finite(g.position[i]) || !finite(g.velocity[i]) || !finite(g.angular_velocity[i]) ||
+        !finite(g.force[i]) || !finite(g.torque[i])) {
+      r.fail(fmt::format("grain {} has a non-finite position, velocity, spin or force", g.id[i]));
+    }
+    if (!(g.radius[i] > 0.0) || !std::isfinite(g.radius[i]) || !(g.mass[i] > 0.0) ||
+        !std::isfinite(g.mass[i]) || !std::isfinite(g.inverse_mass[i]) ||
+        !std::isfinite(g.inverse_inertia[i]) || g.fixed[i] > 1) {
+      r.fail(fmt::format("grain {} has an impossible radius, mass or fixed flag", g.id[i]));
+    }
+  }
+  if (!std::isfinite(s.time) || s.time < 0.0) r.fail("its time is not a finite time >= 0");
   return file;
 }
 

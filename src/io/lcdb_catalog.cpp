@@ -3,10 +3,12 @@
 #include <array>
 #include <charconv>
 #include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "core/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/csv_reader.hpp"
 
 namespace regolith::io {
@@ -44,8 +46,7 @@ QualityCode QualityCode::parse(std::string_view code, std::string_view what) {
 std::string QualityCode::text() const { return std::string(quality_codes[rank_]); }
 
 CatalogSelection read_lcdb_catalog(const std::filesystem::path& path, const CatalogFilter& filter) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("--catalog {}: cannot open the file", path.string()));
+  std::istringstream in(read_input_file(path, "--catalog", std::size_t{1} << 30));
   CsvReader reader(in, path.string());
   reader.read_header();
 

@@ -12,16 +12,6 @@
 
 namespace regolith::io {
 
-namespace {
-
-std::ofstream open_or_throw(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
-  return out;
-}
-
-}  // namespace
-
 void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& s) {
   std::ostringstream out;  // written whole, then renamed into place
   out << grain_csv_header << '\n';
@@ -98,8 +88,9 @@ void PvdSeries::write(const std::filesystem::path& path) const {
   write_file_atomically(path, out.str());
 }
 
-EnergyCsv::EnergyCsv(const std::filesystem::path& path) : out_(open_or_throw(path)) {
-  out_ << energy_csv_header << '\n';
+EnergyCsv::EnergyCsv(const std::filesystem::path& path, std::int64_t resume_at)
+    : out_(path, resume_at) {
+  if (resume_at < 0) out_.append(std::string(energy_csv_header) + "\n");
 }
 
 const char* const energy_csv_header =
@@ -120,23 +111,23 @@ std::string energy_csv_row(const sim::EnergyLedger& e) {
       e.supplied, e.total());
 }
 
-void EnergyCsv::append(const sim::EnergyLedger& e) {
-  out_ << energy_csv_row(e) << '\n';
-  out_.flush();
-}
+void EnergyCsv::append(const sim::EnergyLedger& e) { out_.append(energy_csv_row(e) + "\n"); }
 
-ContactCsv::ContactCsv(const std::filesystem::path& path) : out_(open_or_throw(path)) {
-  out_ << "time_s,grain_contacts,wall_contacts,coordination_number,max_overlap_over_radius,"
-          "neighbor_list_builds\n";
+ContactCsv::ContactCsv(const std::filesystem::path& path, std::int64_t resume_at)
+    : out_(path, resume_at) {
+  if (resume_at < 0) {
+    out_.append(
+        "time_s,grain_contacts,wall_contacts,coordination_number,max_overlap_over_radius,"
+        "neighbor_list_builds\n");
+  }
 }
 
 void ContactCsv::append(double time, const contact::ContactTally& t, std::size_t grains,
                         std::size_t builds) {
   const double z =
       grains ? 2.0 * static_cast<double>(t.contacts) / static_cast<double>(grains) : 0.0;
-  out_ << fmt::format("{:.9g},{},{},{:.6g},{:.6g},{}\n", time, t.contacts, t.wall_contacts, z,
-                      t.max_overlap_ratio, builds);
-  out_.flush();
+  out_.append(fmt::format("{:.9g},{},{},{:.6g},{:.6g},{}\n", time, t.contacts, t.wall_contacts, z,
+                          t.max_overlap_ratio, builds));
 }
 
 }  // namespace regolith::io

@@ -1,11 +1,12 @@
 #pragma once
 
 #include <filesystem>
-#include <fstream>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "contact/contact_tally.hpp"
+#include "io/append_file.hpp"
 #include "sim/energy_ledger.hpp"
 #include "sim/particle_state.hpp"
 
@@ -48,25 +49,28 @@ class PvdSeries {
 extern const char* const energy_csv_header;
 std::string energy_csv_row(const sim::EnergyLedger& ledger);
 
-/// energy.csv: one row per output, every ledger entry in joules.
+/// energy.csv: one row per output, every ledger entry in joules. `resume_at` >= 0 continues a
+/// file cut back to that many bytes (the size its checkpoint recorded); < 0 starts a new one.
 class EnergyCsv {
  public:
-  explicit EnergyCsv(const std::filesystem::path& path);
+  explicit EnergyCsv(const std::filesystem::path& path, std::int64_t resume_at = -1);
   void append(const sim::EnergyLedger& ledger);
+  AppendFile& file() { return out_; }
 
  private:
-  std::ofstream out_;
+  AppendFile out_;
 };
 
 /// contacts.csv: contact counts, coordination number, largest overlap, neighbour-list builds.
 class ContactCsv {
  public:
-  explicit ContactCsv(const std::filesystem::path& path);
+  explicit ContactCsv(const std::filesystem::path& path, std::int64_t resume_at = -1);
   void append(double time, const contact::ContactTally& tally, std::size_t grains,
               std::size_t list_builds);
+  AppendFile& file() { return out_; }
 
  private:
-  std::ofstream out_;
+  AppendFile out_;
 };
 
 }  // namespace regolith::io

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <optional>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "dynamics/wall.hpp"
 #include "io/contact_table.hpp"
 #include "io/csv_reader.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_reader.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "sim/time_step.hpp"
@@ -34,8 +36,11 @@ struct GrainInput {
 };
 
 void check_grain(const GrainInput& g) {
+  // Upper bounds far beyond any grain (osmium is 22590 kg/m^3) that keep mass and inertia finite.
   require_positive(g.where + " radius", g.radius, "m");
   require_positive(g.where + " density", g.density, "kg/m^3");
+  require_open_interval(g.where + " radius", g.radius, 0.0, 1e4, "m");
+  require_open_interval(g.where + " density", g.density, 0.0, 1e5, "kg/m^3");
   if (g.fixed && (g.v != Vec3{} || g.w != Vec3{})) {
     // A fixed grain keeps its velocity; a non-zero one would make it drift through the scene.
     throw InputError(fmt::format("{}: a fixed grain must have zero velocity and spin", g.where));
@@ -43,8 +48,7 @@ void check_grain(const GrainInput& g) {
 }
 
 std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("grains.file = {}: cannot open the file", path.string()));
+  std::istringstream in(read_input_file(path, "grains.file ="));
   CsvReader reader(in, path.string());
   reader.read_header();
   const char* names[] = {"x_m",      "y_m",      "z_m",      "vx_m_s",   "vy_m_s",        "vz_m_s",
@@ -121,8 +125,9 @@ void check_initial_overlaps(const sim::ParticleState& state, double tolerance,
 
 Scene load_scene(const std::filesystem::path& path) {
   toml::table root;
+  const std::string text = read_input_file(path, "scene", std::size_t{1} << 28);
   try {
-    root = toml::parse_file(path.string());
+    root = toml::parse(text, path.string());
   } catch (const toml::parse_error& e) {
     throw InputError(
         fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
@@ -140,6 +145,7 @@ Scene load_scene(const std::filesystem::path& path) {
   const double max_impact_speed = run.number("max_impact_speed", 1.0);
   require_positive(run.where("max_impact_speed") + run.key_path("max_impact_speed"),
                    max_impact_speed, "m/s");
+  scene.run.max_impact_speed = max_impact_speed;
   const double overlap_tolerance = run.number("overlap_tolerance", 1e-3);
   require_non_negative(run.where("overlap_tolerance") + run.key_path("overlap_tolerance"),
                        overlap_tolerance);

@@ -14,6 +14,7 @@ struct RunSettings {
   double duration = 0.0;         ///< [s] simulated time
   double output_interval = 0.0;  ///< [s] between outputs
   std::string time_step_reason;  ///< how the time step was chosen
+  double max_impact_speed = 1.0; ///< [m/s] the fastest impact the time step allows for
 };
 
 struct Scene {

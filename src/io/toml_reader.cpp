@@ -106,6 +106,12 @@ Vec3 TomlReader::vector(std::string_view key, Vec3 fallback) {
     throw InputError(fmt::format("{}{}: must be an array of three numbers, e.g. [0.0, 0.0, -9.81]",
                                  where(key), key_path(key)));
   }
+  for (double v : values) {
+    if (!std::isfinite(v)) {
+      throw InputError(fmt::format("{}{} = [{}, {}, {}]: every entry must be a finite number",
+                                   where(key), key_path(key), values[0], values[1], values[2]));
+    }
+  }
   return {values[0], values[1], values[2]};
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
 #include "io/contact_table.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_reader.hpp"
 #include "scenario/dem_bond_number.hpp"
 #include "theory/first_failure.hpp"
@@ -113,6 +115,7 @@ LuneConfig read(const toml::table& root, const std::string& source,
   c.body.core_radius = positive(body, "core_radius", c.body.core_radius, "m");
   c.body.regolith_thickness = positive(body, "regolith_thickness", c.body.regolith_thickness, "m");
   c.body.grain_density = positive(body, "grain_density", c.body.grain_density, "kg/m^3");
+  require_open_interval(at(body, "grain_density"), c.body.grain_density, 0.0, 1e5, "kg/m^3");
   c.body.filling_fraction = body.number("filling_fraction", c.body.filling_fraction);
   require_open_interval(at(body, "filling_fraction"), c.body.filling_fraction, 0.0, 1.0);
   body.finish();
@@ -240,13 +243,15 @@ LuneConfig read(const toml::table& root, const std::string& source,
     }
     std::filesystem::path file = std::filesystem::path(dir) / "calibration.json";
     if (file.is_relative()) file = base / file;
-    std::ifstream in(file);
-    if (!in) {
-      throw InputError(fmt::format("{}: cannot open {} (made by regolith calibrate --out DIR)",
-                                   at(run, "calibration"), file.string()));
+    std::string text;
+    try {
+      text = io::read_input_file(file, "calibration", std::size_t{1} << 24);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {} (made by regolith calibrate --out DIR)",
+                                   at(run, "calibration"), e.what()));
     }
     try {
-      theta_deg = nlohmann::json::parse(in).at("angle_deg").get<double>();
+      theta_deg = nlohmann::json::parse(text).at("angle_deg").get<double>();
     } catch (const std::exception& e) {
       throw InputError(fmt::format("{}: {} has no readable angle_deg ({})", at(run, "calibration"),
                                    file.string(), e.what()));
@@ -319,11 +324,60 @@ LuneConfig parse_lune_config(const std::string& text, const std::string& source,
 }
 
 LuneConfig load_lune_config(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the config file", path.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_lune_config(text.str(), path.string(), path.parent_path());
+  const std::string text = io::read_input_file(path, "config", std::size_t{1} << 24);
+  toml::table root;
+  try {
+    root = toml::parse(text, path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(
+        fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
+  }
+  // An empty file would otherwise run the full 5000-grain default for hours.
+  if (root.empty()) {
+    throw InputError(fmt::format(
+        "{}: nothing configured (the file has no keys); for the paper's default lune give "
+        "examples/lune/paper_lune.toml",
+        path.string()));
+  }
+  return read(root, path.string(), path.parent_path());
+}
+
+namespace {
+
+void flatten(const toml::table& table, const std::string& prefix,
+             std::map<std::string, std::string>& out) {
+  for (const auto& [key, node] : table) {
+    const std::string name = prefix.empty() ? std::string(key.str())
+                                            : fmt::format("{}.{}", prefix, key.str());
+    if (const toml::table* sub = node.as_table()) {
+      flatten(*sub, name, out);
+    } else {
+      std::ostringstream text;
+      node.visit([&](const auto& value) { text << value; });
+      out[name] = text.str();
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<ConfigChange> changed_keys(const std::string& before, const std::string& after) {
+  std::map<std::string, std::string> a, b;
+  flatten(toml::parse(before), "", a);
+  flatten(toml::parse(after), "", b);
+  std::vector<ConfigChange> changes;
+  for (const auto& [key, value] : a) {
+    const auto it = b.find(key);
+    if (it == b.end()) {
+      changes.push_back({key, value, "(absent)"});
+    } else if (it->second != value) {
+      changes.push_back({key, value, it->second});
+    }
+  }
+  for (const auto& [key, value] : b) {
+    if (!a.count(key)) changes.push_back({key, "(absent)", value});
+  }
+  return changes;
 }
 
 std::string resolved_toml(const LuneConfig& c) {

@@ -130,4 +130,11 @@ LuneConfig parse_lune_config(const std::string& text, const std::string& source,
 /// that load_lune_config reads back to the same config.
 std::string resolved_toml(const LuneConfig& config);
 
+/// A key whose value differs between two resolved configs (dotted key, values as TOML text).
+struct ConfigChange {
+  std::string key, before, after;
+};
+/// The keys that differ between two TOML texts (tables flattened to dotted keys).
+std::vector<ConfigChange> changed_keys(const std::string& before, const std::string& after);
+
 }  // namespace regolith::lune

@@ -23,6 +23,9 @@
 #include "dynamics/stokes_drag.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/input_file.hpp"
+#include "io/output_folder.hpp"
+#include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "lune/failure_watch.hpp"
@@ -30,6 +33,7 @@
 #include "lune/spin_protocol.hpp"
 #include "scenario/dem_bond_number.hpp"
 #include "scenario/rotating_frame.hpp"
+#include "sim/health_check.hpp"
 #include "sim/simulation.hpp"
 #include "sim/time_step.hpp"
 
@@ -145,13 +149,23 @@ struct DriverState {
   json stages_done = json::array();
   json settled;               // the settled bed's measures, once settled
   double wall_seconds = 0.0;  // of the earlier sessions of this run
+  bool settled_start = false;  // the run began from run.settled's bed
+  // The run's identity: a resume accepts only checkpoints of this run and of this config.
+  std::string run_id;
+  std::string config_hash;
+  std::string bed_hash;
+  // The health check's reference for the current stage (its start's total energy and scale).
+  double health_total = 0.0;
+  double health_scale = 0.0;
 
   NLOHMANN_DEFINE_TYPE_INTRUSIVE(DriverState, stage, started, with_run, stage_start_time,
                                  stage_start_step, time_step, lid, start_half_width,
                                  mechanical_before, next_snapshot_time, next_checkpoint_time,
                                  snapshot_index, lost, lost_mass_north, lost_mass_south,
                                  energy_rows, events, lost_rows, pvd, profile_rows, frozen_at,
-                                 next_profile_time, watch, stages_done, settled, wall_seconds)
+                                 next_profile_time, watch, stages_done, settled, wall_seconds,
+                                 settled_start, run_id, config_hash, bed_hash, health_total,
+                                 health_scale)
 
   static DriverState from(const io::Attachments& a, const std::string& where) {
     try {
@@ -166,6 +180,30 @@ struct DriverState {
 const char* const lost_header =
     "step,time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,mass_kg,"
     "latitude_deg,tag";
+
+sim::Snapshot load_settled_bed(const LuneConfig& c_) {
+  fs::path dir = c_.run.settled;
+  if (dir.is_relative()) dir = c_.base_directory / dir;
+  const fs::path file = dir / "settled.ckpt";
+  io::Checkpoint settled = io::read_checkpoint_file(file);
+  const auto it = settled.attachments.find("config");
+  if (it == settled.attachments.end()) {
+    throw InputError(fmt::format("{}: not a settled bed (no config attached)", file.string()));
+  }
+  const LuneConfig bed = parse_lune_config(it->second, file.string() + " (its config)", dir);
+  auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::abs(b); };
+  if (differs(bed.body.core_radius, c_.body.core_radius) ||
+      differs(bed.body.regolith_thickness, c_.body.regolith_thickness) ||
+      differs(bed.body.grain_density, c_.body.grain_density) ||
+      differs(bed.body.filling_fraction, c_.body.filling_fraction) ||
+      differs(bed.width_angle, c_.width_angle) || bed.grains.count != c_.grains.count) {
+    throw InputError(fmt::format(
+        "run.settled = {}: that bed was settled for another body, lune or grain count "
+        "([body], [grains].count, [lune] must match the settle config)",
+        c_.run.settled));
+  }
+  return settled.snapshot;
+}
 
 class Progress {
  public:
@@ -201,39 +239,74 @@ class Progress {
 
 class Driver {
  public:
-  Driver(LuneConfig config, fs::path out, DriverOptions options)
-      : c_(std::move(config)), out_(std::move(out)), o_(options), progress_(o_) {}
+  Driver(LuneConfig config, fs::path out, DriverOptions options, io::OutputFolder* folder)
+      : c_(std::move(config)), out_(std::move(out)), o_(options), progress_(o_), folder_(folder) {}
 
-  DriverResult start() {
+  void set_lattice(const Lattice& lattice) {
+    d_.lid = lattice.top + c_.grains.diameter_max;
+    d_.start_half_width = lattice.start_half_width;
+  }
+
+  // A new run from its first state (the lattice, or the settled bed of run.settled). The first
+  // checkpoint is written before the first step, so a run killed at any moment can resume.
+  DriverResult start(sim::Snapshot first, bool from_settled, const std::string& resolved) {
     d_.with_run = o_.with_run;
     plan_ = plan_stages(c_, d_.with_run);
-    if (plan_.empty()) {
-      throw InputError(fmt::format(
-          "{}: nothing to do: {}", c_.source,
-          c_.run.settled.empty() ? "run.enabled = false"
-                                 : "run.settled names a settled bed, so there is nothing to settle "
-                                   "(use regolith simulate)"));
-    }
-    sim::Snapshot first;
-    if (c_.run.settled.empty()) {
-      Lattice lattice = initial_lattice(c_);
-      d_.lid = lattice.top + c_.grains.diameter_max;
-      d_.start_half_width = lattice.start_half_width;
-      first.grains = std::move(lattice.grains);
-    } else {
-      first = load_settled();
+    if (from_settled) {
       first.dissipated = {};  // this run's ledger starts here
-      settled_start_ = true;
+      d_.settled_start = true;
       d_.lid = 0.0;
     }
+    d_.run_id = io::new_run_id();
+    d_.config_hash = io::content_hash(resolved);
+    d_.bed_hash = io::bed_hash(first.grains);
+    folder_->manifest()["run_id"] = d_.run_id;
+    folder_->manifest()["config_hash"] = d_.config_hash;
+    folder_->manifest()["bed_hash"] = d_.bed_hash;
+    folder_->save();
     announce();
     d_.stage = 0;
     d_.started = false;
+    write_checkpoint(first);
     return loop(std::move(first));
   }
 
-  DriverResult resume(const io::Checkpoint& checkpoint, const std::string& where) {
+  // Everything a resume checks before it runs a step: the checkpoint is this run's, of this
+  // config (or of one whose edits are allowed and accepted). InputError refuses it by name.
+  void prepare_resume(const io::Checkpoint& checkpoint, const std::string& where,
+                      const std::string& resolved_now) {
     d_ = DriverState::from(checkpoint.attachments, where);
+    const std::string folder_run = folder_->manifest().value("run_id", "");
+    if (d_.run_id.empty() || d_.run_id != folder_run) {
+      throw InputError(fmt::format(
+          "checkpoint {}: it belongs to {}, not to this folder's run {}", where,
+          d_.run_id.empty() ? "a run without an id" : "run " + d_.run_id, folder_run));
+    }
+    const std::string hash_now = io::content_hash(resolved_now);
+    if (hash_now != d_.config_hash) {
+      const auto at_checkpoint = checkpoint.attachments.find("config");
+      if (at_checkpoint == checkpoint.attachments.end()) {
+        throw InputError(fmt::format("checkpoint {}: carries no config to compare with", where));
+      }
+      const auto changes = changed_keys(at_checkpoint->second, resolved_now);
+      std::vector<std::string> refused, accepted;
+      for (const auto& change : changes) {
+        const auto& allowed = resumable_config_changes();
+        const bool ok = std::find(allowed.begin(), allowed.end(), change.key) != allowed.end();
+        (ok ? accepted : refused)
+            .push_back(fmt::format("{} {} -> {}", change.key, change.before, change.after));
+      }
+      if (!refused.empty() || !o_.accept_config_change) {
+        throw InputError(fmt::format(
+            "{}: edited since checkpoint {} ({}); {}", (out_ / "config.resolved.toml").string(),
+            fs::path(where).filename().string(), fmt::join(refused.empty() ? accepted : refused, "; "),
+            refused.empty() ? "resume with --accept-config-change to continue with the edit"
+                            : fmt::format("only {} may change in a resume; start a new run",
+                                          fmt::join(resumable_config_changes(), ", "))));
+      }
+      config_changes_ = accepted;
+      d_.config_hash = hash_now;
+    }
     if (!d_.watch.empty()) {
       watch_.emplace(c_);
       watch_->load(d_.watch);
@@ -241,8 +314,15 @@ class Driver {
     plan_ = plan_stages(c_, d_.with_run);
     if (d_.stage > plan_.size())
       throw InputError(fmt::format("checkpoint {}: no such stage", where));
+  }
+
+  DriverResult resume(const io::Checkpoint& checkpoint, const std::string& where) {
     event(checkpoint.snapshot.steps, checkpoint.snapshot.time, "resumed",
           {{"checkpoint", fs::path(where).filename().string()}});
+    if (!config_changes_.empty()) {
+      event(checkpoint.snapshot.steps, checkpoint.snapshot.time, "config_changed",
+            {{"changes", config_changes_}});
+    }
     progress_.message(fmt::format("resuming {} at t = {:.6g} s (stage {} of {}, {})", out_.string(),
                                   checkpoint.snapshot.time, d_.stage + 1, plan_.size(),
                                   d_.stage < plan_.size() ? plan_[d_.stage].name : "done"));
@@ -261,6 +341,7 @@ class Driver {
       } else {
         sim_ = build(st, state.grains);
         sim_->restore(state);
+        health_.emplace(d_.health_total, d_.health_scale);
       }
       if (run_stage(st) == DriverResult::stopped) return DriverResult::stopped;
       state = end_stage(st);
@@ -298,9 +379,12 @@ class Driver {
     sim_ = build(st, g);
     if (d_.stage > 0) {
       sim_->continue_from(state, d_.mechanical_before);
-    } else if (settled_start_) {
+    } else if (d_.settled_start) {
       sim_->continue_from(state);
     }
+    health_.emplace(sim_->state(), sim_->energy(), st.max_impact_speed);
+    d_.health_total = health_->reference_total();
+    d_.health_scale = health_->scale();
     d_.started = true;
     json details = {{"gravity_m_s2", st.gravity > 0.0 ? st.gravity : c_.body.surface_gravity()},
                     {"time_step_s", d_.time_step},
@@ -400,6 +484,7 @@ class Driver {
   }
 
   sim::Snapshot end_stage(const StageSpec& st) {
+    require_healthy();
     sim::Snapshot s = sim_->snapshot();
     d_.mechanical_before = sim_->energy().mechanical();
     write_energy_row();
@@ -553,6 +638,7 @@ class Driver {
 
   // Mean horizontal speed in 60 bins of 3 deg of latitude (the paper's speed profile).
   void speed_profile() {
+    require_healthy();
     const sim::ParticleState& g = sim_->state();
     constexpr std::size_t bins = latitude_bins;
     std::vector<double> sum(bins, 0.0);
@@ -598,6 +684,9 @@ class Driver {
       if (g.position[i].z > c_.run.escape_height) leaving[i] = 1, any = true;
     }
     if (!any) return;
+    if (auto bad = sim::nonfinite_grain(g)) {
+      require_healthy();
+    }
     const sim::ParticleState gone = sim_->remove_grains(leaving);
     for (std::size_t i = 0; i < gone.owned; ++i) {
       const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
@@ -624,7 +713,21 @@ class Driver {
     d_.events += e.dump() + "\n";  // on disk with the other logs (flush_logs)
   }
 
+  // Before any output: a run that went non-finite or blew up stops here, with its last good
+  // checkpoint kept and the diagnosis in events.jsonl.
+  void require_healthy() {
+    if (!health_) return;
+    try {
+      health_->require(sim_->state(), sim_->energy(), sim_->steps_taken());
+    } catch (const sim::RunDiverged& e) {
+      event(sim_->steps_taken(), sim_->time(), "diverged", {{"diagnosis", e.what()}});
+      flush_logs();
+      throw;
+    }
+  }
+
   void write_energy_row() {
+    require_healthy();
     const std::string stage = d_.stage < plan_.size() ? plan_[d_.stage].name : "done";
     const double spin = current_spin();
     d_.energy_rows += fmt::format("{},{},{:.9g},{:.6g},{}\n", sim_->steps_taken(), stage, spin,
@@ -663,6 +766,7 @@ class Driver {
   }
 
   void snapshot_output(const sim::ParticleState* grains = nullptr, double time = -1.0) {
+    if (!grains) require_healthy();
     const sim::ParticleState& g = grains ? *grains : sim_->state();
     if (time < 0.0) time = sim_->time();
     io::GrainScalar latitude{"latitude_deg", {}};
@@ -677,12 +781,17 @@ class Driver {
   }
 
   void write_checkpoint(const sim::Snapshot& s) {
+    if (auto bad = sim::nonfinite_grain(s.grains)) {
+      throw sim::RunDiverged(fmt::format("the run diverged at step {}, t = {:.9g} s: {}", s.steps,
+                                         s.time, *bad));
+    }
     flush_logs();
     const double now = wall();
     DriverState saved = d_;
     saved.wall_seconds = d_.wall_seconds + now;
     saved.watch = watch_ ? watch_->save() : std::string();
-    const io::Attachments attachments{{"driver", json(saved).dump()}};
+    const io::Attachments attachments{{"driver", json(saved).dump()},
+                                      {"config", resolved_toml(c_)}};
     const fs::path dir = out_ / "checkpoints";
     fs::create_directories(dir);
     io::write_checkpoint(dir / fmt::format("checkpoint_{:012d}.ckpt", s.steps), s, attachments);
@@ -736,9 +845,12 @@ class Driver {
             stage["wall_s"].get<double>() / stage["simulated_s"].get<double>();
       }
     }
-    io::write_file_atomically(out_ / "summary.json", summary.dump(2) + "\n");
+    // summary.json says the run has finished: it comes after every other output, and the
+    // manifest's completion mark after it.
     flush_logs();
     io::write_file_atomically(out_ / "stages.csv", stages_csv());
+    io::write_file_atomically(out_ / "summary.json", summary.dump(2) + "\n");
+    folder_->complete();
     progress_.message(fmt::format("done: {:.6g} s simulated in {:.1f} s wall; outputs in {}",
                                   s.time, total_wall, out_.string()));
   }
@@ -763,30 +875,6 @@ class Driver {
   }
 
   // ---- start-up -----------------------------------------------------------------------------
-  sim::Snapshot load_settled() {
-    fs::path dir = c_.run.settled;
-    if (dir.is_relative()) dir = c_.base_directory / dir;
-    const fs::path file = dir / "settled.ckpt";
-    io::Checkpoint settled = io::read_checkpoint_file(file);
-    const auto it = settled.attachments.find("config");
-    if (it == settled.attachments.end()) {
-      throw InputError(fmt::format("{}: not a settled bed (no config attached)", file.string()));
-    }
-    const LuneConfig bed = parse_lune_config(it->second, file.string() + " (its config)", dir);
-    auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::abs(b); };
-    if (differs(bed.body.core_radius, c_.body.core_radius) ||
-        differs(bed.body.regolith_thickness, c_.body.regolith_thickness) ||
-        differs(bed.body.grain_density, c_.body.grain_density) ||
-        differs(bed.body.filling_fraction, c_.body.filling_fraction) ||
-        differs(bed.width_angle, c_.width_angle) || bed.grains.count != c_.grains.count) {
-      throw InputError(fmt::format(
-          "run.settled = {}: that bed was settled for another body, lune or grain count "
-          "([body], [grains].count, [lune] must match the settle config)",
-          c_.run.settled));
-    }
-    return settled.snapshot;
-  }
-
   void announce() {
     const double g = c_.body.surface_gravity();
     if (c_.run.enabled && c_.run.spin_up && c_.run.euler) {
@@ -870,22 +958,32 @@ class Driver {
   clock::time_point session_start_ = clock::now();
   double last_checkpoint_wall_ = 0.0;
   double stage_wall_start_ = 0.0;
-  bool settled_start_ = false;
+  io::OutputFolder* folder_;
+  std::optional<sim::HealthCheck> health_;
+  std::vector<std::string> config_changes_;
   std::vector<std::string> warnings_at_start_;
   std::optional<LiveSpin> spin_;
   std::optional<FailureWatch> watch_;
 };
 
-void prepare_new_output(const fs::path& out) {
-  if (fs::exists(out / "config.resolved.toml")) {
-    throw InputError(
-        fmt::format("{} already holds a run: continue it with --resume {} or choose another --out",
-                    out.string(), out.string()));
-  }
-  fs::create_directories(out);
+// The names a lune run writes (the manifest's list): an --overwrite removes these and nothing else.
+const std::vector<std::string>& lune_output_names() {
+  static const std::vector<std::string> names{
+      "config.resolved.toml", "energy.csv",         "events.jsonl",        "lost_grains.csv",
+      "lofted_grains.csv",    "landed_grains.csv",  "speed_profile.csv",   "grains.pvd",
+      "stages.csv",           "summary.json",       "settled.ckpt",        "*_grains.csv",
+      "snapshots/grains_*.vtp", "checkpoints/checkpoint_*.ckpt"};
+  return names;
 }
 
 }  // namespace
+
+const std::vector<std::string>& resumable_config_changes() {
+  static const std::vector<std::string> keys{
+      "run.duration", "output.snapshot_interval", "output.checkpoint_interval",
+      "output.checkpoint_wall_interval", "output.keep_checkpoints"};
+  return keys;
+}
 
 DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
                             const DriverOptions& options) {
@@ -894,44 +992,72 @@ DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
   const std::string resolved = resolved_toml(config);
   LuneConfig exact = parse_lune_config(resolved, config.source, config.base_directory);
   exact.run.settled = config.run.settled;
-  prepare_new_output(out);
-  io::write_file_atomically(out / "config.resolved.toml", resolved);
-  Driver driver(std::move(exact), out, options);
-  return driver.start();
+  if (plan_stages(exact, options.with_run).empty()) {
+    throw InputError(fmt::format(
+        "{}: nothing to do: {}", config.source,
+        config.run.settled.empty() ? "run.enabled = false"
+                                   : "run.settled names a settled bed, so there is nothing to "
+                                     "settle (use regolith simulate)"));
+  }
+  // Every input is read and checked before the folder is touched.
+  sim::Snapshot first;
+  Lattice lattice;
+  const bool from_settled = !exact.run.settled.empty();
+  if (from_settled) {
+    first = load_settled_bed(exact);
+  } else {
+    lattice = initial_lattice(exact);
+    first.grains = std::move(lattice.grains);
+  }
+  io::OutputFolder folder = io::OutputFolder::claim(out, "lune", options.overwrite);
+  if (options.overwrite) folder.remove_recorded_files();
+  for (const auto& name : lune_output_names()) folder.manifest()["files"].push_back(name);
+  folder.save();
+  io::write_file_atomically(folder.path() / "config.resolved.toml", resolved);
+  Driver driver(std::move(exact), folder.path(), options, &folder);
+  if (!from_settled) driver.set_lattice(lattice);
+  return driver.start(std::move(first), from_settled, resolved);
 }
 
 DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) {
-  const fs::path config_file = out / "config.resolved.toml";
-  if (!fs::exists(config_file)) {
-    throw InputError(
-        fmt::format("--resume {}: no run there (no config.resolved.toml)", out.string()));
-  }
-  if (fs::exists(out / "summary.json")) {
+  io::OutputFolder folder = io::OutputFolder::reopen(out, "lune");
+  const fs::path config_file = folder.path() / "config.resolved.toml";
+  if (folder.manifest().value("complete", false) || fs::exists(folder.path() / "summary.json")) {
     throw InputError(
         fmt::format("--resume {}: that run has finished (summary.json is written)", out.string()));
   }
+  const std::string resolved_now = io::read_input_file(config_file, "--resume: the run's config");
   LuneConfig config = load_lune_config(config_file);
+  for (const fs::path& dir :
+       {folder.path(), folder.path() / "checkpoints", folder.path() / "snapshots"}) {
+    io::remove_stale_temporaries(dir);
+  }
   std::vector<fs::path> checkpoints;
-  if (fs::exists(out / "checkpoints")) {
-    for (const auto& entry : fs::directory_iterator(out / "checkpoints")) {
-      if (entry.path().extension() == ".ckpt") checkpoints.push_back(entry.path());
-    }
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(folder.path() / "checkpoints", error)) {
+    if (entry.path().extension() == ".ckpt") checkpoints.push_back(entry.path());
   }
   std::sort(checkpoints.rbegin(), checkpoints.rend());
+  std::vector<std::string> refusals;
   for (const auto& file : checkpoints) {
+    // Any fault of a checkpoint (not a regular file, truncated, corrupted, another run's, a
+    // config edited since) refuses that one by name; an older one may do.
     io::Checkpoint checkpoint;
+    auto driver = std::make_unique<Driver>(config, folder.path(), options, &folder);
     try {
+      io::require_regular_file(file, "checkpoint");
       checkpoint = io::read_checkpoint_file(file);
-    } catch (const InputError& e) {
-      // Refused (truncated, corrupted, foreign); it stays on disk, and an older one may do.
+      driver->prepare_resume(checkpoint, file.string(), resolved_now);
+    } catch (const std::exception& e) {
+      refusals.push_back(e.what());
       fmt::print(stderr, "regolith: refusing {}\n", e.what());
       continue;
     }
-    Driver driver(config, out, options);
-    return driver.resume(checkpoint, file.string());
+    return driver->resume(checkpoint, file.string());
   }
-  throw InputError(fmt::format("--resume {}: no readable checkpoint in {}/checkpoints",
-                               out.string(), out.string()));
+  throw InputError(fmt::format("--resume {}: no usable checkpoint in {}/checkpoints{}",
+                               out.string(), out.string(),
+                               refusals.empty() ? "" : fmt::format(" ({})", refusals.back())));
 }
 
 }  // namespace regolith::lune

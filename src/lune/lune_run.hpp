@@ -59,11 +59,20 @@ struct DriverOptions {
   double stop_at_time = std::numeric_limits<double>::infinity();  ///< [s] simulated: checkpoint
                                                                   ///< and stop there
   const std::atomic<bool>* stop_requested = nullptr;              ///< set by a signal handler
+  bool overwrite = false;  ///< a new run may replace this kind's earlier output in the folder
+  /// A resume may continue with a config.resolved.toml whose keys of resumable_config_changes
+  /// were edited since the checkpoint (recorded in events.jsonl); any other edit is refused.
+  bool accept_config_change = false;
 };
+
+/// The keys a resume with accept_config_change may find edited: how long the run goes and how
+/// often it writes, never its physics.
+const std::vector<std::string>& resumable_config_changes();
 
 enum class DriverResult { finished, stopped };
 
-/// Starts a new run of `config` in `out` (which must not hold a run yet).
+/// Starts a new run of `config` in `out`: a new or empty folder, or (with options.overwrite) one
+/// holding an earlier lune output, whose files are removed first.
 DriverResult start_lune_run(const LuneConfig& config, const std::filesystem::path& out,
                             const DriverOptions& options);
 

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "sim/particle_state.hpp"
+
+// What makes a run folder one run's own: a random run id given at the start, and hashes of the
+// resolved config (or scene) and of the initial bed. Every checkpoint carries them; a resume
+// compares them with the folder's, so another run's checkpoint or an edited config is refused.
+
+namespace regolith::io {
+
+/// 64-bit FNV-1a of a byte string, as 16 hex digits (not cryptographic: it tells accidents).
+std::string content_hash(std::string_view bytes);
+
+/// content_hash of the grains' ids, positions, velocities, spins, radii, masses, fixed flags,
+/// materials and tags.
+std::string bed_hash(const sim::ParticleState& grains);
+
+/// A fresh run id: 16 hex digits from the system's random source.
+std::string new_run_id();
+
+}  // namespace regolith::io

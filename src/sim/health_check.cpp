@@ -1,0 +1,91 @@
+#include "sim/health_check.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace regolith::sim {
+
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The ledger's entries with their names, for a diagnosis that says which one went bad.
+template <class F>
+void for_each_entry(const EnergyLedger& e, F&& f) {
+  f("kinetic_translational", e.kinetic_translational);
+  f("kinetic_rotational", e.kinetic_rotational);
+  f("hertz", e.hertz);
+  f("cohesion", e.cohesion);
+  f("tangential_spring", e.tangential_spring);
+  f("rolling_spring", e.rolling_spring);
+  f("wall_elastic", e.wall_elastic);
+  f("field_potential", e.field_potential);
+  f("dissipated_normal_damping", e.dissipated_normal_damping);
+  f("dissipated_tangential_damping", e.dissipated_tangential_damping);
+  f("dissipated_sliding", e.dissipated_sliding);
+  f("dissipated_rolling", e.dissipated_rolling);
+  f("dissipated_wall_damping", e.dissipated_wall_damping);
+  f("dissipated_field", e.dissipated_field);
+  f("carried_off", e.carried_off);
+  f("supplied", e.supplied);
+}
+
+}  // namespace
+
+std::optional<std::string> nonfinite_grain(const ParticleState& s) {
+  for (std::size_t i = 0; i < s.owned; ++i) {
+    const char* what = !finite(s.position[i])           ? "position"
+                       : !finite(s.velocity[i])         ? "velocity"
+                       : !finite(s.angular_velocity[i]) ? "angular velocity"
+                                                        : nullptr;
+    if (!what) continue;
+    const Vec3& v = what[0] == 'p' ? s.position[i] : what[0] == 'v' ? s.velocity[i]
+                                                                    : s.angular_velocity[i];
+    return fmt::format("grain {} has a non-finite {} ({}, {}, {})", s.id[i], what, v.x, v.y, v.z);
+  }
+  return std::nullopt;
+}
+
+HealthCheck::HealthCheck(const ParticleState& state, const EnergyLedger& start, double speed,
+                         double factor)
+    : reference_total_(start.total()), factor_(factor) {
+  double magnitudes = 0.0;
+  for_each_entry(start, [&](const char*, double v) {
+    if (std::isfinite(v)) magnitudes += std::abs(v);
+  });
+  double mobile_mass = 0.0;
+  for (std::size_t i = 0; i < state.owned; ++i) {
+    if (!state.fixed[i]) mobile_mass += state.mass[i];
+  }
+  scale_ = magnitudes + 0.5 * mobile_mass * speed * speed;
+}
+
+std::optional<std::string> HealthCheck::diagnose(const ParticleState& state,
+                                                 const EnergyLedger& now) const {
+  if (auto grain = nonfinite_grain(state)) return grain;
+  std::optional<std::string> bad;
+  for_each_entry(now, [&](const char* name, double v) {
+    if (!bad && !std::isfinite(v)) bad = fmt::format("the energy ledger's {} is {}", name, v);
+  });
+  if (bad) return bad;
+  const double rise = now.total() - reference_total_;
+  if (scale_ > 0.0 && rise > factor_ * scale_) {
+    return fmt::format(
+        "the total energy rose by {:.4g} J with no source, {:.3g} times the energy scale the run "
+        "started with ({:.4g} J): the integration has blown up (a time step too large for the "
+        "contact stiffness, or grains that start deep inside each other)",
+        rise, rise / scale_, scale_);
+  }
+  return std::nullopt;
+}
+
+void HealthCheck::require(const ParticleState& state, const EnergyLedger& now,
+                          std::uint64_t step) const {
+  if (auto diagnosis = diagnose(state, now)) {
+    throw RunDiverged(fmt::format("the run diverged at step {}, t = {:.9g} s: {}", step, now.time,
+                                  *diagnosis));
+  }
+}
+
+}  // namespace regolith::sim
