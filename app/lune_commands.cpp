@@ -60,7 +60,7 @@ void run_lune(const LuneOptions& o, bool with_run) {
     if (o.accept_config_change) {
       throw InputError("--accept-config-change goes with --resume DIR only");
     }
-    io::OutputFolder::check_new(o.out, "lune", o.overwrite);  // before any work
+    lune::check_new_output(o.out, o.overwrite);  // before any work
     lune::LuneConfig config = lune::load_lune_config(o.config);  // before DIR is touched
     result = lune::start_lune_run(config, o.out, options);
   }

@@ -56,9 +56,10 @@ struct Progress {
   std::vector<std::pair<double, std::string>> series;
   double reference_total = 0.0;  // the health check's start, so a resume judges the same way
   double health_scale = 0.0;
+  std::uint64_t list_builds = 0;  // neighbour-list builds so far (contacts.csv counts on)
 
   NLOHMANN_DEFINE_TYPE_INTRUSIVE(Progress, run_id, output_index, energy_bytes, contact_bytes,
-                                 series, reference_total, health_scale)
+                                 series, reference_total, health_scale, list_builds)
 };
 
 std::string scene_identity(const fs::path& scene_file, const sim::ParticleState& bed) {
@@ -114,6 +115,8 @@ class SceneRun {
           progress_.run_id, expected));
     }
     sim_->restore(checkpoint.snapshot);
+    builds_offset_ = static_cast<std::int64_t>(progress_.list_builds) -
+                     static_cast<std::int64_t>(sim_->neighbors().builds());
     health_.emplace(progress_.reference_total, progress_.health_scale);
     energy_.emplace(staging_ / "energy.csv", static_cast<std::int64_t>(progress_.energy_bytes));
     contacts_.emplace(staging_ / "contacts.csv",
@@ -184,8 +187,7 @@ class SceneRun {
     io::write_grain_vtp(staging_ / (stem + ".vtp"), sim_->state());
     progress_.series.emplace_back(sim_->time(), stem + ".vtp");
     energy_->append(sim_->energy());
-    contacts_->append(sim_->time(), sim_->last_tally(), sim_->state().owned,
-                      sim_->neighbors().builds());
+    contacts_->append(sim_->time(), sim_->last_tally(), sim_->state().owned, list_builds());
   }
 
   void write_checkpoint() {
@@ -194,6 +196,7 @@ class SceneRun {
     contacts_->file().sync();
     progress_.energy_bytes = energy_->file().size();
     progress_.contact_bytes = contacts_->file().size();
+    progress_.list_builds = list_builds();
     io::write_checkpoint(staging_ / checkpoint_name, sim_->snapshot(),
                          {{"run", json(progress_).dump()}});
   }
@@ -230,8 +233,14 @@ class SceneRun {
     if (!o_.quiet) fmt::print(stderr, "wrote {}\n", folder_.path().string());
   }
 
+  std::size_t list_builds() const {
+    return static_cast<std::size_t>(static_cast<std::int64_t>(sim_->neighbors().builds()) +
+                                    builds_offset_);
+  }
+
   io::OutputFolder folder_;
   io::RunSettings settings_;
+  std::int64_t builds_offset_ = 0;
   const RunOptions& o_;
   fs::path staging_;
   sim::ParticleState initial_bed_;

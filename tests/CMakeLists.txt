@@ -72,3 +72,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
             $<TARGET_FILE:regolith>)
   set_tests_properties(vector_registers_clean PROPERTIES LABELS build)
 endif()
+
+# What regolith promises about a user's files (docs/files.md): the built program against every
+# case of issue 25, and a mutation fuzzer over every input reader (label safety).
+if(Python_EXECUTABLE)
+  add_test(NAME safety_cli
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/safety)
+  set_tests_properties(safety_cli PROPERTIES LABELS safety
+    ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
+endif()

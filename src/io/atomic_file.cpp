@@ -42,8 +42,17 @@ const char* file_type(mode_t mode) {
 }  // namespace
 
 void fault_point_before_rename(const fs::path& target) {
-  const char* needle = std::getenv("REGOLITH_FAULT_BEFORE_RENAME");
-  if (needle && *needle && target.filename().string().find(needle) != std::string::npos) {
+  const char* hook = std::getenv("REGOLITH_FAULT_BEFORE_RENAME");
+  if (!hook || !*hook) return;
+  // "TEXT" kills at the first matching write, "TEXT@K" at the K-th.
+  std::string needle = hook;
+  long at = 1;
+  if (const auto mark = needle.rfind('@'); mark != std::string::npos) {
+    at = std::strtol(needle.c_str() + mark + 1, nullptr, 10);
+    needle.resize(mark);
+  }
+  static long seen = 0;
+  if (target.filename().string().find(needle) != std::string::npos && ++seen >= at) {
     std::raise(SIGKILL);
   }
 }

@@ -25,7 +25,8 @@ std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 
 /// For tests of crash safety: when the environment variable REGOLITH_FAULT_BEFORE_RENAME holds a
 /// text that the target's file name contains, the process kills itself (SIGKILL) after writing
-/// the temporary file and before the rename: what a crash at the worst moment leaves.
+/// the temporary file and before the rename: what a crash at the worst moment leaves. "TEXT@K"
+/// waits for the K-th such write.
 void fault_point_before_rename(const std::filesystem::path& target);
 
 }  // namespace regolith::io

@@ -966,6 +966,14 @@ class Driver {
   std::optional<FailureWatch> watch_;
 };
 
+bool has_checkpoint(const fs::path& out) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(out / "checkpoints", error)) {
+    if (entry.path().extension() == ".ckpt") return true;
+  }
+  return false;
+}
+
 // The names a lune run writes (the manifest's list): an --overwrite removes these and nothing else.
 const std::vector<std::string>& lune_output_names() {
   static const std::vector<std::string> names{
@@ -977,6 +985,18 @@ const std::vector<std::string>& lune_output_names() {
 }
 
 }  // namespace
+
+bool restartable_output(const fs::path& out) {
+  std::error_code error;
+  if (!fs::is_directory(out, error)) return false;
+  const json manifest = io::read_manifest(out);
+  return manifest.is_object() && manifest.value("kind", "") == "lune" &&
+         !manifest.value("complete", false) && !has_checkpoint(out);
+}
+
+void check_new_output(const fs::path& out, bool overwrite) {
+  io::OutputFolder::check_new(out, "lune", overwrite || restartable_output(out));
+}
 
 const std::vector<std::string>& resumable_config_changes() {
   static const std::vector<std::string> keys{
@@ -1009,8 +1029,11 @@ DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
     lattice = initial_lattice(exact);
     first.grains = std::move(lattice.grains);
   }
-  io::OutputFolder folder = io::OutputFolder::claim(out, "lune", options.overwrite);
-  if (options.overwrite) folder.remove_recorded_files();
+  // A run killed before its first checkpoint computed nothing worth keeping: a fresh start into
+  // its folder is allowed without --overwrite.
+  const bool restartable = restartable_output(out);
+  io::OutputFolder folder = io::OutputFolder::claim(out, "lune", options.overwrite || restartable);
+  if (options.overwrite || restartable) folder.remove_recorded_files();
   for (const auto& name : lune_output_names()) folder.manifest()["files"].push_back(name);
   folder.save();
   io::write_file_atomically(folder.path() / "config.resolved.toml", resolved);
@@ -1055,9 +1078,11 @@ DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) 
     }
     return driver->resume(checkpoint, file.string());
   }
-  throw InputError(fmt::format("--resume {}: no usable checkpoint in {}/checkpoints{}",
-                               out.string(), out.string(),
-                               refusals.empty() ? "" : fmt::format(" ({})", refusals.back())));
+  throw InputError(fmt::format(
+      "--resume {}: no usable checkpoint in {}/checkpoints{}", out.string(), out.string(),
+      refusals.empty() ? " (the run stopped before its first one: start it again with CONFIG "
+                         "--out, which needs no --overwrite for such a folder)"
+                       : fmt::format(" ({})", refusals.back())));
 }
 
 }  // namespace regolith::lune

@@ -71,6 +71,13 @@ const std::vector<std::string>& resumable_config_changes();
 
 enum class DriverResult { finished, stopped };
 
+/// Whether `out` holds a lune output that stopped before its first checkpoint (nothing to keep:
+/// a new run may start there without overwrite).
+bool restartable_output(const std::filesystem::path& out);
+
+/// Checks `out` for a new lune run before any work (io::OutputFolder::check_new's rules).
+void check_new_output(const std::filesystem::path& out, bool overwrite);
+
 /// Starts a new run of `config` in `out`: a new or empty folder, or (with options.overwrite) one
 /// holding an earlier lune output, whose files are removed first.
 DriverResult start_lune_run(const LuneConfig& config, const std::filesystem::path& out,
