@@ -81,3 +81,8 @@ if(Python_EXECUTABLE)
   set_tests_properties(safety_cli PROPERTIES LABELS safety
     ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
 endif()
+
+add_executable(regolith_fuzz_inputs safety/fuzz_inputs.cpp)
+target_link_libraries(regolith_fuzz_inputs PRIVATE regolith_dem_io regolith_lune GTest::gtest_main regolith_warnings)
+target_compile_definitions(regolith_fuzz_inputs PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(regolith_fuzz_inputs PROPERTIES LABELS "safety" DISCOVERY_TIMEOUT 60)

@@ -40,7 +40,7 @@ void check_grain(const GrainInput& g) {
   require_positive(g.where + " radius", g.radius, "m");
   require_positive(g.where + " density", g.density, "kg/m^3");
   require_open_interval(g.where + " radius", g.radius, 0.0, 1e4, "m");
-  require_open_interval(g.where + " density", g.density, 0.0, 1e5, "kg/m^3");
+  require_closed_interval(g.where + " density", g.density, 1.0, 1e5, "kg/m^3");
   if (g.fixed && (g.v != Vec3{} || g.w != Vec3{})) {
     // A fixed grain keeps its velocity; a non-zero one would make it drift through the scene.
     throw InputError(fmt::format("{}: a fixed grain must have zero velocity and spin", g.where));

@@ -99,7 +99,8 @@ contact::ContactParameters run_contact_defaults() {
 std::vector<double> default_gravity_stages(const BodyConfig& body) {
   std::vector<double> stages;
   const double floor = body.surface_gravity();
-  for (double g = 9.81; g >= floor; g /= 10.0) stages.push_back(g);
+  // Bounded: the body's gravity is at least ~1e-13 m/s^2 inside the config's ranges.
+  for (double g = 9.81; g >= floor && stages.size() < 20; g /= 10.0) stages.push_back(g);
   if (stages.empty()) stages.push_back(9.81);
   return stages;
 }
@@ -115,7 +116,11 @@ LuneConfig read(const toml::table& root, const std::string& source,
   c.body.core_radius = positive(body, "core_radius", c.body.core_radius, "m");
   c.body.regolith_thickness = positive(body, "regolith_thickness", c.body.regolith_thickness, "m");
   c.body.grain_density = positive(body, "grain_density", c.body.grain_density, "kg/m^3");
-  require_open_interval(at(body, "grain_density"), c.body.grain_density, 0.0, 1e5, "kg/m^3");
+  // Ranges far beyond any asteroid that keep the shell gravity and the stage plan finite.
+  require_closed_interval(at(body, "core_radius"), c.body.core_radius, 1e-3, 1e6, "m");
+  require_closed_interval(at(body, "regolith_thickness"), c.body.regolith_thickness, 1e-4, 1e4,
+                          "m");
+  require_closed_interval(at(body, "grain_density"), c.body.grain_density, 1.0, 1e5, "kg/m^3");
   c.body.filling_fraction = body.number("filling_fraction", c.body.filling_fraction);
   require_open_interval(at(body, "filling_fraction"), c.body.filling_fraction, 0.0, 1.0);
   body.finish();
