@@ -8,10 +8,10 @@ out="$(realpath -m "${1:-$root/out}")"
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
 regolith="$root/build/app/regolith"
-mkdir -p "$out/figures" "$out/tables"
+mkdir -p "$out/tables"
 
 echo "== figures (paper: theta = 35 deg; survey: 1 cm grains, sigma_c = 3 Pa, rho = 3200 kg/m^3)"
-"$regolith" figures --out "$out/figures" --grain-size 0.01 --cohesion 3 --density 3200
+"$regolith" figures --overwrite --out "$out/figures" --grain-size 0.01 --cohesion 3 --density 3200
 
 echo "== tables"
 for bond in 0 0.001 0.3 0.8 1 2; do

@@ -208,7 +208,11 @@ def _length_label(metres):
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="regolith figures", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", required=True, help="output folder (created if missing)")
+    parser.add_argument("--out", required=True,
+                        help="output folder: new, empty, or an earlier figures output "
+                             "(with --overwrite)")
+    parser.add_argument("--overwrite", action="store_true",
+                        help="replace the figures of an earlier call in --out")
     parser.add_argument("--lune", default=None, metavar="RUN_DIR",
                         help="make the figures of this lune run folder (speed profile, views, "
                              "spin history) instead of the theory's")
@@ -230,8 +234,18 @@ def main(argv=None):
         print(f"regolith figures: error: {message}", file=sys.stderr)
         return 2
 
+    def claim():
+        from regolith import output_folder
+        output_folder.claim(args.out, "figures", args.overwrite)
+
     if args.lune is not None:
-        from regolith import lune_figures
+        from regolith import lune_figures, output_folder
+        if not os.path.isfile(os.path.join(args.lune, "speed_profile.csv")):
+            return fail(f"--lune {args.lune}: not a lune run folder (no speed_profile.csv)")
+        try:
+            claim()
+        except output_folder.FolderError as error:
+            return fail(str(error))
         try:
             made = lune_figures.make_all(args.lune, args.out, _save)
         except lune_figures.RunError as error:
@@ -251,7 +265,11 @@ def main(argv=None):
     if args.cohesion < 0.0:
         return fail(f"--cohesion = {args.cohesion:g}: must be non-negative [Pa]")
     catalog = args.catalog or regolith.shipped_catalog_path()
-    os.makedirs(args.out, exist_ok=True)
+    from regolith import output_folder
+    try:
+        claim()
+    except output_folder.FolderError as error:
+        return fail(str(error))
     theta = np.radians(args.friction_angle)
     try:
         made = phase_diagram(args.out, theta)

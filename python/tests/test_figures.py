@@ -1,5 +1,6 @@
 """The figure maker writes every figure as a non-empty PNG and PDF, and refuses bad options."""
 
+import json
 import os
 
 import pytest
@@ -9,7 +10,8 @@ from regolith import figures
 
 def test_figures_are_written(tmp_path, capsys):
     assert figures.main(["--out", str(tmp_path)]) == 0
-    names = sorted(os.listdir(tmp_path))
+    assert json.load(open(tmp_path / "regolith-output.json"))["kind"] == "figures"
+    names = sorted(n for n in os.listdir(tmp_path) if n != "regolith-output.json")
     expected = sorted(f"{n}.{e}" for n in ("phase_diagram", "failure_spin", "lcdb_survey")
                       for e in ("png", "pdf"))
     assert names == expected

@@ -162,3 +162,19 @@ def test_an_absurd_density_is_refused(cli, tmp_path):
     scene.write_text(COLLISION.read_text().replace("density = 3200.0", "density = 1.8e308", 1))
     proc = run(cli, "run", scene, "--out", tmp_path / "out")
     assert proc.returncode == 2 and "density" in proc.stderr, proc.stderr
+
+
+def test_figures_keep_a_users_folder_and_rerun_with_overwrite(cli, tmp_path):
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "draft.tex").write_text("my paper")
+    proc = run(cli, "figures", "--out", mine)
+    assert proc.returncode == 2 and "not a regolith output" in proc.stderr
+    assert sorted(os.listdir(mine)) == ["draft.tex"]
+    out = tmp_path / "figs"
+    assert run(cli, "figures", "--out", out).returncode == 0
+    proc = run(cli, "figures", "--out", out)
+    assert proc.returncode == 2 and "--overwrite" in proc.stderr
+    proc = run(cli, "figures", "--out", out, "--overwrite")
+    assert proc.returncode == 0, proc.stderr
+    assert (out / "phase_diagram.png").stat().st_size > 1000
