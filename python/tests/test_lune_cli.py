@@ -92,8 +92,33 @@ def test_interrupted_and_resumed_run_matches_bit_for_bit(cli, tmp_path, uninterr
     assert proc.returncode == 0, proc.stderr
     assert "refusing checkpoint" in proc.stderr and "truncated" in proc.stderr
     assert newest.name in proc.stderr
-    for name in ["final_grains.csv", "energy.csv", "lost_grains.csv", "run_grains.csv"]:
+    for name in ["final_grains.csv", "energy.csv", "lost_grains.csv", "run_grains.csv",
+                 "speed_profile.csv", "snapshots.csv", "grains.pvd"]:
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
+
+
+def test_checkpoints_do_not_grow_with_the_run_and_both_lengths_resume(cli, tmp_path,
+                                                                       uninterrupted):
+    """The logs are appended files whose lengths the checkpoint records: a run three times
+    longer has a checkpoint of the same size, and each resumes to the uninterrupted bits."""
+    a, _ = uninterrupted
+    sizes = {}
+    for duration in (2.0, 6.0):
+        config = tmp_path / f"hold{duration:g}.toml"
+        config.write_text(TINY.read_text().replace("[run]\n", f"[run]\nsettled = \"{a}\"\n")
+                          .replace("duration = 2.0", f"duration = {duration}"))
+        whole, parts = tmp_path / f"whole{duration:g}", tmp_path / f"parts{duration:g}"
+        proc = run(cli, "simulate", str(config), "--out", str(whole), "--quiet")
+        assert proc.returncode == 0, proc.stderr
+        sizes[duration] = sorted((whole / "checkpoints").glob("*.ckpt"))[-1].stat().st_size
+        proc = run(cli, "simulate", str(config), "--out", str(parts), "--quiet",
+                   "--stop-at-time", str(duration / 2))
+        assert proc.returncode == 3, proc.stderr
+        proc = run(cli, "simulate", "--resume", str(parts), "--quiet")
+        assert proc.returncode == 0, proc.stderr
+        for name in ["final_grains.csv", "energy.csv", "speed_profile.csv", "snapshots.csv"]:
+            assert (whole / name).read_bytes() == (parts / name).read_bytes(), (duration, name)
+    assert sizes[6.0] == pytest.approx(sizes[2.0], rel=0.10), sizes
 
 
 def test_settled_bed_is_reused_by_a_later_run(cli, tmp_path, uninterrupted):

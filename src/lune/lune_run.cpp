@@ -138,11 +138,12 @@ struct DriverState {
   std::size_t lost = 0;
   double lost_mass_north = 0.0;  // [kg] by the latitude where they left
   double lost_mass_south = 0.0;
-  std::string energy_rows;
-  std::string events;
-  std::string lost_rows;
-  std::string pvd;  // "time file" lines
-  std::string profile_rows;
+  // The append-only logs' lengths [bytes] at this checkpoint: a resume cuts them back to these.
+  std::uint64_t energy_bytes = 0;
+  std::uint64_t events_bytes = 0;
+  std::uint64_t lost_bytes = 0;
+  std::uint64_t snapshots_bytes = 0;
+  std::uint64_t profile_bytes = 0;
   double frozen_at = -1.0;  // run time at which the spin-up stopped raising; < 0: not
   double next_profile_time = 0.0;
   std::string watch;  // the failure watch's state (run stage)
@@ -162,7 +163,8 @@ struct DriverState {
                                  stage_start_step, time_step, lid, start_half_width,
                                  mechanical_before, next_snapshot_time, next_checkpoint_time,
                                  snapshot_index, lost, lost_mass_north, lost_mass_south,
-                                 energy_rows, events, lost_rows, pvd, profile_rows, frozen_at,
+                                 energy_bytes, events_bytes, lost_bytes, snapshots_bytes,
+                                 profile_bytes, frozen_at,
                                  next_profile_time, watch, stages_done, settled, wall_seconds,
                                  settled_start, run_id, config_hash, bed_hash, health_total,
                                  health_scale)
@@ -204,6 +206,51 @@ sim::Snapshot load_settled_bed(const LuneConfig& c_) {
   }
   return settled.snapshot;
 }
+
+// The run's logs, appended row by row (O(1) per row however long the run): energy.csv,
+// events.jsonl, lost_grains.csv, snapshots.csv (the snapshots' times, from which grains.pvd is
+// written) and speed_profile.csv. A checkpoint records their lengths; a resume cuts them back.
+struct RunLogs {
+  std::optional<io::AppendFile> energy, events, lost, snapshots, profile;
+
+  static std::string energy_header() {
+    return fmt::format("step,stage,spin,spin_over_critical,{}\n", io::energy_csv_header);
+  }
+  static constexpr const char* profile_header =
+      "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,latitude_hi_deg,grains,"
+      "mean_horizontal_speed_m_s\n";
+
+  // A new run: every log starts with its header.
+  void create(const fs::path& out) {
+    energy.emplace(out / "energy.csv");
+    energy->append(energy_header());
+    events.emplace(out / "events.jsonl");
+    lost.emplace(out / "lost_grains.csv");
+    lost->append(std::string(lost_header) + "\n");
+    snapshots.emplace(out / "snapshots.csv");
+    snapshots->append("time_s,file\n");
+    profile.emplace(out / "speed_profile.csv");
+    profile->append(profile_header);
+  }
+  // A resume: every log cut back to the length its checkpoint recorded.
+  void reopen(const fs::path& out, const DriverState& d) {
+    auto at = [](std::uint64_t n) { return static_cast<std::int64_t>(n); };
+    energy.emplace(out / "energy.csv", at(d.energy_bytes));
+    events.emplace(out / "events.jsonl", at(d.events_bytes));
+    lost.emplace(out / "lost_grains.csv", at(d.lost_bytes));
+    snapshots.emplace(out / "snapshots.csv", at(d.snapshots_bytes));
+    profile.emplace(out / "speed_profile.csv", at(d.profile_bytes));
+  }
+  // On the disk before a checkpoint records their lengths.
+  void sync_into(DriverState& d) {
+    for (auto* log : {&energy, &events, &lost, &snapshots, &profile}) (*log)->sync();
+    d.energy_bytes = energy->size();
+    d.events_bytes = events->size();
+    d.lost_bytes = lost->size();
+    d.snapshots_bytes = snapshots->size();
+    d.profile_bytes = profile->size();
+  }
+};
 
 class Progress {
  public:
@@ -250,6 +297,7 @@ class Driver {
   // A new run from its first state (the lattice, or the settled bed of run.settled). The first
   // checkpoint is written before the first step, so a run killed at any moment can resume.
   DriverResult start(sim::Snapshot first, bool from_settled, const std::string& resolved) {
+    logs_.create(out_);
     d_.with_run = o_.with_run;
     plan_ = plan_stages(c_, d_.with_run);
     if (from_settled) {
@@ -317,6 +365,7 @@ class Driver {
   }
 
   DriverResult resume(const io::Checkpoint& checkpoint, const std::string& where) {
+    logs_.reopen(out_, d_);
     event(checkpoint.snapshot.steps, checkpoint.snapshot.time, "resumed",
           {{"checkpoint", fs::path(where).filename().string()}});
     if (!config_changes_.empty()) {
@@ -667,11 +716,11 @@ class Driver {
           1e3 * onset["largest_displacement_m"].get<double>()));
     }
     for (std::size_t b = 0; b < bins; ++b) {
-      d_.profile_rows += fmt::format(
+      logs_.profile->append(fmt::format(
           "{},{:.9g},{:.9g},{:.9g},{:.6g},{:.0f},{:.0f},{},{:.9g}\n", sim_->steps_taken(),
           sim_->time(), sim_->time() - d_.stage_start_time, spin, spin / c_.run.critical_spin,
           -90.0 + 3.0 * static_cast<double>(b), -87.0 + 3.0 * static_cast<double>(b), count[b],
-          count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0);
+          count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0));
     }
   }
 
@@ -691,11 +740,11 @@ class Driver {
     for (std::size_t i = 0; i < gone.owned; ++i) {
       const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
       const double lat = radians_to_degrees(c_.lune().latitude(x.x));
-      d_.lost_rows += fmt::format(
+      logs_.lost->append(fmt::format(
           "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
           "{:.17g},{:.17g},{:.9g},{}\n",
           sim_->steps_taken(), sim_->time(), gone.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y,
-          w.z, gone.radius[i], gone.mass[i], lat, gone.tag[i]);
+          w.z, gone.radius[i], gone.mass[i], lat, gone.tag[i]));
       ++d_.lost;
       (lat >= 0.0 ? d_.lost_mass_north : d_.lost_mass_south) += gone.mass[i];
       event(sim_->steps_taken(), sim_->time(), "grain_lost",
@@ -710,7 +759,7 @@ class Driver {
               {"stage", d_.stage < plan_.size() ? plan_[d_.stage].name : "done"},
               {"event", what}};
     for (auto& [key, value] : details.items()) e[key] = value;
-    d_.events += e.dump() + "\n";  // on disk with the other logs (flush_logs)
+    logs_.events->append(e.dump() + "\n");
   }
 
   // Before any output: a run that went non-finite or blew up stops here, with its last good
@@ -730,22 +779,15 @@ class Driver {
     require_healthy();
     const std::string stage = d_.stage < plan_.size() ? plan_[d_.stage].name : "done";
     const double spin = current_spin();
-    d_.energy_rows += fmt::format("{},{},{:.9g},{:.6g},{}\n", sim_->steps_taken(), stage, spin,
-                                  spin / c_.run.critical_spin, io::energy_csv_row(sim_->energy()));
-    if (sim_->steps_taken() % (20 * c_.output.energy_every) == 0) flush_logs();
+    logs_.energy->append(fmt::format("{},{},{:.9g},{:.6g},{}\n", sim_->steps_taken(), stage,
+                                     spin, spin / c_.run.critical_spin,
+                                     io::energy_csv_row(sim_->energy())));
   }
 
-  // The logs are rewritten whole (atomically) at stage starts and ends, snapshots, checkpoints
-  // and every 20 energy rows; rewriting them at every event would be quadratic in a run that
-  // loses thousands of grains.
+  // What is not appended row by row is written whole at checkpoints, stage ends and the end:
+  // the lofted and landed grains (at most one row per grain each) and grains.pvd (from
+  // snapshots.csv).
   void flush_logs() {
-    io::write_file_atomically(out_ / "events.jsonl", d_.events);
-    io::write_file_atomically(
-        out_ / "energy.csv",
-        fmt::format("step,stage,spin,spin_over_critical,{}\n", io::energy_csv_header) +
-            d_.energy_rows);
-    io::write_file_atomically(out_ / "lost_grains.csv",
-                              std::string(lost_header) + "\n" + d_.lost_rows);
     if (watch_) {
       io::write_file_atomically(
           out_ / "lofted_grains.csv",
@@ -753,15 +795,15 @@ class Driver {
       io::write_file_atomically(out_ / "landed_grains.csv",
                                 "step,time_s,run_time_s,id,latitude_deg\n" + watch_->landed_rows());
     }
-    io::write_file_atomically(out_ / "speed_profile.csv",
-                              "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,"
-                              "latitude_hi_deg,grains,mean_horizontal_speed_m_s\n" +
-                                  d_.profile_rows);
     io::PvdSeries series;
-    std::istringstream lines(d_.pvd);
-    double time = 0.0;
-    std::string file;
-    while (lines >> time >> file) series.add(time, file);
+    std::istringstream lines(io::read_input_file(out_ / "snapshots.csv", "snapshot list"));
+    std::string row;
+    std::getline(lines, row);  // the header
+    while (std::getline(lines, row)) {
+      const auto comma = row.find(',');
+      if (comma == std::string::npos) continue;
+      series.add(std::stod(row.substr(0, comma)), row.substr(comma + 1));
+    }
     series.write(out_ / "grains.pvd");
   }
 
@@ -776,8 +818,7 @@ class Driver {
     const std::string name = fmt::format("snapshots/grains_{:06d}.vtp", d_.snapshot_index++);
     fs::create_directories(out_ / "snapshots");
     io::write_grain_vtp(out_ / name, g, {latitude});
-    d_.pvd += fmt::format("{:.17g} {}\n", time, name);
-    flush_logs();
+    logs_.snapshots->append(fmt::format("{:.17g},{}\n", time, name));
   }
 
   void write_checkpoint(const sim::Snapshot& s) {
@@ -786,6 +827,7 @@ class Driver {
                                          s.time, *bad));
     }
     flush_logs();
+    logs_.sync_into(d_);
     const double now = wall();
     DriverState saved = d_;
     saved.wall_seconds = d_.wall_seconds + now;
@@ -959,6 +1001,7 @@ class Driver {
   double last_checkpoint_wall_ = 0.0;
   double stage_wall_start_ = 0.0;
   io::OutputFolder* folder_;
+  RunLogs logs_;
   std::optional<sim::HealthCheck> health_;
   std::vector<std::string> config_changes_;
   std::vector<std::string> warnings_at_start_;
@@ -980,6 +1023,7 @@ const std::vector<std::string>& lune_output_names() {
       "config.resolved.toml", "energy.csv",         "events.jsonl",        "lost_grains.csv",
       "lofted_grains.csv",    "landed_grains.csv",  "speed_profile.csv",   "grains.pvd",
       "stages.csv",           "summary.json",       "settled.ckpt",        "*_grains.csv",
+      "snapshots.csv",
       "snapshots/grains_*.vtp", "checkpoints/checkpoint_*.ckpt"};
   return names;
 }

@@ -13,10 +13,14 @@
 // reports progress and resumes an interrupted run bit for bit.
 //
 // Output folder:
+//   regolith-output.json  the manifest: a lune output, its run id, the files it writes
 //   config.resolved.toml  every setting, defaults included (a resume reads this one)
 //   energy.csv            the ledger every output.energy_every steps, with step and stage
 //   events.jsonl          stage starts and ends, warnings, grains lost, checkpoints, resumes
 //   lost_grains.csv       grains that left through the top, with their state and time
+//   speed_profile.csv     the 60 latitude bins' mean horizontal speeds, every profile_interval
+//   snapshots.csv         time and file of every snapshot (the logs above and this one are
+//                         appended; a checkpoint records their lengths)
 //   snapshots/*.vtp, grains.pvd   grain snapshots (stage ends; the run's snapshot_interval)
 //   stages.csv            one row per finished stage: gravity, time step, steps, times, reason
 //   settled.ckpt, settled_grains.csv   the settled bed, reusable by run.settled
