@@ -71,7 +71,8 @@ target_link_libraries(regolith_scenario PUBLIC regolith_dem PRIVATE regolith_war
 
 # The lune run: its config, the bed's construction and measures, the staged protocol and driver.
 add_library(regolith_lune
-    lune/failure_watch.cpp
+  lune/failure_watch.cpp
+  lune/onset_criterion.cpp
   lune/lune_config.cpp
   lune/lune_packing.cpp
   lune/lune_run.cpp

@@ -16,18 +16,34 @@ namespace regolith::lune {
 
 using json = nlohmann::json;
 
-namespace {
-
-constexpr double onset_factor = 10.0;
-constexpr double onset_floor = 1e-6;  // [m/s]
-// A failing bin holds a grain that has moved this many mean diameters from its start.
-constexpr double onset_displacement = 0.05;
-
-}  // namespace
-
 void FailureWatch::start(const sim::ParticleState& g) {
   start_.clear();
   for (std::size_t i = 0; i < g.owned; ++i) start_[g.id[i]] = g.position[i];
+}
+
+FailureWatch::FailureWatch(const LuneConfig& config)
+    : c_(&config),
+      criterion_(config.grains.mean_diameter(),
+                 OnsetSettings{config.run.onset_displacement, config.run.onset_rising_intervals,
+                               config.run.onset_rise}) {}
+
+std::vector<double> FailureWatch::bin_mean_displacements(const sim::ParticleState& g) const {
+  std::vector<double> sum(latitude_bins, 0.0);
+  std::vector<std::size_t> count(latitude_bins, 0);
+  const scenario::LuneGeometry lune = c_->lune();
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.fixed[i]) continue;
+    const auto it = start_.find(g.id[i]);
+    if (it == start_.end()) continue;
+    const std::size_t b = latitude_bin(radians_to_degrees(lune.latitude(it->second.x)));
+    sum[b] += norm(g.position[i] - it->second);
+    ++count[b];
+  }
+  std::vector<double> mean(latitude_bins, -1.0);
+  for (std::size_t b = 0; b < latitude_bins; ++b) {
+    if (count[b]) mean[b] = sum[b] / static_cast<double>(count[b]);
+  }
+  return mean;
 }
 
 std::vector<double> FailureWatch::bin_displacements(const sim::ParticleState& g) const {
@@ -56,19 +72,13 @@ bool FailureWatch::observe_profile(double time, double run_time, double spin,
     return false;
   }
   if (!onset_.is_null()) return false;
-  // A bin fails when it moves fast against the noise and has really left its settled place: an
-  // elastic answer to a spin raise is fast but moves grains by microns, and it fades.
-  const double speed_limit = std::max(onset_factor * noise_, onset_floor);
-  const double moved_limit = onset_displacement * c_->grains.mean_diameter();
+  // Failure is sustained motion (onset_criterion.hpp): an elastic answer to a spin raise moves
+  // grains fast but by microns, and it fades.
+  const std::vector<double> mean = bin_mean_displacements(grains);
+  const std::optional<std::size_t> found = criterion_.observe(mean);
+  if (!found) return false;
+  const std::size_t failed = *found;
   const std::vector<double> moved = bin_displacements(grains);
-  std::size_t failed = bins.size();
-  for (std::size_t b = 0; b < bins.size(); ++b) {
-    if (bins[b] > speed_limit && moved[b] > moved_limit &&
-        (failed == bins.size() || bins[b] > bins[failed])) {
-      failed = b;
-    }
-  }
-  if (failed == bins.size()) return false;
   const double lat_lo = -90.0 + 3.0 * static_cast<double>(failed);
   onset_ = {{"time_s", time},
             {"run_time_s", run_time},
@@ -77,6 +87,8 @@ bool FailureWatch::observe_profile(double time, double run_time, double spin,
             {"latitude_deg", lat_lo + 1.5},
             {"speed_m_s", bins[failed]},
             {"largest_displacement_m", moved[failed]},
+            {"mean_displacement_m", mean[failed]},
+            {"rising_profiles", criterion_.rising_profiles()},
             {"noise_m_s", noise_}};
   return true;
 }
@@ -211,6 +223,7 @@ json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
 std::string FailureWatch::save() const {
   json j = {{"noise", noise_},
             {"onset", onset_},
+            {"criterion", criterion_.save()},
             {"first_lofted", first_lofted_},
             {"lofted", lofted_},
             {"bound", bound_},
@@ -230,6 +243,7 @@ void FailureWatch::load(const std::string& text) {
   const json j = json::parse(text);
   noise_ = j.at("noise").get<double>();
   onset_ = j.at("onset");
+  criterion_.load(j.at("criterion"));
   first_lofted_ = j.at("first_lofted");
   lofted_ = j.at("lofted").get<std::set<std::uint64_t>>();
   bound_ = j.at("bound").get<std::size_t>();

@@ -10,16 +10,15 @@
 #include <nlohmann/json.hpp>
 
 #include "lune/lune_config.hpp"
+#include "lune/onset_criterion.hpp"
 #include "sim/simulation.hpp"
 
 // What the run watches for as the spin rises (the paper's diagnostics):
-//   - failure onset: the first speed profile in which a latitude bin's mean horizontal speed
-//     exceeds onset_factor (10) times the pre-spin noise (the largest bin speed over the noise
-//     window: the first spin-up interval, or the first tenth of a hold, in which the bed shows its
-//     settling residual and its elastic answer to the first spin), and at least 1e-6 m/s, while
-//     a free grain of that bin has moved 5 % of a mean diameter from its start (the elastic
-//     answer to a spin raise is as fast, but moves grains by microns and fades); the onset's bin
-//     is the fastest of those;
+//   - failure onset: after the noise window (the first spin-up interval, or the first tenth of a
+//     hold, whose largest bin speed is reported as the pre-spin noise), the first speed profile
+//     at which a latitude bin shows sustained motion (onset_criterion.hpp: its free grains' mean
+//     displacement past run.onset_displacement mean diameters and still growing over
+//     run.onset_rising_intervals profiles); the onset's bin is the one that has moved farthest;
 //   - lofted grains and where they come down (their first contact again), per hemisphere;
 //   - lofted grains: a free grain with no contact (grain or wall) that has risen half its radius
 //     above its height at the run's start while moving up; each is recorded once, with its orbit
@@ -40,7 +39,7 @@ inline std::size_t latitude_bin(double latitude_deg) {
 
 class FailureWatch {
  public:
-  explicit FailureWatch(const LuneConfig& config) : c_(&config) {}
+  explicit FailureWatch(const LuneConfig& config);
 
   /// Records the grains' start positions (the run's settled state).
   void start(const sim::ParticleState& grains);
@@ -73,9 +72,13 @@ class FailureWatch {
   /// The largest displacement [m] of a free grain from its start, in each latitude bin (by its
   /// start); -1 for a bin without free grains.
   std::vector<double> bin_displacements(const sim::ParticleState& grains) const;
+  /// The mean displacement [m] of the free grains from their start in each bin (by start); -1
+  /// for a bin without free grains.
+  std::vector<double> bin_mean_displacements(const sim::ParticleState& grains) const;
 
   const LuneConfig* c_;
   std::unordered_map<std::uint64_t, Vec3> start_;
+  OnsetCriterion criterion_;
   double noise_ = -1.0;
   nlohmann::json onset_;         // null until found
   nlohmann::json first_lofted_;  // null until found

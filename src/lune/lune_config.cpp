@@ -290,6 +290,11 @@ LuneConfig read(const toml::table& root, const std::string& source,
   require_open_interval(at(run, "spin_up_ramp"), r.spin_up_ramp, 0.0, r.spin_up_interval,
                         "s (below run.spin_up_interval)");
   r.stop_on_rise = run.boolean("stop_on_rise", r.stop_on_rise);
+  r.onset_displacement =
+      positive(run, "onset_displacement", r.onset_displacement, "mean diameters");
+  r.onset_rising_intervals = count(run, "onset_rising_intervals", r.onset_rising_intervals, 1);
+  r.onset_rise = run.number("onset_rise", r.onset_rise);
+  require_non_negative(at(run, "onset_rise"), r.onset_rise, "mean diameters");
   r.duration = positive(run, "duration", r.duration, "s");
   r.centrifugal = run.boolean("centrifugal", r.centrifugal);
   r.coriolis = run.boolean("coriolis", r.coriolis);
@@ -428,6 +433,10 @@ std::string resolved_toml(const LuneConfig& c) {
                           {"spin_up_interval", c.run.spin_up_interval},
                           {"spin_up_ramp", c.run.spin_up_ramp},
                           {"stop_on_rise", c.run.stop_on_rise},
+                          {"onset_displacement", c.run.onset_displacement},
+                          {"onset_rising_intervals",
+                           static_cast<std::int64_t>(c.run.onset_rising_intervals)},
+                          {"onset_rise", c.run.onset_rise},
                           {"duration", c.run.duration},
                           {"centrifugal", c.run.centrifugal},
                           {"coriolis", c.run.coriolis},

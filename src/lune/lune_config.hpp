@@ -86,6 +86,9 @@ struct RunConfig {
   double spin_up_interval = 0.0;  ///< [s]; default 100 cohesionless, 10 cohesive
   double spin_up_ramp = 1.0;      ///< [s] each raise is a linear ramp this long
   bool stop_on_rise = true;       ///< stop raising once an uppermost grain has risen one diameter
+  double onset_displacement = 0.1;         ///< [mean diameters] onset: a bin's mean displacement
+  std::size_t onset_rising_intervals = 3;  ///< onset: profiles in a row it kept growing
+  double onset_rise = 0.02;                ///< [mean diameters] onset: its growth over those
   double duration = 100.0;        ///< [s]
   bool centrifugal = true;
   bool coriolis = true;
