@@ -29,6 +29,11 @@ struct ReproduceOptions {
   std::vector<double> bonds{0.0, 5e-4, 0.7, 2.0};
   std::vector<double> hold_spins;  // fractions of Omega_c; empty: the spin-up
   double duration = 300.0;
+  bool duration_given = false;
+  std::string scale = "reduced";
+  bool beyond = false;
+  double beyond_step = 0.02;
+  double beyond_end = 1.5;
   std::size_t seeds = 1;
   std::size_t jobs = 1;
   bool quiet = false;
@@ -38,6 +43,22 @@ struct ReproduceOptions {
 // about four grains thick, as the paper's), every other setting the paper's.
 constexpr const char* reduced_lune =
     "[body]\ncore_radius = 0.3\nregolith_thickness = 0.1\n[grains]\ncount = 500\n";
+// The paper's lune (examples/lune/paper_lune.toml): 5000 grains of 2-3 cm on the 1.7 m body.
+constexpr const char* paper_lune =
+    "[body]\ncore_radius = 1.6870424\nregolith_thickness = 0.12\ngrain_density = 3200.0\n"
+    "filling_fraction = 0.55\n[grains]\ncount = 5000\ndiameter_min = 0.02\n"
+    "diameter_max = 0.03\n[settle]\nflatten_stages = 2\n";
+// Each scale's default duration [s]: at the paper's scale the cohesionless spin-up reaches
+// Omega_c after 100 s and then holds 3000 s (the minimum; the paper held up to 30000 s).
+constexpr double reduced_duration = 300.0;
+constexpr double paper_duration = 3100.0;
+
+// What the cases share beyond the base config: the protocol past Omega_c.
+struct ProtocolChoice {
+  bool beyond = false;
+  double beyond_step = 0.02;
+  double beyond_end = 1.5;
+};
 
 std::string read_text(const fs::path& path) {
   return io::read_input_file(path, "--config", std::size_t{1} << 24);
@@ -77,7 +98,7 @@ std::string seeded(const std::string& base, const std::string& source, std::size
 // A case's config: the (seeded) base with its [run] keys set, replacing any the base gives. A
 // hold spin > 0 holds that fraction of Omega_c; 0 runs the paper's spin-up.
 std::string case_config(const std::string& base, const std::string& source, const fs::path& bed,
-                        double bond, double hold, double duration) {
+                        double bond, double hold, double duration, const ProtocolChoice& p) {
   toml::table root = parse_base(base, source);
   toml::table& run = table_in(root, "run", source);
   for (const char* key : {"spin", "spin_over_critical", "bond", "settled", "enabled", "spin_up"})
@@ -93,6 +114,12 @@ std::string case_config(const std::string& base, const std::string& source, cons
     // The paper's spin-up is far faster than any real one; its frame has no Euler force, whose
     // ramps would here exceed gravity a hundredfold (the run warns when it is on).
     run.insert_or_assign("euler", false);
+    if (p.beyond) {
+      // Past Omega_c in finer steps, at each case's own interval, holding from the onset on.
+      run.insert_or_assign("spin_up_beyond_step", p.beyond_step);
+      run.insert_or_assign("spin_up_beyond_end", p.beyond_end);
+      run.insert_or_assign("stop_on_onset", true);
+    }
   }
   run.insert_or_assign("duration", duration);
   return text_of(root);
@@ -104,8 +131,15 @@ void reproduce(const ReproduceOptions& o) {
   // The folder is checked first; it is this command's own (a second call continues it), locked
   // while the command runs.
   io::OutputFolder::check_new(o.out, "reproduce", false, "--out", true);
-  const std::string base = o.config.empty() ? std::string(reduced_lune) : read_text(o.config);
-  const std::string source = o.config.empty() ? "reproduce base" : o.config;
+  const bool paper = o.scale == "paper";
+  const std::string base = !o.config.empty() ? read_text(o.config)
+                           : paper           ? std::string(paper_lune)
+                                             : std::string(reduced_lune);
+  const std::string source =
+      !o.config.empty() ? o.config : fmt::format("reproduce base ({} scale)", o.scale);
+  const double duration =
+      o.duration_given ? o.duration : (paper ? paper_duration : reduced_duration);
+  const ProtocolChoice protocol{o.beyond, o.beyond_step, o.beyond_end};
   const fs::path base_dir =
       o.config.empty() ? fs::current_path() : fs::absolute(o.config).parent_path();
   io::OutputFolder folder = io::OutputFolder::claim(o.out, "reproduce", false, "--out", true);
@@ -127,7 +161,8 @@ void reproduce(const ReproduceOptions& o) {
         std::string name = fmt::format("B_{:g}", bond);
         if (hold > 0.0) name += fmt::format("_hold{:g}", hold);
         name += seed_suffix(k);
-        cases.push_back({name, out / name, case_config(text, source, bed, bond, hold, o.duration),
+        cases.push_back({name, out / name,
+                         case_config(text, source, bed, bond, hold, duration, protocol),
                          fmt::format("reproduce case {}", name), base_dir, true});
       }
     }
@@ -159,8 +194,24 @@ void add_reproduce_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--bonds", o->bonds, "Bond numbers of the cases (default 0 5e-4 0.7 2)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--duration", o->duration, "Simulated seconds of each run (default 300)")
+  CLI::Option* duration =
+      cmd->add_option("--duration", o->duration,
+                      "Simulated seconds of each run (default 300 at the reduced scale, 3100 at "
+                      "the paper's)")
+          ->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", o->scale,
+                  "reduced (500 grains on a 0.3 m core, minutes) or paper (the paper's 5000-grain "
+                  "lune on the 1.7 m body, hours); --config replaces either")
+      ->check(CLI::IsMember({"reduced", "paper"}));
+  cmd->add_flag("--beyond", o->beyond,
+                "Raise the spin past Omega_c in finer steps until the bed fails, and hold from "
+                "its onset on: each bed's own failure spin");
+  cmd->add_option("--beyond-step", o->beyond_step,
+                  "With --beyond: the raise per interval past Omega_c [Omega_c] (default 0.02)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--beyond-end", o->beyond_end,
+                  "With --beyond: the highest spin [Omega_c] (default 1.5)")
+      ->check(CLI::Range(1.0, 10.0));
   cmd->add_option("--hold-spins", o->hold_spins,
                   "Instead of the spin-up, hold each case at each of these spins [Omega_c] "
                   "(e.g. 0.95 1 1.05), each from the same settled bed")
@@ -174,7 +225,13 @@ void add_reproduce_command(CLI::App& app) {
                   "process, one after another)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
-  cmd->callback([o] { reproduce(*o); });
+  cmd->callback([o, duration] {
+    o->duration_given = duration->count() > 0;
+    if (!o->config.empty() && o->scale != "reduced") {
+      throw InputError("give --config or --scale, not both (--config replaces the scale's lune)");
+    }
+    reproduce(*o);
+  });
 }
 
 }  // namespace regolith::app

@@ -371,3 +371,35 @@ def test_reproduce_refuses_a_bad_case_before_running_any(cli, tmp_path):
     assert proc.returncode == 2
     assert "diameter_min" in proc.stderr
     assert not (out / "settled").exists() and not (out / "logs").exists()
+
+
+def test_spin_up_beyond_critical_finds_the_beds_own_failure_and_holds_there(cli, tmp_path,
+                                                                           uninterrupted):
+    """Past Omega_c in finer steps until the onset (sustained motion), then held: on the tiny
+    body (g = 1.8e-7 m/s^2) the equator's grains creep off the mark only at a few Omega_c."""
+    a, _ = uninterrupted
+    config = tmp_path / "beyond.toml"
+    run_keys = (f'settled = "{a}"\nspin_up = true\nspin_up_start = 0.9\nspin_up_end = 1.0\n'
+                "spin_up_interval = 5.0\nspin_up_beyond_step = 0.5\n"
+                "spin_up_beyond_interval = 40.0\nspin_up_beyond_end = 4.0\neuler = false\n"
+                "stop_on_onset = true\nstop_on_rise = false\n")
+    text = TINY.read_text().replace("[run]\n", "[run]\n" + run_keys)
+    text = text.replace("spin = 0.9 ", "# spin = 0.9 ").replace("duration = 2.0", "duration = 300.0")
+    text = text.replace("checkpoint_interval = 0.5", "checkpoint_interval = 50.0\nprofile_interval = 0.5")
+    config.write_text(text)
+    out = tmp_path / "beyond"
+    proc = run(cli, "simulate", str(config), "--out", str(out), "--quiet")
+    assert proc.returncode == 0, proc.stderr
+    events = [json.loads(l) for l in (out / "events.jsonl").read_text().splitlines()]
+    onset = [e for e in events if e["event"] == "failure_onset"]
+    stopped = [e for e in events if e["event"] == "spin_up_stopped"]
+    assert len(onset) == 1 and len(stopped) == 1
+    assert stopped[0]["reason"] == "failure onset"
+    # The onset came past Omega_c, on one of the fine levels (1.5, 2, 2.5, ... Omega_c).
+    level = onset[0]["spin_over_critical"]
+    assert level > 1.0 and abs(level * 2 - round(level * 2)) < 1e-6
+    assert onset[0]["mean_displacement_m"] >= 0.1 * 0.025 * 0.999
+    # Held from there on: the last energy row's spin is the onset's.
+    last = list(csv.DictReader(open(out / "energy.csv")))[-1]
+    assert float(last["spin_over_critical"]) == pytest.approx(stopped[0]["spin_over_critical"])
+    assert json.loads((out / "summary.json").read_text())["failure"]["onset"] is not None

@@ -289,6 +289,22 @@ LuneConfig read(const toml::table& root, const std::string& source,
   r.spin_up_ramp = run.number("spin_up_ramp", r.spin_up_ramp);
   require_open_interval(at(run, "spin_up_ramp"), r.spin_up_ramp, 0.0, r.spin_up_interval,
                         "s (below run.spin_up_interval)");
+  r.spin_up_beyond_step = run.number("spin_up_beyond_step", r.spin_up_beyond_step);
+  require_non_negative(at(run, "spin_up_beyond_step"), r.spin_up_beyond_step, "Omega_c");
+  r.spin_up_beyond_interval =
+      positive(run, "spin_up_beyond_interval", r.spin_up_interval, "s");
+  r.spin_up_beyond_end = run.number("spin_up_beyond_end", r.spin_up_beyond_end);
+  if (r.spin_up_beyond_step > 0.0) {
+    require_open_interval(at(run, "spin_up_ramp"), r.spin_up_ramp, 0.0,
+                          r.spin_up_beyond_interval, "s (below run.spin_up_beyond_interval)");
+    if (!(r.spin_up_beyond_end > r.spin_up_end)) {
+      throw InputError(fmt::format("{} = {}: must be above run.spin_up_end = {}",
+                                   at(run, "spin_up_beyond_end"),
+                                   format_number(r.spin_up_beyond_end),
+                                   format_number(r.spin_up_end)));
+    }
+  }
+  r.stop_on_onset = run.boolean("stop_on_onset", r.stop_on_onset);
   r.stop_on_rise = run.boolean("stop_on_rise", r.stop_on_rise);
   r.onset_displacement =
       positive(run, "onset_displacement", r.onset_displacement, "mean diameters");
@@ -432,6 +448,10 @@ std::string resolved_toml(const LuneConfig& c) {
                           {"spin_up_end", c.run.spin_up_end},
                           {"spin_up_interval", c.run.spin_up_interval},
                           {"spin_up_ramp", c.run.spin_up_ramp},
+                          {"spin_up_beyond_step", c.run.spin_up_beyond_step},
+                          {"spin_up_beyond_interval", c.run.spin_up_beyond_interval},
+                          {"spin_up_beyond_end", c.run.spin_up_beyond_end},
+                          {"stop_on_onset", c.run.stop_on_onset},
                           {"stop_on_rise", c.run.stop_on_rise},
                           {"onset_displacement", c.run.onset_displacement},
                           {"onset_rising_intervals",

@@ -85,10 +85,14 @@ struct RunConfig {
   double spin_up_end = 1.0;       ///< last level [Omega_c]
   double spin_up_interval = 0.0;  ///< [s]; default 100 cohesionless, 10 cohesive
   double spin_up_ramp = 1.0;      ///< [s] each raise is a linear ramp this long
+  double spin_up_beyond_step = 0.0;      ///< [Omega_c] past spin_up_end; 0: no such phase
+  double spin_up_beyond_interval = 0.0;  ///< [s]; default spin_up_interval
+  double spin_up_beyond_end = 1.5;       ///< [Omega_c]
+  bool stop_on_onset = false;            ///< stop raising at the failure onset
   bool stop_on_rise = true;       ///< stop raising once an uppermost grain has risen one diameter
   double onset_displacement = 0.1;         ///< [mean diameters] onset: a bin's mean displacement
   std::size_t onset_rising_intervals = 3;  ///< onset: profiles in a row it kept growing
-  double onset_rise = 0.02;                ///< [mean diameters] onset: its growth over those
+  double onset_rise = 0.001;               ///< [mean diameters] onset: its growth over those
   double duration = 100.0;        ///< [s]
   bool centrifugal = true;
   bool coriolis = true;

@@ -653,6 +653,9 @@ class Driver {
     p.end = c_.run.spin_up_end;
     p.interval = c_.run.spin_up_interval;
     p.ramp = c_.run.spin_up_ramp;
+    p.beyond_step = c_.run.spin_up_beyond_step;
+    p.beyond_interval = c_.run.spin_up_beyond_interval;
+    p.beyond_end = c_.run.spin_up_beyond_end;
     return p;
   }
 
@@ -708,6 +711,15 @@ class Driver {
         watch_->observe_profile(sim_->time(), sim_->time() - d_.stage_start_time, spin, means, g)) {
       const auto& onset = watch_->onset();
       event(sim_->steps_taken(), sim_->time(), "failure_onset", onset);
+      if (c_.run.spin_up && c_.run.stop_on_onset && d_.frozen_at < 0.0 &&
+          protocol().raising(sim_->time() - d_.stage_start_time)) {
+        spin_->freeze(sim_->time());
+        d_.frozen_at = spin_->frozen_at();
+        event(sim_->steps_taken(), sim_->time(), "spin_up_stopped",
+              {{"reason", "failure onset"},
+               {"spin", current_spin()},
+               {"spin_over_critical", current_spin() / c_.run.critical_spin}});
+      }
       progress_.message(fmt::format(
           "failure onset at t = {:.6g} s, spin {:.3f} Omega_c: latitude {:.1f} deg moves at "
           "{:.3g} m/s (pre-spin noise {:.3g} m/s), a grain {:.3g} mm from its start",
@@ -952,8 +964,14 @@ class Driver {
         g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin,
         c_.run.bond, radians_to_degrees(c_.run.friction_angle), c_.run.friction_angle_source,
         c_.run.spin_up
-            ? fmt::format("spin-up from {} to {} Omega_c by {} every {} s", c_.run.spin_up_start,
-                          c_.run.spin_up_end, c_.run.spin_up_step, c_.run.spin_up_interval)
+            ? fmt::format("spin-up from {} to {} Omega_c by {} every {} s{}{}", c_.run.spin_up_start,
+                          c_.run.spin_up_end, c_.run.spin_up_step, c_.run.spin_up_interval,
+                          c_.run.spin_up_beyond_step > 0.0
+                              ? fmt::format(", then to {} Omega_c by {} every {} s",
+                                            c_.run.spin_up_beyond_end, c_.run.spin_up_beyond_step,
+                                            c_.run.spin_up_beyond_interval)
+                              : "",
+                          c_.run.stop_on_onset ? ", stopping at the failure onset" : "")
             : fmt::format("held at Omega = {:.4g} ({:.3f} Omega_c, omega = {:.4g} rad/s)",
                           c_.run.spin, c_.run.spin / c_.run.critical_spin,
                           c_.run.spin * c_.body.spin_unit())));

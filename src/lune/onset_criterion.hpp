@@ -12,14 +12,17 @@
 // jitters; a failing band creeps on and on. A band (a 3-deg latitude bin) has failed once the
 // mean displacement of its free grains from their start has passed `displacement` mean
 // diameters and has grown in each of the last `rising_intervals` profile intervals, by
-// `rise` mean diameters in all over them.
+// `rise` mean diameters in all over them. The rise (25 um for 2.5 cm grains) stands above a
+// settled bed's jitter (microns) and below the slowest creep the paper reports over three 5 s
+// profiles (1e-6 m/s: 15 um... 1e-5 m/s: 150 um), so the creep is caught within a few profiles
+// of passing the mark.
 
 namespace regolith::lune {
 
 struct OnsetSettings {
   double displacement = 0.1;          ///< [mean diameters] how far a band's grains have gone
   std::size_t rising_intervals = 3;   ///< profile intervals in a row in which it kept growing
-  double rise = 0.02;                 ///< [mean diameters] its growth over those intervals
+  double rise = 0.001;                ///< [mean diameters] its growth over those intervals
 };
 
 class OnsetCriterion {

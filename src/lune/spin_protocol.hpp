@@ -6,7 +6,10 @@
 
 // The spin of a lune run: held at one Omega, or raised the paper's way, by a step every
 // interval from a start to an end (fractions of the critical spin Omega_c), each step a linear ramp
-// of `ramp` seconds (a jump would make the Euler force a delta). The driver can freeze the spin
+// of `ramp` seconds (a jump would make the Euler force a delta). Past the end, an optional second
+// phase goes on raising in finer steps (beyond_step every beyond_interval up to beyond_end): a bed
+// whose real strength differs from the theory's input fails there, or early, and the run finds
+// its own failure spin instead of stopping at the theory's. The driver can freeze the spin
 // where it is (the paper stops raising it once an uppermost-layer grain has risen one diameter).
 // Time is counted from the run's start.
 
@@ -21,6 +24,9 @@ struct SpinProtocol {
   double end = 1.0;         ///< last level, in Omega_c
   double interval = 100.0;  ///< [s]
   double ramp = 1.0;        ///< [s], < interval
+  double beyond_step = 0.0;      ///< raise per interval past `end`, in Omega_c; 0: none
+  double beyond_interval = 0.0;  ///< [s]
+  double beyond_end = 0.0;       ///< last level of that phase, in Omega_c
 
   /// Omega at run time t, with the spin frozen at `frozen_at` (< 0: not frozen).
   double spin(double t, double frozen_at = -1.0) const;

@@ -263,6 +263,36 @@ TEST(SpinProtocol, RaisesByStepsWithRampsAndFreezes) {
   EXPECT_EQ(held.spin_rate(123.0), 0.0);
 }
 
+TEST(SpinProtocol, GoesOnPastTheEndInFinerSteps) {
+  SpinProtocol p;
+  p.spin_up = true;
+  p.critical = 0.85;
+  p.start = 0.9;
+  p.step = 0.1;
+  p.end = 1.0;
+  p.interval = 100.0;
+  p.ramp = 1.0;
+  p.beyond_step = 0.02;
+  p.beyond_interval = 50.0;
+  p.beyond_end = 1.1;
+  // Coarse: 0.9 until 100 s, 1.0 from 101 s, held one whole interval, to 200 s.
+  EXPECT_NEAR(p.spin(150.0), 1.0 * 0.85, 1e-15);
+  EXPECT_NEAR(p.spin(199.9), 1.0 * 0.85, 1e-15);
+  // Fine: +0.02 at 200 s (over the ramp), at 250 s, ... up to 1.1 (five raises).
+  EXPECT_NEAR(p.spin(200.5), 1.01 * 0.85, 1e-15);
+  EXPECT_NEAR(p.spin(230.0), 1.02 * 0.85, 1e-15);
+  EXPECT_NEAR(p.spin(280.0), 1.04 * 0.85, 1e-15);
+  EXPECT_TRUE(p.raising(280.0));
+  EXPECT_NEAR(p.spin(420.0), 1.1 * 0.85, 1e-15);
+  EXPECT_NEAR(p.spin(5000.0), 1.1 * 0.85, 1e-15);
+  EXPECT_FALSE(p.raising(420.0));
+  double integral = 0.0;
+  const double dt = 1e-3;
+  for (double t = 0.5 * dt; t < 500.0; t += dt) integral += p.spin_rate(t) * dt;
+  EXPECT_NEAR(integral, p.spin(500.0) - p.spin(0.0), 1e-9);
+  EXPECT_NEAR(p.spin(600.0, 260.0), 1.04 * 0.85, 1e-15);  // frozen in the fine phase
+}
+
 }  // namespace
 }  // namespace regolith::lune
 

@@ -49,19 +49,36 @@ TEST(OnsetCriterion, AnElasticAnswerThatDecaysIsNotFailure) {
 TEST(OnsetCriterion, NoiseAboveTheMarkIsNotFailure) {
   OnsetCriterion onset(d, OnsetSettings{});
   std::mt19937_64 random(7);
-  // 50 um: tens of times a settled bed's elastic jiggle (microns), still far below the rise.
-  std::normal_distribution<double> jitter(0.0, 5e-5);
+  // 3 um: a settled bed's jiggle is microns; the rise over three intervals is 25 um.
+  std::normal_distribution<double> jitter(0.0, 3e-6);
   for (int k = 0; k < 2000; ++k) {
     std::vector<double> p(bins);
     for (double& x : p) x = 3e-3 + jitter(random);  // past the mark, but not going anywhere
     const auto found = onset.observe(p);
-    // Four profiles in a row rising by chance (1 in 24 per bin) must also gain 0.02 d = 0.5 mm
-    // over three intervals: seven standard deviations of that gain.
+    // Four profiles in a row rising by chance (1 in 24 per bin) must also gain 0.001 d = 25 um
+    // over three intervals: six standard deviations of that gain.
     if (found) {
       ADD_FAILURE() << "profile " << k << " bin " << *found;
       break;
     }
   }
+}
+
+TEST(OnsetCriterion, TheSlowestCreepThePaperSeesIsCaughtAtFiveSecondProfiles) {
+  OnsetCriterion onset(d, OnsetSettings{});
+  // 2.1e-6 m/s from a start at rest, profiles every 5 s: 10.5 um per profile, the mark (2.5 mm)
+  // passed at profile 239 (1195 s); the criterion must fire there.
+  std::optional<std::size_t> found;
+  int at = -1;
+  for (int k = 0; k < 400 && !found; ++k) {
+    std::vector<double> p = quiet();
+    p[17] = 2.1e-6 * 5.0 * k;
+    found = onset.observe(p);
+    at = k;
+  }
+  ASSERT_TRUE(found);
+  EXPECT_EQ(*found, 17u);
+  EXPECT_EQ(at, 239);
 }
 
 TEST(OnsetCriterion, ABinWithoutFreeGrainsNeverFails) {
