@@ -403,3 +403,20 @@ def test_spin_up_beyond_critical_finds_the_beds_own_failure_and_holds_there(cli,
     last = list(csv.DictReader(open(out / "energy.csv")))[-1]
     assert float(last["spin_over_critical"]) == pytest.approx(stopped[0]["spin_over_critical"])
     assert json.loads((out / "summary.json").read_text())["failure"]["onset"] is not None
+
+
+def test_reproduce_beyond_writes_the_fine_protocol_into_each_case(cli, tmp_path):
+    out = tmp_path / "r"
+    proc = run(cli, "reproduce", "--bonds", "0.7", "--beyond", "--beyond-step", "0.05",
+               "--duration", "5", "--jobs", "2", "--out", str(out), "--quiet")
+    assert proc.returncode == 0, proc.stderr
+    case = (out / "cases" / "B_0.7.toml").read_text()
+    assert "spin_up_beyond_step = 0.05" in case and "stop_on_onset = true" in case
+    resolved = (out / "B_0.7" / "config.resolved.toml").read_text()
+    # The fine phase keeps the case's own interval (cohesive: 10 s).
+    assert "spin_up_beyond_interval = 10.0" in resolved
+    for args, needle in ((["--scale", "paper", "--config", str(TINY)], "not both"),
+                         (["--scale", "huge"], "--scale")):
+        proc = run(cli, "reproduce", *args, "--out", str(tmp_path / "never"))
+        assert proc.returncode == 2 and needle in proc.stderr, proc.stderr
+        assert not (tmp_path / "never").exists()
