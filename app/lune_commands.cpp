@@ -16,6 +16,7 @@
 #include "io/output_folder.hpp"
 #include "lune/lune_run.hpp"
 #include "lune/repose_angle.hpp"
+#include "lune/shear_strength.hpp"
 #include "lune/tensile_strength.hpp"
 #include "stop_on_signals.hpp"
 #include "theory/bond_number.hpp"
@@ -75,6 +76,7 @@ struct CalibrateOptions {
   double gravity = 9.81;
   bool quiet = false;
   bool overwrite = false;
+  bool shear = false;
 };
 
 void run_calibrate(const CalibrateOptions& o) {
@@ -138,6 +140,50 @@ void run_calibrate(const CalibrateOptions& o) {
                {"cohesion_pa", cohesion},
                {"theory_cohesion_pa", theory_cohesion}};
   }
+  nlohmann::json shear;
+  if (o.shear) {
+    lune::ShearSettings s;
+    s.seeds = o.seeds;
+    s.gravity = o.gravity;
+    progress(fmt::format(
+        "calibrate: shear strength by simple shear under {} normal stresses, the run's contact law "
+        "(limit_force = {}) with its Bond number at the test's gravity",
+        s.normal_stresses.size(),
+        config.run.contact.limit_force == contact::LimitForce::hertz ? "hertz" : "total"));
+    const lune::ShearResult r = lune::measure_shear_strength(config, config.run.contact, s, progress);
+    const double deg = 180.0 / 3.141592653589793;
+    fmt::print(
+        "shear strength (peak): c = {:.4g} +- {:.2g} Pa{}, theta = {:.2f} +- {:.2f} deg; steady: "
+        "c = {:.4g} Pa, theta = {:.2f} deg (normal stresses {:.4g}..{:.4g} Pa)\n",
+        r.peak_cohesion, r.peak_cohesion_error,
+        r.test_tensile_strength > 0.0
+            ? fmt::format(" = {:.3f} sigma_yy of the test", r.peak_cohesion_ratio)
+            : std::string(),
+        r.peak_angle * deg, r.peak_angle_error * deg, r.steady_cohesion, r.steady_angle * deg,
+        r.points.front().normal, r.points.back().normal);
+    shear = {{"method",
+              "simple shear of a packed periodic bed between a floor and a plate of fixed grains, "
+              "gravity off, the plate pressed at sigma_n by a servo and dragged quasi-statically"},
+             {"test_tensile_strength_pa", r.test_tensile_strength},
+             {"layer_weight_pa", r.layer_weight},
+             {"peak_cohesion_pa", r.peak_cohesion},
+             {"peak_cohesion_error_pa", r.peak_cohesion_error},
+             {"peak_cohesion_over_sigma_yy", r.peak_cohesion_ratio},
+             {"peak_friction_angle_deg", r.peak_angle * deg},
+             {"peak_friction_angle_error_deg", r.peak_angle_error * deg},
+             {"steady_cohesion_pa", r.steady_cohesion},
+             // The test runs at its own gravity with sigma_yy scaled to keep B: stresses scale
+             // with gravity, so these are the run's.
+             {"peak_cohesion_at_run_gravity_pa",
+              r.peak_cohesion * config.body.surface_gravity() / o.gravity},
+             {"steady_cohesion_at_run_gravity_pa",
+              r.steady_cohesion * config.body.surface_gravity() / o.gravity},
+             {"steady_friction_angle_deg", r.steady_angle * deg}};
+    for (const auto& p : r.points) {
+      shear["points"].push_back(
+          {{"normal_pa", p.normal}, {"peak_pa", p.peak}, {"steady_pa", p.steady}});
+    }
+  }
   if (!folder) return;
   nlohmann::json j = {{"method",
                        "column collapse (dam break), heap slope fitted between 20 and 80 % "
@@ -150,6 +196,7 @@ void run_calibrate(const CalibrateOptions& o) {
                       {"rolling_stiffness_n_m_rad", result.rolling_stiffness},
                       {"config", o.config}};
   if (!tension.is_null()) j["tension"] = tension;
+  if (!shear.is_null()) j["shear"] = shear;
   for (std::size_t k = 0; k < result.angles.size(); ++k) {
     j["per_seed"].push_back({{"angle_deg", result.angles[k] * deg},
                              {"fit_error_deg", result.fit_errors[k] * deg},
@@ -181,6 +228,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   cmd->add_flag("--overwrite", o->overwrite,
                 "Replace an earlier calibration in --out (only the files it wrote)");
+  cmd->add_flag("--shear", o->shear,
+                "Also measure the bulk cohesion and friction angle together by simple shear at "
+                "several normal stresses (tau = c + sigma tan theta)");
   cmd->callback([o] { run_calibrate(*o); });
 }
 

@@ -78,6 +78,7 @@ add_library(regolith_lune
   lune/lune_run.cpp
   lune/calibration_bed.cpp
   lune/repose_angle.cpp
+  lune/shear_strength.cpp
   lune/tensile_strength.cpp
   lune/spin_protocol.cpp
 )

@@ -57,6 +57,7 @@ gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVER
 add_executable(regolith_long_tests
   long/test_lune_settling.cpp
   long/test_repose_angle.cpp
+  long/test_shear_strength.cpp
   long/test_tensile_strength.cpp
   long/test_lune_validation.cpp
 )

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "core/random.hpp"
+#include "dynamics/external_field.hpp"
 #include "lune/lune_config.hpp"
 #include "sim/particle_state.hpp"
 #include "sim/simulation.hpp"
@@ -34,6 +36,28 @@ std::size_t add_loose_lattice(sim::ParticleState& grains, const LuneConfig& conf
 /// `dt`; the caller adds walls, fields and the box.
 sim::SimulationSetup calibration_setup(const sim::ParticleState& grains,
                                        const contact::ContactParameters& contact, double dt);
+
+// Gravity fading linearly to zero over `ramp` seconds from `start`: the cohesive bed unloads
+// slowly instead of springing back and throwing its top grains off (nothing would bring them
+// back without gravity).
+class FadingGravity final : public dynamics::ExternalField {
+ public:
+  FadingGravity(double g, double start, double ramp) : g_(g), start_(start), ramp_(ramp) {}
+  double scale(double time) const { return std::clamp(1.0 - (time - start_) / ramp_, 0.0, 1.0); }
+  void add_forces(const sim::ParticleState& s, double time, dynamics::GrainRange grains,
+                  std::vector<Vec3>& force) const override {
+    const double g = g_ * scale(time);
+    for (std::size_t i = grains.begin; i < grains.end; ++i) {
+      if (!s.fixed[i]) force[i].z -= s.mass[i] * g;
+    }
+  }
+  // The ledger is not used here; a time-dependent field has no conserved potential anyway.
+  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
+  std::string describe() const override { return "gravity fading to zero"; }
+
+ private:
+  double g_, start_, ramp_;
+};
 
 /// Runs `sim` until its kinetic energy is below `threshold` [J] (after at least `min_time` s) or
 /// `max_time` s have passed (then says so); `progress` (may be empty) gets a line either way.

@@ -28,28 +28,6 @@ double slab_volume(double zc, double r, double a, double b) {
   return pi * (primitive(hi) - primitive(lo));
 }
 
-// Gravity fading linearly to zero over `ramp` seconds from `start`: the cohesive bed unloads
-// slowly instead of springing back and throwing its top grains off (nothing would bring them
-// back without gravity).
-class FadingGravity final : public dynamics::ExternalField {
- public:
-  FadingGravity(double g, double start, double ramp) : g_(g), start_(start), ramp_(ramp) {}
-  double scale(double time) const { return std::clamp(1.0 - (time - start_) / ramp_, 0.0, 1.0); }
-  void add_forces(const sim::ParticleState& s, double time, dynamics::GrainRange grains,
-                  std::vector<Vec3>& force) const override {
-    const double g = g_ * scale(time);
-    for (std::size_t i = grains.begin; i < grains.end; ++i) {
-      if (!s.fixed[i]) force[i].z -= s.mass[i] * g;
-    }
-  }
-  // The ledger is not used here; a time-dependent field has no conserved potential anyway.
-  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
-  std::string describe() const override { return "gravity fading to zero"; }
-
- private:
-  double g_, start_, ramp_;
-};
-
 struct Pull {
   double ratio;  // sigma_t / sigma_yy of the test
   double packing;
