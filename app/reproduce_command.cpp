@@ -61,7 +61,22 @@ struct ProtocolChoice {
 };
 
 std::string read_text(const fs::path& path) {
-  return io::read_input_file(path, "--config", std::size_t{1} << 24);
+  std::string text = io::read_input_file(path, "--config", std::size_t{1} << 24);
+  // An empty base would silently be the paper's full lune: say so instead.
+  toml::table root;
+  try {
+    root = toml::parse(text, path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(
+        fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
+  }
+  if (root.empty()) {
+    throw InputError(fmt::format(
+        "--config {}: nothing configured (the file has no keys); for the paper's lune say "
+        "--scale paper",
+        path.string()));
+  }
+  return text;
 }
 
 toml::table parse_base(const std::string& text, const std::string& source) {

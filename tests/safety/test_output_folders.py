@@ -143,9 +143,11 @@ def test_numbers_on_the_command_line_are_finite(cli, tmp_path, args, needle):
 def test_an_empty_config_is_refused(cli, tmp_path, text):
     config = tmp_path / "empty.toml"
     config.write_text(text)
-    proc = run(cli, "settle", config, "--out", tmp_path / "out")
-    assert proc.returncode == 2 and "nothing configured" in proc.stderr
-    assert not (tmp_path / "out").exists()
+    for args in (["settle", config], ["simulate", config], ["calibrate", config],
+                 ["reproduce", "--config", config]):
+        proc = run(cli, *args, "--out", tmp_path / "out")
+        assert proc.returncode == 2 and "nothing configured" in proc.stderr, (args, proc.stderr)
+        assert not (tmp_path / "out").exists()
 
 
 @pytest.mark.parametrize("array", ["[-1e308, 0, -inf]", "[nan, 0.0, 0.0]"])
