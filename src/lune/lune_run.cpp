@@ -745,9 +745,8 @@ class Driver {
       if (g.position[i].z > c_.run.escape_height) leaving[i] = 1, any = true;
     }
     if (!any) return;
-    if (auto bad = sim::nonfinite_grain(g)) {
-      require_healthy();
-    }
+    // A grain thrown out by a blow-up (an infinite height) is not a lost grain: stop instead.
+    require_healthy();
     const sim::ParticleState gone = sim_->remove_grains(leaving);
     for (std::size_t i = 0; i < gone.owned; ++i) {
       const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
