@@ -111,8 +111,8 @@ def verdict(row):
     onset = row["onset"]
     theory = row["theory"]
     if not onset:
-        return ("no onset within the run: no bin moved tenfold above the noise with a grain "
-                "5 % of a diameter from its start")
+        return ("no onset within the run: no bin's grains moved a tenth of a diameter on "
+                "average and kept moving")
     lat = abs(onset["latitude_deg"])
     lo, hi = math.degrees(theory["latitude_lo"]), math.degrees(theory["latitude_hi"])
     band = 6.0  # two bins: the onset bin is 3 deg wide and noisy at this scale
@@ -242,9 +242,9 @@ def report(out_dir, names):
         lines.append(f"| {row['name']} | {row['bond']:g} | {theory} | {onset_text} | {row['mode']} | "
                      f"{peaks_text} | {lofted_text} | {intact} | {verdict(row)} | {PAPER[row['regime']]} | "
                      f"{row['wall_s']:.0f} s |")
-    lines += ["", "Onset: the first 3-deg bin whose mean horizontal speed exceeds ten times the "
-              "pre-spin noise while one of its grains has moved 5 % of a diameter from its start "
-              "(docs/lune.md). Mode: fission when a grain was lofted by one profile "
+    lines += ["", "Onset: the first 3-deg bin whose free grains have moved on average a tenth of "
+              "a mean diameter from their start and kept moving over three speed profiles "
+              "(sustained motion, docs/lune.md). Mode: fission when a grain was lofted by one profile "
               "interval after the onset, landslide otherwise. Intact: bins where no free grain moved "
               "a tenth of a diameter. At this reduced scale a bin holds a few grains, so single "
               "bins are noisy; where the simulation and the theory disagree this table says so "
