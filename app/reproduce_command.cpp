@@ -61,21 +61,8 @@ struct ProtocolChoice {
 };
 
 std::string read_text(const fs::path& path) {
-  std::string text = io::read_input_file(path, "--config", std::size_t{1} << 24);
-  // An empty base would silently be the paper's full lune: say so instead.
-  toml::table root;
-  try {
-    root = toml::parse(text, path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(
-        fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
-  }
-  if (root.empty()) {
-    throw InputError(fmt::format(
-        "--config {}: nothing configured (the file has no keys); for the paper's lune say "
-        "--scale paper",
-        path.string()));
-  }
+  std::string text;
+  lune::read_config_file(path, &text);  // refuses a non-regular, unparsable or empty file
   return text;
 }
 

@@ -349,7 +349,7 @@ LuneConfig parse_lune_config(const std::string& text, const std::string& source,
   return read(root, source, base_directory);
 }
 
-LuneConfig load_lune_config(const std::filesystem::path& path) {
+toml::table read_config_file(const std::filesystem::path& path, std::string* text_out) {
   const std::string text = io::read_input_file(path, "config", std::size_t{1} << 24);
   toml::table root;
   try {
@@ -362,10 +362,15 @@ LuneConfig load_lune_config(const std::filesystem::path& path) {
   if (root.empty()) {
     throw InputError(fmt::format(
         "{}: nothing configured (the file has no keys); for the paper's default lune give "
-        "examples/lune/paper_lune.toml",
+        "examples/lune/paper_lune.toml (or regolith reproduce --scale paper)",
         path.string()));
   }
-  return read(root, path.string(), path.parent_path());
+  if (text_out) *text_out = text;
+  return root;
+}
+
+LuneConfig load_lune_config(const std::filesystem::path& path) {
+  return read(read_config_file(path), path.string(), path.parent_path());
 }
 
 namespace {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <toml++/toml.h>
+
 #include "contact/contact_parameters.hpp"
 #include "scenario/lune_geometry.hpp"
 #include "scenario/shell_gravity.hpp"
@@ -130,6 +132,9 @@ double auto_width_angle(const BodyConfig& body, const GrainsConfig& grains);
 /// Reads and validates a config (TOML). Unknown keys, wrong types and impossible values are
 /// InputErrors naming file, line, key and range.
 LuneConfig load_lune_config(const std::filesystem::path& path);
+/// A config file as TOML (its text in `text` when given): InputError naming the file for one
+/// that is not a regular file, does not parse, or holds no keys at all.
+toml::table read_config_file(const std::filesystem::path& path, std::string* text = nullptr);
 LuneConfig parse_lune_config(const std::string& text, const std::string& source,
                              const std::filesystem::path& base_directory);
 
