@@ -85,6 +85,7 @@ class Reader {
  private:
   void take(void* out, std::size_t n) {
     if (n > bytes_.size() - offset_) fail("truncated");
+    if (n == 0) return;  // an empty array's data() may be null, which memcpy may not take
     std::memcpy(out, bytes_.data() + offset_, n);
     offset_ += n;
   }
