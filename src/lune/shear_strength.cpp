@@ -147,11 +147,11 @@ ShearPoint shear(const PreparedBed& bed, const contact::ContactParameters& cohes
       fx += g.force[i].x;
     }
   };
-  // The grains keep their indices: this engine re-orders only when told (reorder_interval 0 in
-  // calibration_setup), so bed.plate stays valid.
-  auto move_plate = [&](double vx, double vz) {
+  // The grains keep their indices (calibration_setup leaves reorder_interval at 0, no
+  // re-ordering), so bed.plate stays valid.
+  auto move_plate = [&](double vx, double up) {
     auto& g = sim.mutable_state();
-    for (std::size_t i : bed.plate) g.velocity[i] = {vx, 0.0, vz};
+    for (std::size_t i : bed.plate) g.velocity[i] = {vx, 0.0, up};
   };
   double fz = 0.0, fx = 0.0;
   // First the load alone, until the plate has come to rest under it.
