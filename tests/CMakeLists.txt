@@ -14,6 +14,7 @@ add_executable(regolith_unit_tests
   unit/test_fission_orbit.cpp
   unit/test_lcdb_catalog.cpp
   unit/test_onset_criterion.cpp
+  unit/test_output_folder.cpp
   unit/test_phase_diagram.cpp
   unit/test_record_format.cpp
   unit/test_sin_cos.cpp
