@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
@@ -210,12 +211,29 @@ class SceneRun {
     std::error_code ignored;
     fs::remove(staging_ / checkpoint_name, ignored);
     const json partial = folder_.manifest()["partial"];
-    if (folder_.manifest().value("complete", false)) folder_.remove_recorded_files();
+    const bool earlier = folder_.manifest().value("complete", false);
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(staging_)) {
       names.push_back(entry.path().filename().string());
     }
     std::sort(names.begin(), names.end());
+    // A name the earlier output did not write but the folder holds (a file the user added) is
+    // never replaced: the run's file stays in the staging folder and the run says so.
+    // Checked before the earlier output goes, so a refused commit loses nothing.
+    std::vector<std::string> kept;
+    for (const auto& name : names) {
+      if (fs::exists(fs::symlink_status(folder_.path() / name, ignored)) &&
+          !(earlier && folder_.records(name))) {
+        kept.push_back(name);
+      }
+    }
+    if (!kept.empty()) {
+      throw std::runtime_error(fmt::format(
+          "{}: holds {} that this run did not write; nothing was replaced, and the finished "
+          "outputs stay in {}",
+          folder_.path().string(), fmt::join(kept, ", "), staging_.string()));
+    }
+    if (earlier) folder_.remove_recorded_files();
     json files = json::array({io::manifest_file_name, io::lock_file_name});
     for (const auto& name : names) {
       fs::rename(staging_ / name, folder_.path() / name);

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "core/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace regolith::io {
 
@@ -24,15 +25,6 @@ namespace {
 
 std::string temporary_prefix(const fs::path& path) {
   return fmt::format(".{}.tmp-", path.filename().string());
-}
-
-const char* file_type(mode_t mode) {
-  return S_ISDIR(mode)                    ? "folder"
-         : S_ISLNK(mode)                  ? "symbolic link"
-         : S_ISCHR(mode) || S_ISBLK(mode) ? "device"
-         : S_ISFIFO(mode)                 ? "FIFO"
-         : S_ISSOCK(mode)                 ? "socket"
-                                          : "special file";
 }
 
 [[noreturn]] void fail(const fs::path& path, int error) {
@@ -63,7 +55,7 @@ void check_output_file(const fs::path& path, std::string_view option) {
   if (::lstat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
     throw InputError(fmt::format(
         "{} {}: exists and is not a regular file (a {}); regolith replaces only regular files",
-        option, path.string(), file_type(existing.st_mode)));
+        option, path.string(), file_type_name(existing.st_mode)));
   }
   const fs::path folder = fs::absolute(path).parent_path();
   struct stat dir {};
@@ -86,7 +78,7 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
     throw std::runtime_error(fmt::format(
         "cannot write {}: it exists and is not a regular file (a {}); regolith replaces only "
         "regular files",
-        path.string(), file_type(existing.st_mode)));
+        path.string(), file_type_name(existing.st_mode)));
   }
   const fs::path temporary =
       path.parent_path() / (temporary_prefix(path) + std::to_string(::getpid()));

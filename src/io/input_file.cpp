@@ -13,6 +13,16 @@
 
 namespace regolith::io {
 
+const char* file_type_name(unsigned mode) {
+  return S_ISREG(mode)                    ? "file"
+         : S_ISDIR(mode)                  ? "folder"
+         : S_ISLNK(mode)                  ? "symbolic link"
+         : S_ISCHR(mode) || S_ISBLK(mode) ? "device"
+         : S_ISFIFO(mode)                 ? "FIFO"
+         : S_ISSOCK(mode)                 ? "socket"
+                                          : "special file";
+}
+
 void require_regular_file(const std::filesystem::path& path, std::string_view what) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {
@@ -20,10 +30,7 @@ void require_regular_file(const std::filesystem::path& path, std::string_view wh
   }
   if (!S_ISREG(info.st_mode)) {
     throw InputError(fmt::format("{} {}: not a regular file (a {})", what, path.string(),
-                                 S_ISDIR(info.st_mode)                            ? "folder"
-                                 : S_ISFIFO(info.st_mode)                         ? "FIFO"
-                                 : S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode) ? "device"
-                                                                                  : "special file"));
+                                 file_type_name(info.st_mode)));
   }
 }
 

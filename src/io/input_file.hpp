@@ -10,6 +10,10 @@
 
 namespace regolith::io {
 
+/// What a file of this st_mode is, for messages: "file", "folder", "symbolic link", "device",
+/// "FIFO", "socket" or "special file".
+const char* file_type_name(unsigned mode);
+
 /// Throws InputError ("WHAT PATH: ...") unless `path` (after symbolic links) is a regular file.
 void require_regular_file(const std::filesystem::path& path, std::string_view what);
 

@@ -91,11 +91,7 @@ fs::path OutputFolder::check_new(const fs::path& given, std::string_view kind, b
   if (::stat(path.c_str(), &info) != 0) return path;  // a new folder
   if (!S_ISDIR(info.st_mode)) {
     throw InputError(fmt::format("{} {}: exists and is not a folder (a {}); it is left alone",
-                                 option, given.string(),
-                                 S_ISREG(info.st_mode)                            ? "file"
-                                 : S_ISFIFO(info.st_mode)                         ? "FIFO"
-                                 : S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode) ? "device"
-                                                                                  : "special file"));
+                                 option, given.string(), file_type_name(info.st_mode)));
   }
   const json manifest = read_manifest(path);
   std::vector<std::string> foreign;
@@ -173,11 +169,26 @@ void OutputFolder::record(const std::string& name) {
   save();
 }
 
-std::size_t OutputFolder::remove_recorded_files() {
+namespace {
+
+std::vector<std::string> recorded_patterns(const json& manifest) {
   std::vector<std::string> patterns;
-  for (const auto& f : manifest_.value("files", json::array())) {
+  for (const auto& f : manifest.value("files", json::array())) {
     if (f.is_string()) patterns.push_back(f.get<std::string>());
   }
+  return patterns;
+}
+
+}  // namespace
+
+bool OutputFolder::records(const std::string& name) const {
+  const auto patterns = recorded_patterns(manifest_);
+  return std::any_of(patterns.begin(), patterns.end(),
+                     [&](const std::string& p) { return matches_recorded_name(p, name); });
+}
+
+std::size_t OutputFolder::remove_recorded_files() {
+  const std::vector<std::string> patterns = recorded_patterns(manifest_);
   std::size_t removed = 0;
   std::vector<fs::path> folders;
   std::error_code error;

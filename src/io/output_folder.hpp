@@ -52,6 +52,8 @@ class OutputFolder {
   /// Adds a file name (relative, '*' matches within one path part) to the manifest's list of
   /// what this output writes; saves when the list grows.
   void record(const std::string& name);
+  /// Whether the manifest's list covers `name` (a relative path).
+  bool records(const std::string& name) const;
   /// Deletes the regular files that match the manifest's list, then the sub-folders the list
   /// names once they are empty; returns how many files went. Nothing else is touched.
   std::size_t remove_recorded_files();

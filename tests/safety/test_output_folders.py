@@ -74,6 +74,14 @@ def test_a_trailing_slash_works_and_a_rerun_needs_overwrite(cli, tmp_path):
     assert (out / "my_analysis.py").read_text() == "print(1)"  # not the run's: kept
     assert (out / "energy.csv").read_bytes() == first
     assert not (out / ".partial-run").exists()
+    # A file the user named like one of the run's outputs is never replaced either.
+    (out / "grains_000099.csv").write_text("mine")
+    scene = tmp_path / "longer.toml"
+    scene.write_text(COLLISION.read_text().replace("duration = 0.02", "duration = 0.2"))
+    proc = run(cli, "run", scene, "--out", out, "--quiet", "--overwrite")
+    assert proc.returncode != 0 and "did not write" in proc.stderr, proc.stderr
+    assert (out / "grains_000099.csv").read_text() == "mine"
+    assert (out / "energy.csv").read_bytes() == first  # the earlier output, untouched
 
 
 def test_simulate_never_writes_into_a_users_folder(cli, tmp_path):
