@@ -12,12 +12,19 @@
 // bench/compare_lammps.py, which bench/run_bed_benchmark.sh runs in the same invocation.
 
 #include <omp.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <random>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -208,6 +215,151 @@ KernelRatios kernel_ratios(const sim::ParticleState& bed, const bench::BedBox& b
   return {spread(over_kernel), spread(over_pass), spread(kernels).median, spread(passes).median};
 }
 
+
+// The bed's grains in another order, every column moved together (ParticleState::permute).
+sim::ParticleState in_order(sim::ParticleState bed, const std::vector<std::uint32_t>& order) {
+  bed.permute(order);
+  return bed;
+}
+
+// Three orders a user's file may list a bed in: as settled here (sorted along x), layered by
+// height (layers one mean diameter thick, each along y then x: how a bed poured from a lattice
+// filled layer by layer is numbered, as by LAMMPS' create_atoms), and shuffled (seeded).
+std::vector<std::pair<std::string, sim::ParticleState>> bed_orders(const sim::ParticleState& bed) {
+  const std::size_t n = bed.owned;
+  std::vector<std::uint32_t> identity(n);
+  std::iota(identity.begin(), identity.end(), 0u);
+  std::vector<std::uint32_t> layered = identity;
+  const double layer = 0.025;  // [m], the workload's mean diameter
+  auto key = [&](std::uint32_t i) {
+    const Vec3& x = bed.position[i];
+    return std::tuple(std::floor(x.z / layer), std::floor(x.y / layer), x.x);
+  };
+  std::sort(layered.begin(), layered.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  std::vector<std::uint32_t> shuffled = identity;
+  std::mt19937_64 random(20261220);
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  return {{"as settled (along x)", bed},
+          {"layered by height", in_order(bed, layered)},
+          {"shuffled", in_order(bed, shuffled)}};
+}
+
+// The bed in each order of bed_orders on each thread count, with the engine's re-ordering
+// (`reorder_interval`, so the first step sorts it) and without it (the order kept, as the
+// engine ran every scene before the drivers sorted them): rates and their ratio to the first
+// order's, from rounds that time every case in turn.
+void time_orders(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
+                 const std::vector<int>& threads, int repeats) {
+  const auto orders = bed_orders(bed);
+  const std::size_t sorted_interval = reorder_interval;
+  for (const std::size_t interval : {sorted_interval, std::size_t{0}}) {
+    if (interval == 0 && sorted_interval == 0) break;
+    reorder_interval = interval;
+    fmt::print("grain orders, {} ({} steps, {} rounds timing every order in turn):\n",
+               interval > 0 ? fmt::format("re-ordered every {} steps from step 0", interval)
+                            : std::string("never re-ordered (the order kept)"),
+               steps, repeats);
+    for (const int t : threads) {
+      std::vector<std::vector<double>> rates(orders.size()), ratios(orders.size());
+      for (int r = 0; r < repeats; ++r) {
+        for (std::size_t o = 0; o < orders.size(); ++o) {
+          rates[o].push_back(time_steps(orders[o].second, box, steps, t).rate);
+          ratios[o].push_back(rates[o].back() / rates[0].back());
+        }
+      }
+      for (std::size_t o = 0; o < orders.size(); ++o) {
+        const Spread s = spread(rates[o]);
+        const Spread q = spread(ratios[o]);
+        fmt::print(
+            "  {} thread{}, {:<22}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
+            "per round / as settled: {:.3f} ({:.3f}-{:.3f})\n",
+            t, t > 1 ? "s" : " ", orders[o].first, s.median, s.min, s.max, q.median, q.min, q.max);
+      }
+    }
+  }
+  reorder_interval = sorted_interval;
+}
+
+// A busy loop in a child process pinned to `cpu` while this object lives: another program
+// sharing a core with the run.
+class BusyNeighbour {
+ public:
+  explicit BusyNeighbour(int cpu) : pid_(fork()) {
+    if (pid_ == 0) {  // the child only spins: nothing of the parent's state is touched
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpu, &one);
+      sched_setaffinity(0, sizeof one, &one);
+      volatile unsigned long spins = 0;
+      while (true) spins = spins + 1u;
+    }
+  }
+  ~BusyNeighbour() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  BusyNeighbour(const BusyNeighbour&) = delete;
+  BusyNeighbour& operator=(const BusyNeighbour&) = delete;
+  bool running() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_;
+};
+
+// The bed beside a busy loop pinned to `busy_cpu`, on one thread, on two, and on the engine's
+// default (threads 0: the team sized from the free cores, SimulationOptions::adapt_threads),
+// each for `seconds` of wall clock from its start (what a user's run sees, the team's first
+// second included), none pinned: rates, their ratio to one thread in the same round, and the
+// default's team at the end.
+void time_beside_busy_core(const sim::ParticleState& bed, const bench::BedBox& box,
+                           double seconds, int busy_cpu, int repeats) {
+  const BusyNeighbour busy(busy_cpu);
+  if (!busy.running()) {
+    fmt::print("busy core: cannot start the busy loop (fork failed)\n");
+    return;
+  }
+  const std::vector<int> teams{1, 2, 0};
+  std::vector<std::vector<double>> rates(teams.size()), ratios(teams.size());
+  int last_team = 0;
+  std::size_t changes = 0;
+  for (int r = 0; r < repeats; ++r) {
+    for (std::size_t k = 0; k < teams.size(); ++k) {
+      auto sim = bench::make_bed_simulation(bed, box, false, teams[k], reorder_interval);
+      std::size_t steps = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      while (seconds_since(t0) < seconds) {
+        sim->run(100);
+        steps += 100;
+      }
+      rates[k].push_back(static_cast<double>(bed.owned) * static_cast<double>(steps) /
+                         seconds_since(t0));
+      ratios[k].push_back(rates[k].back() / rates[0].back());
+      if (teams[k] == 0) {
+        last_team = sim->threads();
+        changes = sim->team_changes();
+      }
+    }
+  }
+  fmt::print(
+      "busy core (a busy loop pinned to CPU {}; each run {} s of wall clock from its start, "
+      "unpinned; {} rounds):\n",
+      busy_cpu, seconds, repeats);
+  for (std::size_t k = 0; k < teams.size(); ++k) {
+    const Spread s = spread(rates[k]);
+    const Spread q = spread(ratios[k]);
+    fmt::print(
+        "  {:<34}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); per round / one "
+        "thread: {:.2f} ({:.2f}-{:.2f}){}\n",
+        teams[k] == 0 ? "default threads (sized from free)" : fmt::format("{} thread{}", teams[k], teams[k] > 1 ? "s" : ""),
+        s.median, s.min, s.max, q.median, q.min, q.max,
+        teams[k] == 0 ? fmt::format("; last round's team: {} thread{}, {} change{}", last_team,
+                                    last_team > 1 ? "s" : "", changes, changes == 1 ? "" : "s")
+                      : std::string());
+  }
+}
 }  // namespace
 
 int run_benchmark(int argc, char** argv) {
@@ -224,6 +376,8 @@ int run_benchmark(int argc, char** argv) {
   bool rates_only = false;
   bool moving = false;
   bool probe = false;
+  bool orders = false;
+  double busy_seconds = 0.0;
   app.add_option("--grains", grains, "Grains in the bed")->capture_default_str();
   app.add_option("--steps", steps, "Timed steps per repeat")->capture_default_str();
   app.add_option("--repeats", repeats, "Repeats (median, min and max reported)")
@@ -243,6 +397,13 @@ int run_benchmark(int argc, char** argv) {
                  "Run every one-thread timing on this CPU, so that the ratios of one-thread "
                  "figures compare the same core (bench/cpu_pinning.hpp); negative: do not pin")
       ->capture_default_str();
+  app.add_flag("--orders", orders,
+               "Also time the first bed in three orders (as settled, layered by height, "
+               "shuffled), re-ordered by the engine and not, on each thread count");
+  app.add_option("--busy-core", busy_seconds,
+                 "Also time the first bed beside a busy loop pinned to the first CPU: one "
+                 "thread, two, and the default team, each for this many seconds of wall clock")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--probe-cpus", probe,
                "Time the first bed on one thread on each CPU in turn, before and after the "
                "other measurements");
@@ -329,6 +490,12 @@ int run_benchmark(int argc, char** argv) {
         k.step_over_kernel.min, k.step_over_kernel.max, k.step_over_pass.median,
         k.step_over_pass.min, k.step_over_pass.max);
   }
+  if (orders && first_bed.owned > 0)
+    time_orders(first_bed, bench::BedBox{bench::bed_length, widths.front()},
+                std::min<std::size_t>(steps, 5000), threads, repeats);
+  if (busy_seconds > 0.0 && first_bed.owned > 0)
+    time_beside_busy_core(first_bed, bench::BedBox{bench::bed_length, widths.front()},
+                          busy_seconds, bench::allowed_cpus().front(), repeats);
   if (moving && first_bed.owned > 0) {
     const bench::BedBox box{bench::bed_length, widths.front()};
     const sim::ParticleState stirred = bench::stirred_bed(first_bed);

@@ -1,5 +1,7 @@
 #include "cpu_pinning.hpp"
 
+#include "sim/free_cores.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -8,13 +10,9 @@
 namespace regolith::bench {
 
 std::vector<int> allowed_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) != 0)
+  std::vector<int> cpus = sim::allowed_cpu_list();
+  if (cpus.empty())
     throw std::runtime_error(std::string("sched_getaffinity: ") + std::strerror(errno));
-  std::vector<int> cpus;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) cpus.push_back(c);
   return cpus;
 }
 

@@ -42,6 +42,7 @@ add_library(regolith_dem
   sim/particle_state.cpp
   sim/simulation.cpp
   sim/spatial_order.cpp
+  sim/free_cores.cpp
   sim/time_step.cpp
   sim/touch_search.cpp
   sim/wall_contacts.cpp

@@ -9,6 +9,7 @@ add_executable(regolith_unit_tests
   unit/test_cpu_pinning.cpp
   unit/test_csv_reader.cpp
   unit/test_failed_region.cpp
+  unit/test_free_cores.cpp
   unit/test_failure_spin.cpp
   unit/test_first_failure.cpp
   unit/test_fission_orbit.cpp

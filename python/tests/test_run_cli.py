@@ -65,6 +65,10 @@ radius = 0.01
     (("[0.03, 0.0, 0.0]", "[0.015, 0.0, 0.0]"), "overlap by 0.005 m at the start"),
     (("duration = 0.001", "duraton = 0.001"), "missing key run.duration"),
     (("friction = 0.5", "damping = \"tsuji\""), "contact.damping = \"tsuji\": must be one of"),
+    (("duration = 0.001", "duration = 0.001\nreorder_interval = -5"),
+     "run.reorder_interval = -5: must be a whole number of steps"),
+    (("duration = 0.001", "duration = 0.001\nreorder_interval = 2.5"),
+     "run.reorder_interval = 2.5: must be a whole number of steps"),
 ])
 def test_bad_scene_is_refused_naming_key_value_and_range(cli, tmp_path, change, needle):
     scene = write_scene(tmp_path, GOOD.replace(*change))
@@ -150,3 +154,49 @@ radius = 0.01
     bad = write_scene(tmp_path, body.replace('periodic = ["x"]', 'periodic = ["w"]'))
     proc = run(cli, "run", str(bad), "--out", str(tmp_path / "bad"))
     assert proc.returncode == 2 and "domain.periodic" in proc.stderr
+
+
+def pile_scene(tmp_path, name, rows, extra=""):
+    """The example pile with its grains written in the order of `rows`, run for 400 steps."""
+    (tmp_path / f"{name}.csv").write_text("".join(rows))
+    text = (EXAMPLES / "pile_in_box.toml").read_text()
+    text = text.replace("duration = 1.0", "duration = 0.02" + extra)
+    text = text.replace("output_interval = 0.05", "output_interval = 0.02")
+    text = text.replace("pile_in_box_grains.csv", f"{name}.csv")
+    return write_scene(tmp_path, text).rename(tmp_path / f"{name}.toml")
+
+
+def final_grains(out):
+    names = sorted(n for n in os.listdir(out) if n.startswith("grains_") and n.endswith(".csv"))
+    return list(csv.DictReader(open(out / names[-1])))
+
+
+def test_the_order_a_scene_lists_its_grains_in_does_not_change_the_run(cli, tmp_path):
+    # The run sorts the grains in space when it loads them (run.reorder_interval): the same
+    # scene written in a shuffled order gives each grain the same trajectory up to the order of
+    # the force sums (round-off, grown over 400 steps of a falling pile: well under a
+    # nanometre), and the outputs list the grains by id, in the scene's own order.
+    import random
+    header, *rows = (EXAMPLES / "pile_in_box_grains.csv").read_text().splitlines(keepends=True)
+    order = list(range(len(rows)))
+    random.Random(7).shuffle(order)
+    runs = {}
+    for name, listed, extra in [("given", rows, ""), ("shuffled", [rows[k] for k in order], ""),
+                                ("unsorted", rows, "\nreorder_interval = 0")]:
+        scene = pile_scene(tmp_path, name, [header] + listed, extra)
+        out = tmp_path / f"out_{name}"
+        proc = run(cli, "run", str(scene), "--out", str(out))
+        assert proc.returncode == 0, proc.stderr
+        runs[name] = final_grains(out)
+        assert [int(g["id"]) for g in runs[name]] == list(range(len(rows)))
+    # Row j of the shuffled scene (id j) is row order[j] of the given one.
+    worst = 0.0
+    for j, k in enumerate(order):
+        for axis in ("x_m", "y_m", "z_m"):
+            worst = max(worst, abs(float(runs["shuffled"][j][axis]) - float(runs["given"][k][axis])))
+            worst = max(worst, abs(float(runs["unsorted"][k][axis]) - float(runs["given"][k][axis])))
+    assert worst < 1e-9
+    # ... and the grains did move (the comparison is not of the initial state).
+    moved = max(abs(float(runs["given"][k]["z_m"]) - float(rows[k].split(",")[3]))
+                for k in range(len(rows)))
+    assert moved > 1e-4

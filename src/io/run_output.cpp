@@ -1,5 +1,7 @@
 #include "io/run_output.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,7 +17,12 @@ namespace regolith::io {
 void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& s) {
   std::ostringstream out;  // written whole, then renamed into place
   out << grain_csv_header << '\n';
-  for (std::size_t i = 0; i < s.owned; ++i) {
+  // In id order, whatever order the engine holds them in (it re-orders them in space), so a
+  // file lines up with the scene that made it and with earlier outputs of the run.
+  std::vector<std::size_t> rows(s.owned);
+  std::iota(rows.begin(), rows.end(), std::size_t{0});
+  std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  for (const std::size_t i : rows) {
     const Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angular_velocity[i];
     out << fmt::format(
         "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}"

@@ -161,6 +161,15 @@ Scene load_scene(const std::filesystem::path& path) {
   }
   setup.options.skin = run.number("skin", 0.0);
   require_non_negative(run.where("skin") + "run.skin", setup.options.skin, "m");
+  const double reorder =
+      run.number("reorder_interval", static_cast<double>(sim::default_reorder_interval));
+  if (!(reorder >= 0.0) || reorder != std::floor(reorder) || reorder > 1e12) {
+    throw InputError(fmt::format(
+        "{}run.reorder_interval = {}: must be a whole number of steps, 0 (keep the scene's "
+        "order) or more",
+        run.where("reorder_interval"), reorder));
+  }
+  setup.options.reorder_interval = static_cast<std::size_t>(reorder);
   run.finish();
 
   TomlReader contact = top.table("contact");

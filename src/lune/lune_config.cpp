@@ -320,6 +320,12 @@ LuneConfig read(const toml::table& root, const std::string& source,
   const double escape_speed = std::sqrt(2.0 * c.body.surface_gravity() * c.body.surface_radius());
   r.max_impact_speed = run.number("max_impact_speed", escape_speed);
   require_positive(at(run, "max_impact_speed"), r.max_impact_speed, "m/s");
+  r.steps_per_contact = run.number("steps_per_contact", r.steps_per_contact);
+  if (!(r.steps_per_contact >= 4.0)) {
+    throw InputError(fmt::format("{} = {}: must be at least 4 (time steps per shortest contact "
+                                 "period)",
+                                 at(run, "steps_per_contact"), format_number(r.steps_per_contact)));
+  }
   run.finish();
 
   TomlReader output = top.table("output");
@@ -468,6 +474,7 @@ std::string resolved_toml(const LuneConfig& c) {
                           {"euler", c.run.euler},
                           {"escape_height", c.run.escape_height},
                           {"max_impact_speed", c.run.max_impact_speed},
+                          {"steps_per_contact", c.run.steps_per_contact},
                           {"contact", run_contact}}},
       {"output",
        toml::table{{"snapshot_interval", c.output.snapshot_interval},

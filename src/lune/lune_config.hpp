@@ -101,6 +101,7 @@ struct RunConfig {
   bool euler = true;
   double escape_height = 0.0;     ///< [m] above the floor: grains beyond leave; 0: R1 / 2
   double max_impact_speed = 0.0;  ///< [m/s] for the time step; 0: the escape speed at R2
+  double steps_per_contact = 50.0;  ///< time steps per shortest contact period (the step)
 };
 
 struct OutputConfig {

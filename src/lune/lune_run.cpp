@@ -578,8 +578,9 @@ class Driver {
   // ---- building a stage -----------------------------------------------------------------------
   double choose_step(const StageSpec& st, const sim::ParticleState& g) {
     const auto& contact = st.kind == StageSpec::Kind::run ? c_.run.contact : c_.settle.contact;
+    const double steps = st.kind == StageSpec::Kind::run ? c_.run.steps_per_contact : 50.0;
     const auto choice =
-        sim::choose_time_step(g, contact, wall_parameters(contact), st.max_impact_speed, 50.0);
+        sim::choose_time_step(g, contact, wall_parameters(contact), st.max_impact_speed, steps);
     step_reason_ = choice.reason;
     return choice.time_step;
   }
@@ -603,7 +604,7 @@ class Driver {
     // The lattice's order is layered (a row of the floor, then the next): re-ordered along a
     // Morton curve, each thread's grains are one stretch of the lune. Every grain is followed by
     // id, never by index.
-    setup.options.reorder_interval = 1000;
+    setup.options.reorder_interval = sim::default_reorder_interval;
     // Settling at 9.81 m/s^2 loads these soft grains to about 1.5 % of a radius at rest.
     setup.options.overlap_warning = is_run ? 0.01 : 0.05;
     // At the body's gravity the grains move at most at about the escape speed (mm/s): a skin of

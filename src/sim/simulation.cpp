@@ -94,6 +94,14 @@ Simulation::Simulation(SimulationSetup setup)
   threads_ = options_.threads > 0
                  ? options_.threads
                  : std::clamp(static_cast<int>(state_.owned / 2000), 1, omp_get_max_threads());
+  most_threads_ = threads_;
+  adapting_ = options_.threads == 0 && options_.adapt_threads && most_threads_ > 1;
+  if (adapting_) {
+    cpus_ = allowed_cpu_list();
+    ticks_ = read_cpu_ticks(cpus_);
+    adapting_ = ticks_.has_value();  // no counters to read: the team stays as it is
+    next_team_look_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+  }
   options_.skin = neighbors_.skin();
   std::vector<contact::GrainMaterial> materials = setup.materials;
   if (materials.empty()) materials.push_back({contact_.youngs_modulus, contact_.poisson_ratio});
@@ -699,9 +707,26 @@ MoveLimits Simulation::move_limits(bool check_moves) const {
   return limits;
 }
 
+// A look at the clock every 32 steps (some microseconds of steps each), at the counters once a
+// second: the team follows a busy neighbour within a second or two, at no measurable cost.
+void Simulation::size_team() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_team_look_) return;
+  next_team_look_ = now + std::chrono::seconds(1);
+  const auto ticks = read_cpu_ticks(cpus_);
+  if (!ticks) return;
+  const auto free = free_cores_between(*ticks_, *ticks, cpus_.size());
+  if (!free) return;  // too short a window: look again at the next second, from the same start
+  ticks_ = ticks;
+  const int team = team_for_free_cores(*free, most_threads_);
+  if (team != threads_) ++team_changes_;
+  threads_ = team;
+}
+
 void Simulation::step() {
   ParticleState& s = state_;
   const double dt = options_.time_step;
+  if (adapting_ && steps_ % 32 == 0) size_team();
   start_phase_clock();
   // The contact histories follow the grains by id through the forced rebuild.
   const bool reorder =

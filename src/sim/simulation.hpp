@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "dynamics/wall.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "sim/energy_ledger.hpp"
+#include "sim/free_cores.hpp"
 #include "sim/leapfrog.hpp"
 #include "sim/particle_state.hpp"
 
@@ -45,14 +47,26 @@ struct SimulationOptions {
   /// OMP_NUM_THREADS or the cores). The result does not depend on it: a run gives the same bits
   /// on any number of threads.
   int threads = 0;
+  /// With threads 0: every second or so of wall clock the team is re-sized to the cores that
+  /// other processes leave free (sim/free_cores.hpp), between 1 and that default, so that a run
+  /// sharing the machine with a busy program is never slower than on one thread. The bits do
+  /// not change (see threads).
+  bool adapt_threads = true;
   /// Every this many steps (counted from step 0) the owned grains are re-ordered along a Morton
   /// curve of neighbour-sized cells (sim/spatial_order.hpp), so that grains near in space are
   /// near in memory and each thread's share is a compact patch; 0: never (indices stay as
   /// given). At fixed step counts, not at list rebuilds, so a resumed run re-orders at the same
   /// steps as an uninterrupted one and gives the same bits. Refer to grains by id, not by index,
-  /// when it is on.
+  /// when it is on. The engine's own default keeps indices (a library caller that addresses
+  /// grains by index stays valid); every command-line driver passes default_reorder_interval.
   std::size_t reorder_interval = 0;
 };
+
+/// The drivers' re-ordering interval [steps]: the first sort at step 0, when the grains are
+/// loaded (so a bed's speed does not depend on the order its file lists them in), then often
+/// enough that flowing grains stay near their neighbours in memory; a sort costs about one list
+/// rebuild, so every 1000 steps adds about 0.1 % to a step.
+inline constexpr std::size_t default_reorder_interval = 1000;
 
 /// Wall-clock seconds spent in each phase of the steps taken with time_phases on.
 struct PhaseTimes {
@@ -106,6 +120,9 @@ class Simulation {
   std::size_t steps_taken() const { return steps_; }
   /// How many times the grains have been re-ordered (SimulationOptions::reorder_interval).
   std::size_t reorders() const { return reorders_; }
+  /// The team's size now, and how often SimulationOptions::adapt_threads has changed it.
+  int threads() const { return threads_; }
+  std::size_t team_changes() const { return team_changes_; }
   const ParticleState& state() const { return state_; }
   ParticleState& mutable_state() { return state_; }
   const contact::ContactTally& last_tally() const { return tally_; }
@@ -254,6 +271,15 @@ class Simulation {
   }
   std::size_t block_end(std::size_t b) const { return block_begin(b + 1); }
   int threads_ = 1;
+  /// SimulationOptions::adapt_threads: the largest team, the CPUs watched, their counters at
+  /// the last look and when to look next.
+  void size_team();
+  int most_threads_ = 1;
+  bool adapting_ = false;
+  std::vector<int> cpus_;
+  std::optional<CpuTicks> ticks_;
+  std::chrono::steady_clock::time_point next_team_look_;
+  std::size_t team_changes_ = 0;
   std::size_t indexed_build_ = 0;          ///< the list build the slots were made for
   std::vector<std::uint32_t> cross_slot_;  ///< per list entry: its slot, or contact::no_slot
   /// Per block (and one past), where its writers_ begin: the blocks whose pairs write to its
