@@ -36,6 +36,7 @@
 #include "bare_kernel.hpp"
 #include "bed_workload.hpp"
 #include "cpu_pinning.hpp"
+#include "io/run_output.hpp"
 
 namespace {
 
@@ -216,9 +217,23 @@ KernelRatios kernel_ratios(const sim::ParticleState& bed, const bench::BedBox& b
 }
 
 
-// The bed's grains in another order, every column moved together (ParticleState::permute).
+// "grain-steps/s median R (min, max); per round / BASE: Q (min-max)" for rounds' rates and their
+// ratios to a base timed in the same round.
+std::string rates_per_round(const std::vector<double>& rates, const std::vector<double>& ratios,
+                            const char* base, int digits) {
+  const Spread s = spread(rates);
+  const Spread q = spread(ratios);
+  return fmt::format(
+      "grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); per round / {}: {:.{}f} "
+      "({:.{}f}-{:.{}f})",
+      s.median, s.min, s.max, base, q.median, digits, q.min, digits, q.max, digits);
+}
+
+// The bed's grains in another order, every column moved together (ParticleState::permute),
+// numbered anew in that order, as a file another program wrote would number them.
 sim::ParticleState in_order(sim::ParticleState bed, const std::vector<std::uint32_t>& order) {
   bed.permute(order);
+  std::iota(bed.id.begin(), bed.id.end(), std::uint64_t{0});
   return bed;
 }
 
@@ -250,8 +265,12 @@ std::vector<std::pair<std::string, sim::ParticleState>> bed_orders(const sim::Pa
 // engine ran every scene before the drivers sorted them): rates and their ratio to the first
 // order's, from rounds that time every case in turn.
 void time_orders(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
-                 const std::vector<int>& threads, int repeats) {
+                 const std::vector<int>& threads, int repeats,
+                 const std::filesystem::path& shuffled_csv) {
   const auto orders = bed_orders(bed);
+  // The shuffled bed for bench/compare_lammps.py, so both codes run the same file.
+  std::filesystem::create_directories(shuffled_csv.parent_path());
+  io::write_grain_csv(shuffled_csv, orders.back().second);
   const std::size_t sorted_interval = reorder_interval;
   for (const std::size_t interval : {sorted_interval, std::size_t{0}}) {
     if (interval == 0 && sorted_interval == 0) break;
@@ -269,12 +288,8 @@ void time_orders(const sim::ParticleState& bed, const bench::BedBox& box, std::s
         }
       }
       for (std::size_t o = 0; o < orders.size(); ++o) {
-        const Spread s = spread(rates[o]);
-        const Spread q = spread(ratios[o]);
-        fmt::print(
-            "  {} thread{}, {:<22}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); "
-            "per round / as settled: {:.3f} ({:.3f}-{:.3f})\n",
-            t, t > 1 ? "s" : " ", orders[o].first, s.median, s.min, s.max, q.median, q.min, q.max);
+        fmt::print("  {} thread{}, {:<22}: {}\n", t, t > 1 ? "s" : " ", orders[o].first,
+                   rates_per_round(rates[o], ratios[o], "as settled", 3));
       }
     }
   }
@@ -348,18 +363,15 @@ void time_beside_busy_core(const sim::ParticleState& bed, const bench::BedBox& b
       "unpinned; {} rounds):\n",
       busy_cpu, seconds, repeats);
   for (std::size_t k = 0; k < teams.size(); ++k) {
-    const Spread s = spread(rates[k]);
-    const Spread q = spread(ratios[k]);
-    fmt::print(
-        "  {:<34}: grain-steps/s median {:.4g} (min {:.4g}, max {:.4g}); per round / one "
-        "thread: {:.2f} ({:.2f}-{:.2f}){}\n",
-        teams[k] == 0 ? "default threads (sized from free)" : fmt::format("{} thread{}", teams[k], teams[k] > 1 ? "s" : ""),
-        s.median, s.min, s.max, q.median, q.min, q.max,
-        teams[k] == 0 ? fmt::format("; last round's team: {} thread{}, {} change{}", last_team,
-                                    last_team > 1 ? "s" : "", changes, changes == 1 ? "" : "s")
-                      : std::string());
-  }
-}
+    const std::string team =
+        teams[k] == 0 ? std::string("default threads (sized from free)")
+                      : fmt::format("{} thread{}", teams[k], teams[k] > 1 ? "s" : "");
+    fmt::print("  {:<34}: {}{}\n", team, rates_per_round(rates[k], ratios[k], "one thread", 2),
+               teams[k] == 0 ? fmt::format("; last round's team: {} thread{}, {} change{}",
+                                           last_team, last_team > 1 ? "s" : "", changes,
+                                           changes == 1 ? "" : "s")
+                             : std::string());
+  }}
 }  // namespace
 
 int run_benchmark(int argc, char** argv) {
@@ -492,7 +504,8 @@ int run_benchmark(int argc, char** argv) {
   }
   if (orders && first_bed.owned > 0)
     time_orders(first_bed, bench::BedBox{bench::bed_length, widths.front()},
-                std::min<std::size_t>(steps, 5000), threads, repeats);
+                std::min<std::size_t>(steps, 5000), threads, repeats,
+                std::filesystem::path(out) / "shuffled" / fmt::format("bed_{}.csv", widths.front()));
   if (busy_seconds > 0.0 && first_bed.owned > 0)
     time_beside_busy_core(first_bed, bench::BedBox{bench::bed_length, widths.front()},
                           busy_seconds, bench::allowed_cpus().front(), repeats);

@@ -79,8 +79,8 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
   while (sim->time() < 1.0) sim->run(1000);
   sim::ParticleState settled = sim->state();
   settled.clear_ghosts();
-  // Grains in order along the bed, so each thread's share of the index range is a stretch of
-  // the bed and few contacts join grains of two threads.
+  // Grains in order along the bed, numbered anew in that order (the CSV lists grains by id), so
+  // the file and the bed read back from it are sorted along x.
   std::vector<std::size_t> order(settled.owned);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -88,7 +88,7 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
   });
   sim::ParticleState s;
   for (const std::size_t i : order) {
-    s.add_grain(settled.id[i], settled.position[i], {}, {}, settled.radius[i], 3200.0, false);
+    s.add_grain(s.owned, settled.position[i], {}, {}, settled.radius[i], 3200.0, false);
   }
   io::write_grain_csv(csv, s);
   return s;

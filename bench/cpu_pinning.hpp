@@ -4,11 +4,9 @@
 
 #include <vector>
 
-// One-thread timings pinned to one CPU. The two vCPUs of the benchmark's VM do not run at the
-// same speed: at times one of them runs this code 25-30 % slower than the other (measured
-// 2026-12-17 with the same binary pinned to each in turn: 8.9e6 against 1.26e7 grain-steps/s,
-// minutes later 1.22e7 against 1.26e7; at other times both were slow), presumably while the
-// host runs something else on it.
+// One-thread timings pinned to one CPU. The vCPUs of a VM do not always run at the same speed:
+// at times one of them runs this code a quarter slower than the other, presumably while the host
+// runs something else on it (bench/README.md, "One core for every one-thread figure").
 // A one-thread run that the scheduler placed on either then measured either speed, and a ratio
 // of two such runs (regolith against LAMMPS, a large bed against the small one) moved by as much.
 // Pinned to the same CPU, both runs of a ratio see the same core.

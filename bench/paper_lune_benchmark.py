@@ -66,13 +66,16 @@ def settled_bed(binary, out):
     return folder, sum(s["wall_s"] for s in stages)
 
 
-def hold(binary, out, settled, seconds, threads):
-    """Wall seconds per simulated second of a hold at Omega_c on `threads` threads."""
+def hold(binary, out, settled, seconds, threads, steps_per_contact=None):
+    """Wall seconds per simulated second of a hold at Omega_c on `threads` threads (at the
+    run's default time step, or at `steps_per_contact` steps per contact period)."""
     config = out / "hold.toml"
     base = PAPER_LUNE.read_text()
     base = base[:base.index("\n[run]")]  # the paper's body, grains and settling; our own run
     config.write_text(base + f'\n[run]\nsettled = "{settled}"\nspin_over_critical = 1.0\n'
-                      f"duration = {seconds}\n\n[output]\nsnapshot_interval = {seconds}\n")
+                      f"duration = {seconds}\n" +
+                      (f"steps_per_contact = {steps_per_contact}\n" if steps_per_contact else "") +
+                      f"\n[output]\nsnapshot_interval = {seconds}\n")
     folder = out / f"hold-{threads}"
     regolith(binary, ["simulate", config, "--out", folder, "--overwrite"], threads)
     run = stage(json.loads((folder / "summary.json").read_text()), "run")
@@ -86,6 +89,8 @@ def main():
     parser.add_argument("--hold", type=float, default=10.0, help="simulated seconds per hold")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--steps-per-contact", type=float, nargs="*", default=[],
+                        help="also time these run.steps_per_contact (e.g. 50, the old default)")
     args = parser.parse_args()
     out = pathlib.Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -94,21 +99,24 @@ def main():
           f"holds of {args.hold:g} s at Omega_c, {args.repeats} rounds alternating "
           f"{', '.join(map(str, args.threads))} threads; {processor()}, {os.cpu_count()} CPUs",
           flush=True)
-    per = {t: [] for t in args.threads}
+    cases = [(t, None) for t in args.threads] + [(t, n) for n in args.steps_per_contact
+                                                   for t in args.threads]
+    per = {c: [] for c in cases}
     for _ in range(args.repeats):
-        for t in args.threads:
-            per[t].append(hold(args.regolith, out, settled, args.hold, t))
+        for t, n in cases:
+            per[(t, n)].append(hold(args.regolith, out, settled, args.hold, t, n))
     base = args.threads[0]
-    for t in args.threads:
-        v = per[t]
+    for t, n in cases:
+        v = per[(t, n)]
         median = statistics.median(v)
         ratio = "" if t == base else (
             "; speed-up per round over {} thread{}: {:.2f} ({:.2f}-{:.2f})".format(
                 base, "s" if base > 1 else "",
                 *(lambda r: (statistics.median(r), min(r), max(r)))(
-                    [a / b for a, b in zip(per[base], v)])))
+                    [a / b for a, b in zip(per[(base, n)], v)])))
         hours = (settle_wall + median * PAPER_RUN_SECONDS) / 3600.0
-        print(f"  {t} thread{'s' if t > 1 else ' '}: {median:.3f} wall s per simulated s "
+        step = "the default step" if n is None else f"steps_per_contact = {n:g}"
+        print(f"  {t} thread{'s' if t > 1 else ' '}, {step}: {median:.3f} wall s per simulated s "
               f"(min {min(v):.3f}, max {max(v):.3f}){ratio}; the paper's cohesionless run "
               f"(settle, 100 s at 0.9 Omega_c, 30000 s at Omega_c) projected at "
               f"{hours:.1f} h", flush=True)

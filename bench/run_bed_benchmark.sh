@@ -8,8 +8,13 @@
 #   4.   the step's breakdown and its ratio to the bare contact kernel in two readings (the law
 #        alone on gathered columns; the contact-force pass over the contact list), and both
 #        under Google Benchmark.
+#   5.   issue 30's: the first bed in three orders (as settled, layered, shuffled) on 1 and 2
+#        threads, sorted by the engine and not; the bed beside a busy loop on one core (one
+#        thread, two, the default team); collision outcomes against the time step
+#        (regolith_time_step_study); and the paper's lune on 1 and 2 threads with the paper
+#        run's projected wall time (bench/paper_lune_benchmark.py).
 # Usage: bench/run_bed_benchmark.sh [STEPS] [REPEATS]  (default 20000 steps, 3 repeats; about
-# 15-25 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 5)
+# 25-35 minutes on a 2-core machine; `bench/run_bed_benchmark.sh 2000 3` takes about 12)
 # Every one-thread and one-rank run of both codes is pinned to one CPU, REGOLITH_BENCH_CPU
 # (default: the last CPU this shell may use), so that a ratio of one-thread figures compares
 # the codes on one core (bench/cpu_pinning.hpp); each CPU's speed is probed before and after.
@@ -23,8 +28,8 @@ out="$root/build/bench-out"
 mkdir -p "$out"
 cpu="${REGOLITH_BENCH_CPU:-$(/usr/bin/python3 -c 'import os; print(max(os.sched_getaffinity(0)))')}"
 "$root/build/bench/regolith_bed_benchmark" --out "$out" --steps "$steps" --repeats "$repeats" \
-  --threads 1 2 --widths 0.3 0.1 --moving --scaling --json "$out/regolith.json" --cpu "$cpu" \
-  --probe-cpus
+  --threads 1 2 --widths 0.3 0.1 --moving --scaling --orders --busy-core 10 \
+  --json "$out/regolith.json" --cpu "$cpu" --probe-cpus
 # The ratios to LAMMPS from rounds that alternate the two codes on the beds settled above.
 for width in 0.3 0.1; do
   for ranks in 1 2; do
@@ -33,5 +38,16 @@ for width in 0.3 0.1; do
       --regolith "$root/build/bench/regolith_bed_benchmark" --cpu "$cpu"
   done
 done
+# The same on the shuffled bed (written by --orders): the engine sorts it when it loads it, LAMMPS
+# by its atom_modify sort default.
+for ranks in 1 2; do
+  /usr/bin/python3 "$root/bench/compare_lammps.py" "$out/shuffled/bed_0.3.csv" --width 0.3 \
+    --steps "$steps" --repeats "$repeats" --ranks "$ranks" \
+    --regolith "$root/build/bench/regolith_bed_benchmark" --cpu "$cpu"
+done
 taskset -c "$cpu" "$root/build/bench/regolith_kernel_benchmark" --benchmark_repetitions="$repeats" \
   --benchmark_report_aggregates_only=true
+# Issue 30: collisions against the time step, and the paper's lune with its projection.
+"$root/build/bench/regolith_time_step_study" --config "$root/examples/lune/paper_lune.toml"
+/usr/bin/python3 "$root/bench/paper_lune_benchmark.py" --regolith "$root/build/app/regolith" \
+  --hold 10 --repeats "$repeats" --steps-per-contact 50

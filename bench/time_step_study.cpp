@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "io/atomic_file.hpp"
 #include "lune/lune_config.hpp"
 #include "sim/simulation.hpp"
 #include "sim/time_step.hpp"
@@ -86,10 +87,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Collision outcomes against the time step at the lune's escape speed"};
   std::string config_path = "examples/lune/paper_lune.toml";
   double bond = 2.0;
+  std::string csv_path;
   app.add_option("--config", config_path, "Lune config whose grains, body and run contact law "
                                           "are studied")
       ->capture_default_str();
   app.add_option("--bond", bond, "Bond number of the cohesive cases")->capture_default_str();
+  app.add_option("--csv", csv_path, "Also write every outcome here (case, N, dt_s, restitution, "
+                                    "peak_overlap_m, spin_rad_s), the reference rows with N 2048");
   CLI11_PARSE(app, argc, argv);
   try {
     std::string text;
@@ -121,6 +125,7 @@ int main(int argc, char** argv) {
         "time-step study: {} ({} grains of {} m radius, {} kg/m^3, meeting at the escape speed "
         "{:.4g} m/s; the run's contact law)\n",
         config_path, 2, radius, density, speed);
+    std::string csv = "case,steps_per_period,dt_s,restitution,peak_overlap_m,spin_rad_s\n";
     double worst_largest_ok = 0.0;  // over the cases: the N from which all are within 1 %
     for (const Case& c : cases) {
       const contact::ContactParameters& law = c.cohesive ? wet.run.contact : dry.run.contact;
@@ -138,6 +143,12 @@ int main(int argc, char** argv) {
       for (const double n : ns)
         outcomes.push_back(collide(law, radius, density, speed, c.offset, period / n, period));
       const Outcome& finest = outcomes.back();
+      for (std::size_t k = 0; k <= ns.size(); ++k) {
+        const double n = k < ns.size() ? ns[k] : n_reference;
+        const Outcome& o = k < ns.size() ? outcomes[k] : ref;
+        csv += fmt::format("\"{}\",{:g},{:.9g},{:.12g},{:.12g},{:.12g}\n", c.name, n, period / n,
+                           o.restitution, o.peak_overlap, o.spin);
+      }
       fmt::print(
           "{}: shortest period {:.4g} s ({}); reference N = {:g}: restitution {:.6f}, peak "
           "overlap {:.6g} m{}\n",
@@ -187,6 +198,7 @@ int main(int argc, char** argv) {
         "every case within 1 % of N = 128 (restitution, peak overlap, spin) from N = {:g} steps "
         "per shortest period\n",
         worst_largest_ok);
+    if (!csv_path.empty()) io::write_file_atomically(csv_path, csv);
   } catch (const std::exception& e) {
     fmt::print(stderr, "regolith_time_step_study: {}\n", e.what());
     return 1;

@@ -9,8 +9,8 @@
 // Frictionless analytic walls. A wall is a surface given by its signed distance: positive on the
 // side where grains live, with the unit normal pointing there. A grain of radius r touches the
 // wall when its distance d < r, with overlap r - d. The force loop asks a wall for a block of
-// grains at once (signed_distances): doing without two virtual calls per grain and wall cut
-// the step's walls-and-fields phase by a sixth on a settled bed (2026-12-15).
+// grains at once (signed_distances): one virtual call per block, not two per grain and wall,
+// which on a settled bed were a large share of the walls-and-fields phase.
 
 namespace regolith::dynamics {
 

@@ -101,7 +101,10 @@ struct RunConfig {
   bool euler = true;
   double escape_height = 0.0;     ///< [m] above the floor: grains beyond leave; 0: R1 / 2
   double max_impact_speed = 0.0;  ///< [m/s] for the time step; 0: the escape speed at R2
-  double steps_per_contact = 50.0;  ///< time steps per shortest contact period (the step)
+  /// Time steps per shortest contact period (the Hertz contact time at max_impact_speed): the
+  /// largest step whose collision outcomes are within 1 % of a step four times finer
+  /// (docs/dem.md, time step).
+  double steps_per_contact = 32.0;
 };
 
 struct OutputConfig {

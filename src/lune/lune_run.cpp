@@ -582,6 +582,12 @@ class Driver {
     const auto choice =
         sim::choose_time_step(g, contact, wall_parameters(contact), st.max_impact_speed, steps);
     step_reason_ = choice.reason;
+    if (st.kind == StageSpec::Kind::run) {
+      step_reason_ += c_.run.steps_per_contact == lune::RunConfig{}.steps_per_contact
+                          ? "; run.steps_per_contact's default: collision outcomes within 1 % "
+                            "of a step four times finer (docs/dem.md, time step)"
+                          : "; run.steps_per_contact as configured";
+    }
     return choice.time_step;
   }
 

@@ -100,7 +100,7 @@ Simulation::Simulation(SimulationSetup setup)
     cpus_ = allowed_cpu_list();
     ticks_ = read_cpu_ticks(cpus_);
     adapting_ = ticks_.has_value();  // no counters to read: the team stays as it is
-    next_team_look_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+    next_team_look_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
   }
   options_.skin = neighbors_.skin();
   std::vector<contact::GrainMaterial> materials = setup.materials;
@@ -426,7 +426,7 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
   static_assert(contact::ContactBatch::overshoot >= sim::touch_search_overshoot);
   // A pair found apart whose flag was set: the contact, if there was one, has ended, and what
   // its springs still held is lost. (Most pairs apart were not touching before either: their
-  // flag says so, and their history's line is not read: the pair phase -3 ns per grain-step.)
+  // flag says so, and their history's cache line is not read at all.)
   auto end_contact = [&](std::uint32_t entry, contact::ContactTally& tally) {
     contact::ContactHistory& history = neighbors_.history(entry);
     if (history == contact::ContactHistory{}) return;
@@ -707,16 +707,20 @@ MoveLimits Simulation::move_limits(bool check_moves) const {
   return limits;
 }
 
-// A look at the clock every 32 steps (some microseconds of steps each), at the counters once a
-// second: the team follows a busy neighbour within a second or two, at no measurable cost.
+// A look at the clock every 32 steps (a few milliseconds of steps), at the counters 0.1 s after
+// the start and then once a second: the team follows a busy neighbour within a second or two,
+// at no measurable cost.
 void Simulation::size_team() {
   const auto now = std::chrono::steady_clock::now();
   if (now < next_team_look_) return;
-  next_team_look_ = now + std::chrono::seconds(1);
+  // Too short a window (under 20 ticks of the CPUs together): look again soon, from the same
+  // start.
+  next_team_look_ = now + std::chrono::milliseconds(100);
   const auto ticks = read_cpu_ticks(cpus_);
   if (!ticks) return;
   const auto free = free_cores_between(*ticks_, *ticks, cpus_.size());
-  if (!free) return;  // too short a window: look again at the next second, from the same start
+  if (!free) return;
+  next_team_look_ = now + std::chrono::seconds(1);
   ticks_ = ticks;
   const int team = team_for_free_cores(*free, most_threads_);
   if (team != threads_) ++team_changes_;

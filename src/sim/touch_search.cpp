@@ -117,8 +117,8 @@ __attribute__((target("avx512f,avx512dq"), always_inline)) inline __m512d four_p
 }
 
 // Grain j's position and radius in each lane: the position from two 16-byte loads per lane,
-// (x, y) and (y, z), put together by inserts and unpacks, the radius from eight loads. (Four
-// gathers took longer: the pair phase 54.2 -> 52.2 ns per grain-step without them.) A lane past
+// (x, y) and (y, z), put together by inserts and unpacks, the radius from eight loads (four
+// gather instructions measured slower on this kind of CPU). A lane past
 // the group's end has j = 0 and reads grain 0: its result is masked off.
 __attribute__((target("avx512f,avx512dq"), always_inline)) inline PairSide neighbor_side(
     const double* x, const double* radius, __m256i j) {

@@ -33,8 +33,8 @@ REGOLITH_VECTOR_VERSION void wall_contacts_loop(const WallContactColumns& c, std
     const Double8 lost = (f - f_hertz) * rate * c.time_step;
     const Double8 ratio = xi / r;
     // The touching grains' forces and tallies added one by one: writing all eight grains'
-    // forces (selected) and summing +0 for the grains apart, branch-free, measured slower on
-    // the bed (its walls-and-fields phase 8.5-8.8 against 8.0-8.6 ns per grain-step).
+    // forces (selected) and summing +0 for the grains apart, branch-free, measured slower: on
+    // a bed most groups have no or one grain on a wall.
     for (std::size_t l = 0; l < group; ++l) {
       if (touching[l] == 0) continue;
       c.force[i + l] += Vec3{push.x[l], push.y[l], push.z[l]};
