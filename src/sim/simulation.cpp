@@ -1,6 +1,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -95,7 +96,10 @@ Simulation::Simulation(SimulationSetup setup)
                  ? options_.threads
                  : std::clamp(static_cast<int>(state_.owned / 2000), 1, omp_get_max_threads());
   most_threads_ = threads_;
-  adapting_ = options_.threads == 0 && options_.adapt_threads && most_threads_ > 1;
+  // OMP_NUM_THREADS is how a user of the command line asks for a team: kept as asked.
+  const char* asked = std::getenv("OMP_NUM_THREADS");
+  adapting_ = options_.threads == 0 && options_.adapt_threads && most_threads_ > 1 &&
+              (asked == nullptr || *asked == '\0');
   if (adapting_) {
     cpus_ = allowed_cpu_list();
     ticks_ = read_cpu_ticks(cpus_);

@@ -47,10 +47,10 @@ struct SimulationOptions {
   /// OMP_NUM_THREADS or the cores). The result does not depend on it: a run gives the same bits
   /// on any number of threads.
   int threads = 0;
-  /// With threads 0: every second or so of wall clock the team is re-sized to the cores that
-  /// other processes leave free (sim/free_cores.hpp), between 1 and that default, so that a run
-  /// sharing the machine with a busy program is never slower than on one thread. The bits do
-  /// not change (see threads).
+  /// With threads 0 and OMP_NUM_THREADS unset: every second or so of wall clock the team is
+  /// re-sized to the cores that other processes leave free (sim/free_cores.hpp), between 1 and
+  /// that default, so that a run sharing the machine with a busy program is never slower than
+  /// on one thread. The bits do not change (see threads).
   bool adapt_threads = true;
   /// Every this many steps (counted from step 0) the owned grains are re-ordered along a Morton
   /// curve of neighbour-sized cells (sim/spatial_order.hpp), so that grains near in space are
@@ -122,6 +122,9 @@ class Simulation {
   std::size_t reorders() const { return reorders_; }
   /// The team's size now, and how often SimulationOptions::adapt_threads has changed it.
   int threads() const { return threads_; }
+  /// Whether the team follows the free cores (SimulationOptions::adapt_threads, and neither a
+  /// thread count nor OMP_NUM_THREADS given).
+  bool adapts_threads() const { return adapting_; }
   std::size_t team_changes() const { return team_changes_; }
   const ParticleState& state() const { return state_; }
   ParticleState& mutable_state() { return state_; }

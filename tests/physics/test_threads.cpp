@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+
+#include <omp.h>
 
 #include "core/input_error.hpp"
 #include "shaken_bed.hpp"
@@ -72,6 +75,27 @@ TEST(Threads, ForcesAcrossBlocksActInTheirOwnStep) {
     }
     ASSERT_GT(most_contacts, 300u);
   }
+}
+
+// The team follows the free cores only when nobody asked for a size: not with a thread count,
+// not with OMP_NUM_THREADS, not below 4000 grains (a default team of one).
+TEST(Threads, TheTeamFollowsTheFreeCoresOnlyWhenNoSizeWasAsked) {
+  if (omp_get_max_threads() < 2) GTEST_SKIP() << "one core: there is no team to size";
+  const char* before = std::getenv("OMP_NUM_THREADS");
+  if (before != nullptr) GTEST_SKIP() << "OMP_NUM_THREADS is set for the test run";
+  auto bed = [](std::size_t per_side, int threads) {
+    const auto grains = lattice_grains(per_side, per_side, 10, 0.03, 0.01, 0.01, 0.0, 1);
+    sim::SimulationSetup setup = make_setup(grains, elastic_hertz(), 1e-5);
+    setup.options.threads = threads;
+    return std::make_unique<sim::Simulation>(std::move(setup));
+  };
+  EXPECT_TRUE(bed(20, 0)->adapts_threads());    // 4000 grains, the default: a team of two
+  EXPECT_FALSE(bed(20, 2)->adapts_threads());   // a thread count given
+  EXPECT_FALSE(bed(10, 0)->adapts_threads());   // 1000 grains: the default team is one thread
+  setenv("OMP_NUM_THREADS", "2", 1);
+  EXPECT_FALSE(bed(20, 0)->adapts_threads());   // the environment asked for two
+  unsetenv("OMP_NUM_THREADS");
+  EXPECT_EQ(bed(20, 0)->threads(), 2);  // starts as the default team, sized once it runs
 }
 
 TEST(Threads, ANegativeThreadCountIsRefused) {
