@@ -44,6 +44,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(REGOLITH_PYTHON)
   # The interpreter must be Debian's (it has numpy and matplotlib); a pyenv python3 first on

@@ -17,6 +17,13 @@ add_library(regolith_theory
 )
 target_link_libraries(regolith_theory PUBLIC regolith_core PRIVATE regolith_warnings)
 
+# Shape models: closed triangle meshes, their mass properties and polyhedron gravity.
+add_library(regolith_shape
+  shape/polyhedron.cpp
+  shape/polyhedron_gravity.cpp
+)
+target_link_libraries(regolith_shape PUBLIC regolith_core PRIVATE Eigen3::Eigen regolith_warnings)
+
 add_library(regolith_io
   io/append_file.cpp
   io/atomic_file.cpp

@@ -17,11 +17,12 @@ add_executable(regolith_unit_tests
   unit/test_onset_criterion.cpp
   unit/test_output_folder.cpp
   unit/test_phase_diagram.cpp
+  unit/test_polyhedron.cpp
   unit/test_record_format.cpp
   unit/test_sin_cos.cpp
   unit/test_spin_rate.cpp
 )
-target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io regolith_lune regolith_bench_pinning GTest::gtest_main regolith_warnings)
+target_link_libraries(regolith_unit_tests PRIVATE regolith_theory regolith_io regolith_lune regolith_shape regolith_bench_pinning GTest::gtest_main regolith_warnings)
 target_compile_definitions(regolith_unit_tests PRIVATE REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(regolith_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
