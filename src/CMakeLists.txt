@@ -21,8 +21,10 @@ target_link_libraries(regolith_theory PUBLIC regolith_core PRIVATE regolith_warn
 add_library(regolith_shape
   shape/polyhedron.cpp
   shape/polyhedron_gravity.cpp
+  shape/surface_failure.cpp
 )
-target_link_libraries(regolith_shape PUBLIC regolith_core PRIVATE Eigen3::Eigen regolith_warnings)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(regolith_shape PUBLIC regolith_theory PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX regolith_warnings)
 
 add_library(regolith_io
   io/append_file.cpp
@@ -54,7 +56,6 @@ add_library(regolith_dem
   sim/touch_search.cpp
   sim/wall_contacts.cpp
 )
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE OpenMP::OpenMP_CXX regolith_warnings)
 
 # Scene files and run outputs of the DEM engine.

@@ -16,6 +16,9 @@
 #include "core/input_error.hpp"
 #include "shape/polyhedron.hpp"
 #include "shape/polyhedron_gravity.hpp"
+#include "shape/surface_failure.hpp"
+#include "theory/failure_criteria.hpp"
+#include "theory/first_failure.hpp"
 
 namespace {
 
@@ -249,6 +252,64 @@ TEST(Polyhedron, TheShippedItokawaModelReadsClosedWithItsIndexedVolume) {
   EXPECT_NEAR(mass_properties(mesh).volume, 0.0172887e9, 5e-6 * 0.0172887e9);
   const PolyhedronGravity g(mesh, 1900.0);
   EXPECT_NEAR(g.at(mass_properties(mesh).centroid).solid_angle, 4.0 * pi, 1e-9);
+}
+
+
+// On a finely meshed sphere the facets fail where and when the paper's sphere theory says
+// (theory::failure_spin at each facet's latitude), within the mesh's error, and the body's first
+// failure is the theory's first failure.
+TEST(SurfaceFailure, ASphereMeshFailsAsTheSphereTheory) {
+  const Polyhedron mesh = icosphere(4, 1000.0);  // 5120 facets
+  const SurfaceModel model(in_principal_frame(mesh, mass_properties(mesh)), 2000.0);
+  const double theta = 35.0 * pi / 180.0;
+  for (const double bond : {0.0, 0.3, 2.0}) {
+    std::vector<FacetFailure> facets;
+    double worst = 0.0;
+    for (std::size_t f = 0; f < model.facets(); ++f) {
+      facets.push_back(model.failure(f, bond, theta, 3.0 * model.spin_unit()));
+      const auto theory = theory::failure_spin(model.latitude(f), bond, theta);
+      if (!(theory.spin < 2.9)) continue;  // beyond the scan's top, 3 spin units
+      const double spin = facets.back().spin / model.spin_unit();
+      worst = std::max(worst, std::abs(spin / theory.spin - 1.0));
+      if (std::abs(spin / theory.spin - 1.0) < 0.01 && theory.mode != theory::FailureMode::complex) {
+        EXPECT_EQ(facets.back().mode, theory.mode) << "B " << bond << " facet " << f;
+      }
+    }
+    EXPECT_LT(worst, 0.006) << "B = " << bond;  // seen: 0.38 %, 0.27 %, 0.13 % (the mesh's gravity)
+    const BodyFailure body = body_failure(model, facets, {});
+    const auto first = theory::first_failure(bond, theta);
+    EXPECT_NEAR(body.first.spin / model.spin_unit(), first.spin, 0.01 * first.spin) << bond;
+    EXPECT_GE(std::abs(model.latitude(body.first_facet)), first.latitude_lo - 0.05) << bond;
+    EXPECT_LE(std::abs(model.latitude(body.first_facet)), first.latitude_hi + 0.05) << bond;
+  }
+}
+
+TEST(SurfaceFailure, ASteepFacetSlidesAtRestAndTheFailedAreaGrowsWithSpin) {
+  // A cube: its facets meet its gravity at up to about 35 deg off their normal near the
+  // edges, so without cohesion some slide at rest with a 30 deg friction angle; the failed
+  // area fraction never falls as the spin rises and reaches the whole surface.
+  const Polyhedron cube = parse_obj(box_obj(1, 1, 1), "cube.obj", 1000.0);
+  const SurfaceModel model(in_principal_frame(cube, mass_properties(cube)), 2000.0);
+  std::vector<FacetFailure> facets;
+  for (std::size_t f = 0; f < model.facets(); ++f)
+    facets.push_back(model.failure(f, 0.0, 30.0 * pi / 180.0, 3.0 * model.spin_unit()));
+  std::vector<double> spins;
+  for (int k = 0; k <= 30; ++k) spins.push_back(0.1 * k * model.spin_unit());
+  const BodyFailure body = body_failure(model, facets, spins);
+  for (std::size_t k = 1; k < spins.size(); ++k)
+    EXPECT_GE(body.failed_area_fraction[k], body.failed_area_fraction[k - 1]);
+  EXPECT_DOUBLE_EQ(body.failed_area_fraction.back(), 1.0);
+  // At rest every facet is pressed onto the cube, and those that slide are those steeper than
+  // the friction angle.
+  double steep = 0.0, total = 0.0;
+  for (std::size_t f = 0; f < model.facets(); ++f) {
+    const SurfaceLoad rest = model.load(f, 0.0);
+    EXPECT_GT(rest.normal, 0.0);
+    total += model.area(f);
+    if (rest.slope >= 30.0 * pi / 180.0) steep += model.area(f);
+    EXPECT_EQ(facets[f].spin == 0.0, rest.slope >= 30.0 * pi / 180.0) << f;
+  }
+  EXPECT_DOUBLE_EQ(body.failed_area_fraction.front(), steep / total);
 }
 
 }  // namespace
