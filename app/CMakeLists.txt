@@ -6,10 +6,12 @@ add_executable(regolith
   lune_commands.cpp
   reproduce_command.cpp
   run_command.cpp
+  shape_commands.cpp
   stop_on_signals.cpp
   theory_commands.cpp
 )
-target_link_libraries(regolith PRIVATE regolith_theory regolith_io regolith_dem_io regolith_lune CLI11::CLI11 regolith_warnings)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(regolith PRIVATE regolith_theory regolith_io regolith_dem_io regolith_lune regolith_shape CLI11::CLI11 OpenMP::OpenMP_CXX regolith_warnings)
 target_compile_definitions(regolith PRIVATE
   REGOLITH_VERSION="${PROJECT_VERSION}"
   REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

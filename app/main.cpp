@@ -16,6 +16,7 @@
 #include "reproduce_command.hpp"
 #include "run_command.hpp"
 #include "sim/health_check.hpp"
+#include "shape_commands.hpp"
 #include "theory_commands.hpp"
 
 namespace {
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   regolith::app::add_run_command(app);
   regolith::app::add_lune_commands(app);
   regolith::app::add_reproduce_command(app);
+  regolith::app::add_shape_commands(app);
   require_finite_numbers(app);
 
   try {

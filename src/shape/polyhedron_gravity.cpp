@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <unordered_map>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
@@ -33,7 +34,8 @@ PolyhedronGravity::PolyhedronGravity(const Polyhedron& mesh, double density)
   for (std::size_t f = 0; f < nf; ++f) {
     normals[f] = facet_normal(mesh, f);
     const auto& [a, b, c] = mesh.facets[f];
-    faces_.push_back({a, b, c, outer(normals[f], normals[f])});
+    faces_.push_back({a, b, c, normals[f],
+                      cross(vertices_[b] - vertices_[a], vertices_[c] - vertices_[a])});
   }
   // Each edge once, from the facet that runs it i -> j with i < j; the facet across runs j -> i.
   const auto n = static_cast<std::uint64_t>(mesh.vertices.size());
@@ -58,36 +60,43 @@ PolyhedronGravity::PolyhedronGravity(const Polyhedron& mesh, double density)
       const auto a = outer(normals[f], in_f), b = outer(normals[g], in_g);
       std::array<double, 9> e{};
       for (int q = 0; q < 9; ++q) e[q] = a[q] + b[q];
-      edges_.push_back({i, j, e});
+      edges_.push_back({i, j, norm(d), e});
     }
   }
 }
 
 GravityAt PolyhedronGravity::at(const Vec3& point) const {
+  // Each vertex's offset and distance once (a vertex has about six edges and six facets).
+  thread_local std::vector<Vec3> offset;
+  thread_local std::vector<double> distance;
+  offset.resize(vertices_.size());
+  distance.resize(vertices_.size());
+  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+    offset[v] = vertices_[v] - point;
+    distance[v] = norm(offset[v]);
+  }
   double potential = 0.0, solid = 0.0;
   Vec3 pull;  // sum_e E_e r_e L_e - sum_f F_f r_f omega_f
   for (const Edge& e : edges_) {
-    const Vec3 ri = vertices_[e.i] - point, rj = vertices_[e.j] - point;
-    const double di = norm(ri), dj = norm(rj), length = norm(vertices_[e.j] - vertices_[e.i]);
+    const Vec3& ri = offset[e.i];
+    const double s = distance[e.i] + distance[e.j];
     // ln((s + e) / (s - e)) as log1p(2e / (s - e)): far from the edge s - e is close to s and
     // the ratio close to 1, where log would lose the digits that the sums below keep.
-    const double l = std::log1p(2.0 * length / (di + dj - length));
+    const double l = std::log1p(2.0 * e.length / (s - e.length));
     const Vec3 er = times(e.dyad, ri);
     potential += dot(ri, er) * l;
     pull += l * er;
   }
   for (const Face& f : faces_) {
-    const Vec3 r1 = vertices_[f.a] - point, r2 = vertices_[f.b] - point,
-               r3 = vertices_[f.c] - point;
-    const double d1 = norm(r1), d2 = norm(r2), d3 = norm(r3);
+    const Vec3 &r1 = offset[f.a], &r2 = offset[f.b], &r3 = offset[f.c];
+    const double d1 = distance[f.a], d2 = distance[f.b], d3 = distance[f.c];
+    // r1 . (r2 x r3) = r1 . ((v2 - v1) x (v3 - v1)): exact where r2 and r3 are nearly parallel.
     const double omega =
-        // r1 . (r2 x r3) from the facet's edges, exact where r2 and r3 are nearly parallel.
-        2.0 * std::atan2(dot(r1, cross(vertices_[f.b] - vertices_[f.a],
-                                       vertices_[f.c] - vertices_[f.a])),
+        2.0 * std::atan2(dot(r1, f.edges_cross),
                          d1 * d2 * d3 + d1 * dot(r2, r3) + d2 * dot(r3, r1) + d3 * dot(r1, r2));
-    const Vec3 fr = times(f.dyad, r1);
-    potential -= dot(r1, fr) * omega;
-    pull -= omega * fr;
+    const double nr = dot(f.normal, r1);
+    potential -= nr * nr * omega;
+    pull -= (omega * nr) * f.normal;
     solid += omega;
   }
   return {0.5 * g_rho_ * potential, -g_rho_ * pull, solid};

@@ -40,11 +40,13 @@ class PolyhedronGravity {
  private:
   struct Edge {
     std::uint32_t i, j;
+    double length;
     std::array<double, 9> dyad;  // E_e, row-major
   };
   struct Face {
     std::uint32_t a, b, c;
-    std::array<double, 9> dyad;  // F_f
+    Vec3 normal;        // F_f = n n^T, applied as n (n . r)
+    Vec3 edges_cross;   // (v_b - v_a) x (v_c - v_a), for the solid angle's numerator
   };
   std::vector<Vec3> vertices_;
   std::vector<Edge> edges_;
