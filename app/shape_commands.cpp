@@ -199,7 +199,17 @@ void run_failure(const ShapeOptions& o) {
            {"first_failure_spin_rad_s", first["failure_spin_rad_s"]},
            {"first_failure_period_h", first["failure_period_h"]},
            {"first_failure_mode", first["mode"]},
-           {"first_failure_escapes", first["escapes"]}};
+           {"first_failure_escapes", first["escapes"]},
+           {"failed_at_rest_area_fraction", body.failed_at_rest_area_fraction}};
+  // Where spinning up starts a failure, when the steepest facets fail at rest already.
+  Record spun = facet_record(body.first_spun_facet);
+  r["first_spun_failure_facet"] = spun["facet"];
+  r["first_spun_failure_latitude_deg"] = spun["latitude_deg"];
+  r["first_spun_failure_longitude_deg"] = spun["longitude_deg"];
+  r["first_spun_failure_spin_rad_s"] = body.first_spun.spin;
+  r["first_spun_failure_period_h"] = period_h(body.first_spun.spin);
+  r["first_spun_failure_mode"] = theory::to_string(body.first_spun.mode);
+  r["first_spun_failure_escapes"] = body.first_spun.escapes;
   if (spin > 0.0) {
     r["spin_rad_s"] = spin;
     r["period_h"] = period_h(spin);

@@ -20,3 +20,7 @@ target_link_libraries(regolith_kernel_benchmark PRIVATE regolith_bench_workload 
 # Collision outcomes against the time step at the lune's escape speed (issue 30).
 add_executable(regolith_time_step_study time_step_study.cpp)
 target_link_libraries(regolith_time_step_study PRIVATE regolith_lune CLI11::CLI11 regolith_warnings)
+
+# The shapes' surface pass: facet-pairs per second (issue 26).
+add_executable(regolith_shape_benchmark shape_benchmark.cpp)
+target_link_libraries(regolith_shape_benchmark PRIVATE regolith_shape CLI11::CLI11 OpenMP::OpenMP_CXX regolith_warnings)

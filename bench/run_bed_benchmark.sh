@@ -51,3 +51,5 @@ taskset -c "$cpu" "$root/build/bench/regolith_kernel_benchmark" --benchmark_repe
 "$root/build/bench/regolith_time_step_study" --config "$root/examples/lune/paper_lune.toml"
 /usr/bin/python3 "$root/bench/paper_lune_benchmark.py" --regolith "$root/build/app/regolith" \
   --hold 10 --repeats "$repeats" --steps-per-contact 50
+# Issue 26: the shapes' surface pass (every centroid against every edge and facet), per model.
+"$root/build/bench/regolith_shape_benchmark" --models "$root/data/shapes" --threads 1 2 --repeats 1

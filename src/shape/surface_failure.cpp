@@ -104,12 +104,21 @@ FacetFailure SurfaceModel::failure(std::size_t f, double bond, double friction_a
 BodyFailure body_failure(const SurfaceModel& model, const std::vector<FacetFailure>& facets,
                          const std::vector<double>& spins) {
   BodyFailure b;
-  double total = 0.0;
+  double total = 0.0, at_rest = 0.0;
+  bool spun = false;
+  b.first_spun.spin = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < facets.size(); ++f) {
     total += model.area(f);
     if (facets[f].spin < facets[b.first_facet].spin) b.first_facet = f;
+    if (facets[f].spin == 0.0) at_rest += model.area(f);
+    if (facets[f].spin > 0.0 && (!spun || facets[f].spin < facets[b.first_spun_facet].spin)) {
+      b.first_spun_facet = f;
+      spun = true;
+    }
   }
   if (!facets.empty()) b.first = facets[b.first_facet];
+  if (spun) b.first_spun = facets[b.first_spun_facet];
+  b.failed_at_rest_area_fraction = total > 0.0 ? at_rest / total : 0.0;
   for (const double s : spins) {
     double failed = 0.0;
     for (std::size_t f = 0; f < facets.size(); ++f)

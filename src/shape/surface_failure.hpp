@@ -70,6 +70,11 @@ class SurfaceModel {
 struct BodyFailure {
   std::size_t first_facet = 0;
   FacetFailure first;
+  /// The same among the facets that stand at rest (failure spin > 0): where spinning the body
+  /// up starts a failure, when the steepest facets of a rough model fail at rest already.
+  std::size_t first_spun_facet = 0;
+  FacetFailure first_spun;
+  double failed_at_rest_area_fraction = 0.0;
   std::vector<double> failed_area_fraction;
 };
 BodyFailure body_failure(const SurfaceModel& model, const std::vector<FacetFailure>& facets,

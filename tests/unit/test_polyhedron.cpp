@@ -310,6 +310,15 @@ TEST(SurfaceFailure, ASteepFacetSlidesAtRestAndTheFailedAreaGrowsWithSpin) {
     EXPECT_EQ(facets[f].spin == 0.0, rest.slope >= 30.0 * pi / 180.0) << f;
   }
   EXPECT_DOUBLE_EQ(body.failed_area_fraction.front(), steep / total);
+  EXPECT_DOUBLE_EQ(body.failed_at_rest_area_fraction, steep / total);
+  // The first facet to fail as the cube spins up stands at rest, and fails before any other
+  // that stands.
+  EXPECT_GT(body.first_spun.spin, 0.0);
+  for (const FacetFailure& f : facets) {
+    if (f.spin > 0.0) {
+      EXPECT_GE(f.spin, body.first_spun.spin);
+    }
+  }
 }
 
 }  // namespace
