@@ -165,6 +165,7 @@ void run_failure(const ShapeOptions& o) {
     return Record{{"facet", f + 1},
                   {"latitude_deg", radians_to_degrees(model.latitude(f))},
                   {"longitude_deg", radians_to_degrees(std::atan2(c.y, c.x))},
+                  {"area_m2", model.area(f)},
                   {"failure_spin_rad_s", failures[f].spin},
                   {"failure_spin", failures[f].spin / model.spin_unit()},
                   {"failure_period_h", period_h(failures[f].spin)},

@@ -216,6 +216,11 @@ def main(argv=None):
     parser.add_argument("--lune", default=None, metavar="RUN_DIR",
                         help="make the figures of this lune run folder (speed profile, views, "
                              "spin history) instead of the theory's")
+    parser.add_argument("--shape", default=None, metavar="FACETS_CSV",
+                        help="figures of a shape's failure instead, from "
+                             "`regolith shape failure MODEL --facets --format csv` rows")
+    parser.add_argument("--period", type=float, default=None,
+                        help="with --shape: the body's rotation period [h], marked")
     parser.add_argument("--friction-angle", type=float, default=35.0,
                         help="angle of friction [deg] (default 35, the paper's)")
     parser.add_argument("--catalog", default=None, help="LCDB-layout catalog (default: shipped)")
@@ -238,6 +243,21 @@ def main(argv=None):
         from regolith import output_folder
         output_folder.claim(args.out, "figures", args.overwrite)
 
+    if args.shape is not None:
+        from regolith import output_folder, shape_figures
+        if args.period is not None and not args.period > 0.0:
+            return fail(f"--period = {args.period:g}: must be positive [h]")
+        try:
+            facets = shape_figures.read_facets(args.shape)
+            del facets  # read first: a bad file is refused before the output folder is claimed
+            claim()
+            made = shape_figures.make_all(args.shape, args.out, _save, args.period,
+                                          os.path.basename(args.shape))
+        except (shape_figures.FacetsError, output_folder.FolderError) as error:
+            return fail(str(error))
+        for path in made:
+            print(path)
+        return 0
     if args.lune is not None:
         from regolith import lune_figures, output_folder
         if not os.path.isfile(os.path.join(args.lune, "speed_profile.csv")):

@@ -78,3 +78,20 @@ def test_bad_models_and_options_are_refused_and_nothing_is_written(cli, tmp_path
     (tmp_path / "folder.vtp").mkdir()
     proc = run(cli, "shape", "failure", ITOKAWA, "--density", 1900, "--vtk", tmp_path / "folder.vtp")
     assert proc.returncode == 2 and "folder.vtp" in proc.stderr
+
+
+def test_figures_of_a_shape_from_its_facet_rows(cli, tmp_path):
+    facets = tmp_path / "facets.csv"
+    proc = run(cli, "shape", "failure", ITOKAWA, "--density", 1900, "--facets", "--format", "csv",
+               "--output", facets)
+    assert proc.returncode == 0, proc.stderr
+    out = tmp_path / "figs"
+    proc = run(cli, "figures", "--shape", facets, "--period", 12.132, "--out", out)
+    assert proc.returncode == 0, proc.stderr
+    assert {"shape_failure_map.png", "shape_failed_area.png"} <= set(p.name for p in out.iterdir())
+    # Rows that are not the command's: refused by name before anything is written.
+    bad = tmp_path / "bad.csv"
+    bad.write_text("latitude_deg,longitude_deg\n1,2\n")
+    proc = run(cli, "figures", "--shape", bad, "--out", tmp_path / "none")
+    assert proc.returncode == 2 and "no area_m2" in proc.stderr, proc.stderr
+    assert not (tmp_path / "none").exists()
