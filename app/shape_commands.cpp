@@ -37,6 +37,7 @@ struct ShapeOptions {
   double max_spin = 3.0;  // in units of sqrt(G M / R_eq^3)
   bool facets = false;
   std::string vtk;
+  std::vector<double> pole_deg;  // longitude, latitude of the spin axis in the model's frame
   OutputOptions output;
 };
 
@@ -54,7 +55,11 @@ LoadedShape load_shape(const ShapeOptions& o) {
   else throw InputError(fmt::format("--units = '{}': must be km or m", o.units));
   const shape::Polyhedron read = shape::read_obj(o.model, unit);
   const shape::MassProperties p = shape::mass_properties(read);
-  return {shape::in_principal_frame(read, p), p};
+  if (o.pole_deg.empty()) return {shape::in_principal_frame(read, p), p};
+  require_closed_interval("--pole latitude", o.pole_deg[1], -90.0, 90.0, "deg");
+  const double lon = degrees_to_radians(o.pole_deg[0]), lat = degrees_to_radians(o.pole_deg[1]);
+  const Vec3 pole{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  return {shape::in_pole_frame(read, p, pole), p};
 }
 
 // The spin [rad/s] the user gave (--period or --spin), 0 when neither.
@@ -225,6 +230,10 @@ void add_model_options(CLI::App& c, ShapeOptions& o) {
       ->required();
   c.add_option("--units", o.units, "Length unit of the model's coordinates: km or m")
       ->capture_default_str();
+  c.add_option("--pole", o.pole_deg,
+               "Spin axis as LON LAT [deg] in the model's own coordinates (0 90: the model's z); "
+               "default: the axis of largest inertia")
+      ->expected(2);
   o.output.add_to(c);
 }
 

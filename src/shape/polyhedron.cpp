@@ -205,13 +205,30 @@ MassProperties mass_properties(const Polyhedron& mesh) {
   return m;
 }
 
-Polyhedron in_principal_frame(const Polyhedron& mesh, const MassProperties& p) {
+namespace {
+
+Polyhedron in_frame(const Polyhedron& mesh, const Vec3& origin, const std::array<Vec3, 3>& axes) {
   Polyhedron out = mesh;
   for (Vec3& v : out.vertices) {
-    const Vec3 d = v - p.centroid;
-    v = {dot(d, p.principal_axes[0]), dot(d, p.principal_axes[1]), dot(d, p.principal_axes[2])};
+    const Vec3 d = v - origin;
+    v = {dot(d, axes[0]), dot(d, axes[1]), dot(d, axes[2])};
   }
   return out;
+}
+
+}  // namespace
+
+Polyhedron in_principal_frame(const Polyhedron& mesh, const MassProperties& p) {
+  return in_frame(mesh, p.centroid, p.principal_axes);
+}
+
+Polyhedron in_pole_frame(const Polyhedron& mesh, const MassProperties& p, Vec3 pole) {
+  if (!(norm(pole) > 0.0)) throw InputError("the pole must be a direction (not zero)");
+  const Vec3 z = pole / norm(pole);
+  Vec3 x = Vec3{1, 0, 0} - z.x * z;
+  if (norm(x) < 1e-6) x = Vec3{0, 1, 0} - z.y * z;
+  x = x / norm(x);
+  return in_frame(mesh, p.centroid, {x, cross(z, x), z});
 }
 
 }  // namespace regolith::shape

@@ -58,4 +58,9 @@ MassProperties mass_properties(const Polyhedron& mesh);
 /// principal axes are x, y, z in ascending moment: the spin axis (largest moment) is z.
 Polyhedron in_principal_frame(const Polyhedron& mesh, const MassProperties& properties);
 
+/// The mesh moved so that its centre of mass is at the origin and rotated so that `pole` (a
+/// direction in the model's own coordinates, any length > 0) is z; x is the model's x axis
+/// (or, if the pole is along it, y) made perpendicular to the pole. InputError for a zero pole.
+Polyhedron in_pole_frame(const Polyhedron& mesh, const MassProperties& properties, Vec3 pole);
+
 }  // namespace regolith::shape

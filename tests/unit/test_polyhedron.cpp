@@ -105,6 +105,30 @@ TEST(Polyhedron, ReadsABoxAndGivesItsVolumeCentroidAndInertia) {
   EXPECT_NEAR(p.inertia[2][2], ix, 1e-9 * ix);
 }
 
+TEST(Polyhedron, APoleGivenInTheModelsFrameBecomesTheSpinAxis) {
+  const Polyhedron box = parse_obj(box_obj(1, 2, 3), "box.obj", 1.0);
+  const MassProperties m = mass_properties(box);
+  auto extent = [](const Polyhedron& p, double Vec3::*axis) {
+    double lo = 1e30, hi = -1e30;
+    for (const Vec3& v : p.vertices) {
+      lo = std::min(lo, v.*axis);
+      hi = std::max(hi, v.*axis);
+    }
+    return hi - lo;
+  };
+  // The model's x as the pole: its 1 m side along z, centred; the model's z is the new x's
+  // neighbour (x made perpendicular to the pole falls back on y).
+  const Polyhedron along_x = in_pole_frame(box, m, {2.0, 0.0, 0.0});
+  EXPECT_NEAR(extent(along_x, &Vec3::z), 1.0, 1e-12);
+  EXPECT_NEAR(extent(along_x, &Vec3::x), 2.0, 1e-12);
+  EXPECT_NEAR(mass_properties(along_x).volume, 6.0, 1e-12);  // a rotation: still outward
+  EXPECT_NEAR(norm(mass_properties(along_x).centroid), 0.0, 1e-12);
+  // The model's own z as the pole keeps the axes.
+  const Polyhedron same = in_pole_frame(box, m, {0.0, 0.0, 1.0});
+  EXPECT_NEAR(extent(same, &Vec3::z), 3.0, 1e-12);
+  EXPECT_THROW(in_pole_frame(box, m, {0.0, 0.0, 0.0}), InputError);
+}
+
 TEST(Polyhedron, RefusesWhatIsNotAClosedOutwardTriangleMesh) {
   const std::string box = box_obj(1, 1, 1);
   EXPECT_NE(refusal(box + "f 1 2 3 4\n").find("model.obj:21: a facet of 4 vertices"),
