@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -51,7 +52,7 @@ std::optional<CpuTicks> read_cpu_ticks(const std::vector<int>& cpus) {
   std::string line;
   while (std::getline(in, line)) {
     // "cpuN user nice system idle iowait irq softirq steal guest guest_nice"
-    if (line.rfind("cpu", 0) != 0 || line.size() < 4 || !std::isdigit(line[3])) continue;
+    if (line.rfind("cpu", 0) != 0 || line.size() < 4 || !std::isdigit(static_cast<unsigned char>(line[3]))) continue;
     std::istringstream fields(line.substr(3));
     int cpu = -1;
     std::uint64_t v[8] = {};
