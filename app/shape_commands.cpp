@@ -6,7 +6,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -16,8 +15,10 @@
 #include "core/input_error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_file.hpp"
+#include "shape/mesh_vtp.hpp"
 #include "shape/polyhedron.hpp"
 #include "shape/surface_failure.hpp"
+#include "theory/failure_criteria.hpp"
 #include "theory/failure_mode.hpp"
 
 namespace regolith::app {
@@ -32,7 +33,10 @@ struct ShapeOptions {
   double density = 0.0;
   std::optional<double> period_h;
   std::optional<double> spin_rad_s;
-  double bond = 0.0;
+  std::optional<double> bond;
+  std::optional<double> cohesion_pa;
+  std::optional<double> grain_size_m;
+  std::optional<double> grain_density;
   double friction_angle_deg = 35.0;
   double max_spin = 3.0;  // in units of sqrt(G M / R_eq^3)
   bool facets = false;
@@ -105,49 +109,126 @@ void run_info(const ShapeOptions& o) {
   emit(r, o.output);
 }
 
-int mode_code(theory::FailureMode m) { return static_cast<int>(m); }
+// The Bond number the options give: --bond, or --cohesion and --grain-size (grains of the
+// body's density unless --grain-density), with where it came from.
+struct ResolvedBond {
+  double bond = 0.0;
+  std::string from;
+};
 
-// The mesh with per-facet cell data, ASCII VTK PolyData (opens in ParaView).
-std::string failure_vtp(const shape::Polyhedron& mesh, const shape::SurfaceModel& model,
-                        const std::vector<shape::FacetFailure>& failures, double spin) {
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
-         "byte_order=\"LittleEndian\">\n  <PolyData>\n";
-  out << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfPolys=\"{}\">\n",
-                     mesh.vertices.size(), mesh.facets.size());
-  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-         "format=\"ascii\">\n";
-  for (const Vec3& v : mesh.vertices) out << fmt::format("{:.10g} {:.10g} {:.10g}\n", v.x, v.y, v.z);
-  out << "        </DataArray>\n      </Points>\n      <Polys>\n"
-         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& f : mesh.facets) out << fmt::format("{} {} {}\n", f[0], f[1], f[2]);
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
-         "format=\"ascii\">\n";
-  for (std::size_t k = 1; k <= mesh.facets.size(); ++k) out << 3 * k << "\n";
-  out << "        </DataArray>\n      </Polys>\n      <CellData Scalars=\"failure_spin_rad_s\">\n";
-  auto cells = [&](const char* name, auto value) {
-    out << fmt::format("        <DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n",
-                       name);
-    for (std::size_t f = 0; f < mesh.facets.size(); ++f) {
-      const double v = value(f);
-      out << fmt::format("{:.8g}\n", std::isfinite(v) ? v : -1.0);  // -1: does not fail
+void check_bond_options(const ShapeOptions& o) {
+  if (o.bond) require_non_negative("--bond", *o.bond);
+  if (o.cohesion_pa) require_non_negative("--cohesion", *o.cohesion_pa, "Pa");
+  if (o.grain_size_m) require_positive("--grain-size", *o.grain_size_m, "m");
+  if (o.grain_density) require_positive("--grain-density", *o.grain_density, "kg/m^3");
+  if (o.cohesion_pa.has_value() != o.grain_size_m.has_value())
+    throw InputError("--cohesion and --grain-size go together (the Bond number needs both)");
+  if (o.grain_density && !o.cohesion_pa)
+    throw InputError("--grain-density goes with --cohesion and --grain-size");
+}
+
+ResolvedBond resolve_bond(const ShapeOptions& o, const shape::SurfaceModel& model) {
+  if (!o.cohesion_pa) return {o.bond.value_or(0.0), o.bond ? "--bond" : "default (cohesionless)"};
+  const double rho = o.grain_density.value_or(o.density);
+  const double b = shape::bond_number(model, *o.cohesion_pa, rho, *o.grain_size_m);
+  theory::validate_bond(b);
+  return {b, fmt::format("--cohesion {:g} Pa, --grain-size {:g} m, grains of {:g} kg/m^3: "
+                         "B = sigma_c / (rho d g_ref)",
+                         *o.cohesion_pa, *o.grain_size_m, rho)};
+}
+
+template <class Value>
+shape::CellColumn column(const char* name, std::size_t n, Value value) {
+  shape::CellColumn c{name, std::vector<double>(n)};
+  for (std::size_t f = 0; f < n; ++f) c.values[f] = value(f);
+  return c;
+}
+
+std::vector<shape::CellColumn> surface_columns(const shape::SurfaceModel& model, double spin) {
+  const std::size_t n = model.facets();
+  return {column("slope_deg", n,
+                 [&](std::size_t f) { return radians_to_degrees(model.load(f, spin).slope); }),
+          column("effective_acceleration_m_s2", n,
+                 [&](std::size_t f) { return norm(model.load(f, spin).acceleration); }),
+          column("normal_acceleration_m_s2", n,
+                 [&](std::size_t f) { return model.load(f, spin).normal; }),
+          column("tangential_acceleration_m_s2", n,
+                 [&](std::size_t f) { return model.load(f, spin).along; }),
+          column("geopotential_m2_s2", n,
+                 [&](std::size_t f) { return model.load(f, spin).geopotential; })};
+}
+
+Record facet_place(const shape::SurfaceModel& model, std::size_t f) {
+  const Vec3& c = model.centroid(f);
+  return Record{{"facet", f + 1},
+                {"latitude_deg", radians_to_degrees(model.latitude(f))},
+                {"longitude_deg", radians_to_degrees(std::atan2(c.y, c.x))},
+                {"area_m2", model.area(f)}};
+}
+
+void run_surface(const ShapeOptions& o) {
+  require_positive("--density", o.density, "kg/m^3");
+  require_open_interval("--friction-angle", o.friction_angle_deg, 0.0, 90.0, "deg");
+  const double spin = given_spin(o);
+  if (!o.vtk.empty()) io::check_output_file(o.vtk, "--vtk");
+  const LoadedShape s = load_shape(o);
+  const shape::SurfaceModel model(s.mesh, o.density);
+  const double theta = degrees_to_radians(o.friction_angle_deg);
+  if (!o.vtk.empty())
+    io::write_file_atomically(o.vtk, shape::mesh_vtp(s.mesh, surface_columns(model, spin),
+                                                     "slope_deg"));
+  if (o.facets) {
+    Record rows = Record::array();
+    for (std::size_t f = 0; f < model.facets(); ++f) {
+      const shape::SurfaceLoad l = model.load(f, spin);
+      Record r = facet_place(model, f);
+      r["slope_deg"] = radians_to_degrees(l.slope);
+      r["effective_acceleration_m_s2"] = norm(l.acceleration);
+      r["normal_acceleration_m_s2"] = l.normal;
+      r["tangential_acceleration_m_s2"] = l.along;
+      r["geopotential_m2_s2"] = l.geopotential;
+      rows.push_back(r);
     }
-    out << "        </DataArray>\n";
-  };
-  cells("slope_deg", [&](std::size_t f) { return radians_to_degrees(model.load(f, spin).slope); });
-  cells("effective_acceleration_m_s2",
-        [&](std::size_t f) { return norm(model.load(f, spin).acceleration); });
-  cells("geopotential_m2_s2", [&](std::size_t f) { return model.load(f, spin).geopotential; });
-  cells("failure_spin_rad_s", [&](std::size_t f) { return failures[f].spin; });
-  cells("failure_period_h", [&](std::size_t f) { return period_h(failures[f].spin); });
-  cells("failure_mode", [&](std::size_t f) { return mode_code(failures[f].mode); });
-  out << "      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  return out.str();
+    emit(rows, o.output);
+    return;
+  }
+  double area = 0.0, mean_slope = 0.0, max_slope = 0.0, steep = 0.0, pulled_off = 0.0;
+  double u_lo = std::numeric_limits<double>::infinity(), u_hi = -u_lo;
+  double a_lo = u_lo, a_hi = -u_lo;
+  for (std::size_t f = 0; f < model.facets(); ++f) {
+    const shape::SurfaceLoad l = model.load(f, spin);
+    const double w = model.area(f);
+    area += w;
+    mean_slope += w * l.slope;
+    max_slope = std::max(max_slope, l.slope);
+    if (l.slope > theta) steep += w;
+    if (l.normal <= 0.0) pulled_off += w;
+    u_lo = std::min(u_lo, l.geopotential);
+    u_hi = std::max(u_hi, l.geopotential);
+    a_lo = std::min(a_lo, norm(l.acceleration));
+    a_hi = std::max(a_hi, norm(l.acceleration));
+  }
+  emit(Record{{"model", o.model},
+              {"facets", model.facets()},
+              {"density_kg_m3", o.density},
+              {"spin_rad_s", spin},
+              {"period_h", period_h(spin)},
+              {"area_m2", area},
+              {"mean_slope_deg", radians_to_degrees(mean_slope / area)},
+              {"max_slope_deg", radians_to_degrees(max_slope)},
+              {"friction_angle_deg", o.friction_angle_deg},
+              {"steeper_than_friction_angle_area_fraction", steep / area},
+              {"pulled_off_area_fraction", pulled_off / area},
+              {"geopotential_min_m2_s2", u_lo},
+              {"geopotential_max_m2_s2", u_hi},
+              {"effective_acceleration_min_m_s2", a_lo},
+              {"effective_acceleration_max_m_s2", a_hi}},
+       o.output);
 }
 
 void run_failure(const ShapeOptions& o) {
   require_positive("--density", o.density, "kg/m^3");
-  require_non_negative("--bond", o.bond);
+  check_bond_options(o);
   require_open_interval("--friction-angle", o.friction_angle_deg, 0.0, 90.0, "deg");
   require_positive("--max-spin", o.max_spin);
   const double spin = given_spin(o);
@@ -156,26 +237,32 @@ void run_failure(const ShapeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const shape::SurfaceModel model(s.mesh, o.density);
   const double theta = degrees_to_radians(o.friction_angle_deg);
-  std::vector<shape::FacetFailure> failures(model.facets());
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t f = 0; f < model.facets(); ++f)
-    failures[f] = model.failure(f, o.bond, theta, o.max_spin * model.spin_unit());
+  const ResolvedBond bond = resolve_bond(o, model);
+  const std::vector<shape::FacetFailure> failures =
+      shape::facet_failures(model, bond.bond, theta, o.max_spin * model.spin_unit());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<double> spins;
   if (spin > 0.0) spins.push_back(spin);
   const shape::BodyFailure body = shape::body_failure(model, failures, spins);
-  if (!o.vtk.empty()) io::write_file_atomically(o.vtk, failure_vtp(s.mesh, model, failures, spin));
+  if (!o.vtk.empty()) {
+    std::vector<shape::CellColumn> cells = surface_columns(model, spin);
+    const std::size_t n = model.facets();
+    cells.push_back(column("failure_spin_rad_s", n, [&](std::size_t f) { return failures[f].spin; }));
+    cells.push_back(
+        column("failure_period_h", n, [&](std::size_t f) { return period_h(failures[f].spin); }));
+    cells.push_back(column("failure_mode", n, [&](std::size_t f) {
+      return static_cast<double>(static_cast<int>(failures[f].mode));
+    }));
+    io::write_file_atomically(o.vtk, shape::mesh_vtp(s.mesh, cells, "failure_period_h"));
+  }
   auto facet_record = [&](std::size_t f) {
-    const Vec3& c = model.centroid(f);
-    return Record{{"facet", f + 1},
-                  {"latitude_deg", radians_to_degrees(model.latitude(f))},
-                  {"longitude_deg", radians_to_degrees(std::atan2(c.y, c.x))},
-                  {"area_m2", model.area(f)},
-                  {"failure_spin_rad_s", failures[f].spin},
-                  {"failure_spin", failures[f].spin / model.spin_unit()},
-                  {"failure_period_h", period_h(failures[f].spin)},
-                  {"mode", theory::to_string(failures[f].mode)},
-                  {"escapes", failures[f].escapes}};
+    Record r = facet_place(model, f);
+    r["failure_spin_rad_s"] = failures[f].spin;
+    r["failure_spin"] = failures[f].spin / model.spin_unit();
+    r["failure_period_h"] = period_h(failures[f].spin);
+    r["mode"] = theory::to_string(failures[f].mode);
+    r["escapes"] = failures[f].escapes;
+    return r;
   };
   if (o.facets) {
     Record rows = Record::array();
@@ -191,11 +278,19 @@ void run_failure(const ShapeOptions& o) {
     emit(rows, o.output);
     return;
   }
-  Record first = facet_record(body.first_facet);
+  // No facet at all when none fails below the scan's top.
+  auto place_of = [&](std::size_t f, const shape::FacetFailure& fail) {
+    Record r = facet_record(f);
+    if (!std::isfinite(fail.spin))
+      for (const char* k : {"facet", "latitude_deg", "longitude_deg"}) r[k] = nullptr;
+    return r;
+  };
+  Record first = place_of(body.first_facet, body.first);
   Record r{{"model", o.model},
            {"facets", model.facets()},
            {"density_kg_m3", o.density},
-           {"bond", o.bond},
+           {"bond", bond.bond},
+           {"bond_from", bond.from},
            {"friction_angle_deg", o.friction_angle_deg},
            {"reference_gravity_m_s2", model.reference_gravity()},
            {"spin_unit_rad_s", model.spin_unit()},
@@ -208,7 +303,7 @@ void run_failure(const ShapeOptions& o) {
            {"first_failure_escapes", first["escapes"]},
            {"failed_at_rest_area_fraction", body.failed_at_rest_area_fraction}};
   // Where spinning up starts a failure, when the steepest facets fail at rest already.
-  Record spun = facet_record(body.first_spun_facet);
+  Record spun = place_of(body.first_spun_facet, body.first_spun);
   r["first_spun_failure_facet"] = spun["facet"];
   r["first_spun_failure_latitude_deg"] = spun["latitude_deg"];
   r["first_spun_failure_longitude_deg"] = spun["longitude_deg"];
@@ -242,7 +337,8 @@ void add_model_options(CLI::App& c, ShapeOptions& o) {
 void add_shape_commands(CLI::App& app) {
   CLI::App* shape = app.add_subcommand(
       "shape",
-      "Shape models: mass properties, and the regolith's failure facet by facet (docs/shapes.md)");
+      "Shape models: mass properties, the surface's loads and slopes, and the regolith's "
+      "failure facet by facet (docs/shapes.md)");
   shape->require_subcommand(1);
   {
     auto o = std::make_shared<ShapeOptions>();
@@ -252,6 +348,29 @@ void add_shape_commands(CLI::App& app) {
     c->add_option("--density", o->density, "Bulk density [kg/m^3]");
     c->callback([o] { run_info(*o); });
   }
+  auto add_spin = [](CLI::App& c, ShapeOptions& o) {
+    auto* period = c.add_option("--period", o.period_h, "Rotation period [h]");
+    auto* spin = c.add_option("--spin", o.spin_rad_s, "Spin rate [rad/s]");
+    period->excludes(spin);
+    spin->excludes(period);
+  };
+  {
+    auto o = std::make_shared<ShapeOptions>();
+    auto* c = shape->add_subcommand(
+        "surface",
+        "Each facet's effective acceleration (gravity + centrifugal), its normal and tangential "
+        "parts, slope and geopotential at --period/--spin (at rest without); a summary, or "
+        "--facets for the rows");
+    add_model_options(*c, *o);
+    c->add_option("--density", o->density, "Bulk density [kg/m^3]")->required();
+    add_spin(*c, *o);
+    c->add_option("--friction-angle", o->friction_angle_deg,
+                  "Angle of friction [deg], for the area steeper than it")
+        ->capture_default_str();
+    c->add_flag("--facets", o->facets, "One row per facet instead of the summary");
+    c->add_option("--vtk", o->vtk, "Also write the mesh with per-facet data here (.vtp)");
+    c->callback([o] { run_surface(*o); });
+  }
   {
     auto o = std::make_shared<ShapeOptions>();
     auto* c = shape->add_subcommand(
@@ -260,12 +379,16 @@ void add_shape_commands(CLI::App& app) {
         "first facet to fail, and at --period/--spin the failed area");
     add_model_options(*c, *o);
     c->add_option("--density", o->density, "Bulk density [kg/m^3]")->required();
-    auto* period = c->add_option("--period", o->period_h, "Rotation period [h]");
-    auto* spin = c->add_option("--spin", o->spin_rad_s, "Spin rate [rad/s]");
-    period->excludes(spin);
-    spin->excludes(period);
-    c->add_option("--bond", o->bond, "Bond number B >= 0 (cohesion B g_ref per unit grain mass)")
-        ->capture_default_str();
+    add_spin(*c, *o);
+    auto* bond = c->add_option(
+        "--bond", o->bond, "Bond number B >= 0 (cohesion B g_ref per unit grain mass); default 0");
+    auto* cohesion = c->add_option("--cohesion", o->cohesion_pa,
+                                   "Regolith cohesion [Pa], with --grain-size: B from them");
+    c->add_option("--grain-size", o->grain_size_m, "Grain size [m], with --cohesion");
+    c->add_option("--grain-density", o->grain_density,
+                  "Grain density [kg/m^3], with --cohesion (default: --density)");
+    bond->excludes(cohesion);
+    cohesion->excludes(bond);
     c->add_option("--friction-angle", o->friction_angle_deg, "Angle of friction [deg]")
         ->capture_default_str();
     c->add_option("--max-spin", o->max_spin,

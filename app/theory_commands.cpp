@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,9 @@
 #include "core/angles.hpp"
 #include "core/input_error.hpp"
 #include "io/lcdb_catalog.hpp"
+#include "io/shape_index.hpp"
+#include "shape/polyhedron.hpp"
+#include "shape/surface_failure.hpp"
 #include "theory/asteroid_regolith.hpp"
 #include "theory/bond_number.hpp"
 #include "theory/failed_region.hpp"
@@ -299,8 +303,47 @@ struct SurveyOptions {
   bool include_period_limits = false;
   bool exclude_wide_field_surveys = false;
   bool paper_approximation = false;
+  std::string shapes;
   OutputOptions output;
 };
+
+// The shape theory's verdict for a catalog body with a model (docs/shapes.md), beside the
+// sphere's: the same cohesion, grain size, density and friction angle, at the body's period.
+Record shape_columns(const io::IndexedShape& model, const theory::RegolithMaterial& material,
+                     double period_s) {
+  const shape::Polyhedron read = shape::read_obj(model.file, model.unit);
+  const shape::Polyhedron mesh = shape::in_principal_frame(read, shape::mass_properties(read));
+  const shape::SurfaceModel surface(mesh, material.density);
+  const double bond =
+      shape::bond_number(surface, material.cohesion, material.density, material.grain_size);
+  const double spin = 2.0 * pi / period_s;
+  const auto failures = shape::facet_failures(surface, bond, material.friction_angle,
+                                              3.0 * surface.spin_unit());
+  const shape::BodyFailure body = shape::body_failure(surface, failures, {spin});
+  const bool fails = std::isfinite(body.first_spun.spin);
+  const double first_period_h =
+      fails && body.first_spun.spin > 0.0 ? 2.0 * pi / body.first_spun.spin / seconds_per_hour
+                                          : std::numeric_limits<double>::infinity();
+  return Record{
+      {"shape_model", model.file.filename().string()},
+      {"shape_bond", bond},
+      {"shape_failed_at_rest_area_fraction", body.failed_at_rest_area_fraction},
+      {"shape_first_failure_period_h", first_period_h},
+      {"shape_first_failure_mode", theory::to_string(body.first_spun.mode)},
+      {"shape_first_failure_latitude_deg",
+       fails ? Record(radians_to_degrees(surface.latitude(body.first_spun_facet))) : Record()},
+      {"shape_failed_area_fraction", body.failed_area_fraction.front()}};
+}
+
+Record no_shape_columns() {
+  return Record{{"shape_model", nullptr},
+                {"shape_bond", nullptr},
+                {"shape_failed_at_rest_area_fraction", nullptr},
+                {"shape_first_failure_period_h", nullptr},
+                {"shape_first_failure_mode", nullptr},
+                {"shape_first_failure_latitude_deg", nullptr},
+                {"shape_failed_area_fraction", nullptr}};
+}
 
 void run_survey(const SurveyOptions& o) {
   theory::RegolithMaterial material{o.cohesion, o.density, o.grain_size,
@@ -315,6 +358,9 @@ void run_survey(const SurveyOptions& o) {
   filter.include_wide_field_surveys = !o.exclude_wide_field_surveys;
   const auto format = o.output.parsed_format();
   const auto selection = io::read_lcdb_catalog(o.catalog, filter);
+  std::map<std::string, io::IndexedShape> shapes;
+  if (!o.shapes.empty()) shapes = io::read_shape_index(o.shapes);
+  std::size_t with_shape = 0;
 
   Record asteroids = Record::array();
   std::map<std::string, std::size_t> counts{
@@ -342,6 +388,14 @@ void run_survey(const SurveyOptions& o) {
           format == io::OutputFormat::json ? failed : Record(intervals_text(a.failed))},
          {"retained_cap_latitude_deg", radians_to_degrees(a.retained_cap_latitude)},
          {"equatorial_ejecta_escape", a.equatorial_ejecta_escape}});
+    if (o.shapes.empty()) continue;
+    const auto model = entry.number.empty() ? shapes.end() : shapes.find(entry.number);
+    const Record extra = model == shapes.end()
+                             ? no_shape_columns()
+                             : shape_columns(model->second, material,
+                                             entry.period_h * seconds_per_hour);
+    with_shape += model != shapes.end();
+    asteroids.back().update(extra);
   }
 
   Record summary{{"rows", selection.rows},
@@ -355,6 +409,7 @@ void run_survey(const SurveyOptions& o) {
                  {"landslide", counts["landslide"]},
                  {"fission", counts["fission"]},
                  {"escape", counts["escape"]}};
+  if (!o.shapes.empty()) summary["with_shape_model"] = with_shape;
   Record parameters{{"catalog", o.catalog},
                     {"grain_size_m", o.grain_size},
                     {"cohesion_pa", o.cohesion},
@@ -555,6 +610,9 @@ void add_theory_commands(CLI::App& app, const std::string& default_catalog) {
                 "Drop survey-only periods (SWF, DWF), which the LCDB asks to use with caution");
     c->add_flag("--paper-approximation", o->paper_approximation,
                 "Surface gravity 4 G rho R (the paper's rounding)");
+    c->add_option("--shapes", o->shapes,
+                  "Folder of shape models with an index.csv (e.g. data/shapes): bodies with a "
+                  "model also get the shape theory's failure (shape_* columns, docs/shapes.md)");
     c->callback([o] { run_survey(*o); });
   }
 }

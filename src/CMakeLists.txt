@@ -22,6 +22,7 @@ add_library(regolith_shape
   shape/polyhedron.cpp
   shape/polyhedron_gravity.cpp
   shape/surface_failure.cpp
+  shape/mesh_vtp.cpp
 )
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(regolith_shape PUBLIC regolith_theory PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX regolith_warnings)
@@ -35,6 +36,7 @@ add_library(regolith_io
   io/csv_reader.cpp
   io/lcdb_catalog.cpp
   io/record_format.cpp
+  io/shape_index.cpp
 )
 target_link_libraries(regolith_io PUBLIC regolith_core nlohmann_json::nlohmann_json PRIVATE regolith_warnings)
 

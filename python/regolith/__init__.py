@@ -14,6 +14,7 @@ import numpy as _np
 from ._regolith import (  # noqa: F401  (re-exported API)
     MODE_NAMES,
     InputError,
+    Shape,
     aggregate_tensile_strength,
     assess_asteroids,
     bond_number,

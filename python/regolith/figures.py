@@ -205,6 +205,40 @@ def _length_label(metres):
     return f"{metres * 1e6:g} um"
 
 
+def _shape_figures(args, fail, claim):
+    from regolith import output_folder, shape_figures
+    if args.period is not None and not args.period > 0.0:
+        return fail(f"--period = {args.period:g}: must be positive [h]")
+    if not 0.0 < args.friction_angle < 90.0:
+        return fail(f"--friction-angle = {args.friction_angle:g}: must be in (0, 90) deg")
+    is_model = args.shape.lower().endswith(".obj")
+    title = os.path.basename(args.shape)
+    try:
+        if is_model:
+            if args.density is None:
+                return fail("--shape MODEL needs --density [kg/m^3] (the body's bulk density)")
+            if (args.cohesion is None) != (args.grain_size is None):
+                return fail("--cohesion and --grain-size go together (the Bond number needs both)")
+            if args.bond is not None and args.cohesion is not None:
+                return fail("--bond excludes --cohesion and --grain-size")
+            shape = regolith.Shape(args.shape, args.density, args.units)
+            bond = args.bond or 0.0
+            if args.cohesion is not None:
+                bond = shape.bond_number(args.cohesion, args.grain_size)
+            facets = shape_figures.model_facets(shape, bond, np.radians(args.friction_angle),
+                                                args.period)
+            title += f", B = {bond:.3g}"
+        else:
+            facets = shape_figures.read_facets(args.shape)
+        claim()  # after the input is read: a bad file is refused before the folder is claimed
+        made = shape_figures.make_all(facets, args.out, _save, args.period, title)
+    except (shape_figures.FacetsError, output_folder.FolderError, ValueError) as error:
+        return fail(str(error))
+    for path in made:
+        print(path)
+    return 0
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="regolith figures", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -216,20 +250,27 @@ def main(argv=None):
     parser.add_argument("--lune", default=None, metavar="RUN_DIR",
                         help="make the figures of this lune run folder (speed profile, views, "
                              "spin history) instead of the theory's")
-    parser.add_argument("--shape", default=None, metavar="FACETS_CSV",
-                        help="figures of a shape's failure instead, from "
-                             "`regolith shape failure MODEL --facets --format csv` rows")
+    parser.add_argument("--shape", default=None, metavar="MODEL_OR_FACETS_CSV",
+                        help="figures of a shape's regolith failure instead, from a shape model "
+                             "(OBJ, with --density) or from `regolith shape failure MODEL "
+                             "--facets --format csv` rows")
     parser.add_argument("--period", type=float, default=None,
                         help="with --shape: the body's rotation period [h], marked")
+    parser.add_argument("--bond", type=float, default=None,
+                        help="with --shape MODEL: Bond number (default 0; or give --cohesion "
+                             "and --grain-size)")
+    parser.add_argument("--units", default="km", choices=("km", "m"),
+                        help="with --shape MODEL: the model's length unit (default km)")
     parser.add_argument("--friction-angle", type=float, default=35.0,
                         help="angle of friction [deg] (default 35, the paper's)")
     parser.add_argument("--catalog", default=None, help="LCDB-layout catalog (default: shipped)")
-    parser.add_argument("--grain-size", type=float, default=0.01,
+    parser.add_argument("--grain-size", type=float, default=None,
                         help="grain size for the survey colours [m] (default 0.01)")
-    parser.add_argument("--cohesion", type=float, default=3.0,
+    parser.add_argument("--cohesion", type=float, default=None,
                         help="cohesion sigma_c [Pa] (default 3, the paper's weak regolith)")
-    parser.add_argument("--density", type=float, default=3200.0,
-                        help="grain and bulk density [kg/m^3] (default 3200, the paper's)")
+    parser.add_argument("--density", type=float, default=None,
+                        help="grain and bulk density [kg/m^3] (default 3200, the paper's; "
+                             "with --shape MODEL the body's, required)")
     parser.add_argument("--min-quality", default="2-", help="lowest LCDB quality U (default 2-)")
     parser.add_argument("--retention-grain-sizes", default="1e-4,1e-3,1e-2,1e-1,1",
                         help="grain sizes [m] of the retention lines, comma-separated")
@@ -244,20 +285,7 @@ def main(argv=None):
         output_folder.claim(args.out, "figures", args.overwrite)
 
     if args.shape is not None:
-        from regolith import output_folder, shape_figures
-        if args.period is not None and not args.period > 0.0:
-            return fail(f"--period = {args.period:g}: must be positive [h]")
-        try:
-            facets = shape_figures.read_facets(args.shape)
-            del facets  # read first: a bad file is refused before the output folder is claimed
-            claim()
-            made = shape_figures.make_all(args.shape, args.out, _save, args.period,
-                                          os.path.basename(args.shape))
-        except (shape_figures.FacetsError, output_folder.FolderError) as error:
-            return fail(str(error))
-        for path in made:
-            print(path)
-        return 0
+        return _shape_figures(args, fail, claim)
     if args.lune is not None:
         from regolith import lune_figures, output_folder
         if not os.path.isfile(os.path.join(args.lune, "speed_profile.csv")):
@@ -273,6 +301,9 @@ def main(argv=None):
         for path in made:
             print(path)
         return 0
+    args.grain_size = 0.01 if args.grain_size is None else args.grain_size
+    args.cohesion = 3.0 if args.cohesion is None else args.cohesion
+    args.density = 3200.0 if args.density is None else args.density
     if not 0.0 < args.friction_angle < 90.0:
         return fail(f"--friction-angle = {args.friction_angle:g}: must be in (0, 90) deg")
     try:

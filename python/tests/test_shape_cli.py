@@ -95,3 +95,109 @@ def test_figures_of_a_shape_from_its_facet_rows(cli, tmp_path):
     proc = run(cli, "figures", "--shape", bad, "--out", tmp_path / "none")
     assert proc.returncode == 2 and "no area_m2" in proc.stderr, proc.stderr
     assert not (tmp_path / "none").exists()
+
+
+def test_figures_from_a_model_include_the_slope_map_and_the_mesh(cli, tmp_path):
+    out = tmp_path / "figs"
+    proc = run(cli, "figures", "--shape", ITOKAWA, "--density", 1900, "--period", 12.132,
+               "--cohesion", 1, "--grain-size", 0.01, "--out", out)
+    assert proc.returncode == 0, proc.stderr
+    names = set(p.name for p in out.iterdir())
+    assert {"shape_failure_map.png", "shape_slope_map.png", "shape_failed_area.png",
+            "shape_failure_mesh.png"} <= names
+    for args, needle in [((), "needs --density"),
+                         (("--density", 1900, "--cohesion", 1), "go together"),
+                         (("--density", 1900, "--bond", -1), "bond = -1")]:
+        proc = run(cli, "figures", "--shape", ITOKAWA, *args, "--out", tmp_path / "none")
+        assert proc.returncode == 2 and needle in proc.stderr, (args, proc.stderr)
+        assert not (tmp_path / "none").exists()
+
+
+def test_surface_at_rest_agrees_with_the_cohesionless_failure_at_rest(cli, tmp_path):
+    # At rest a facet fails cohesionless exactly when its slope passes the friction angle, so the
+    # surface's steep area and the failure's area failing at rest are one number, computed apart.
+    vtk = tmp_path / "surface.vtp"
+    surface = run(cli, "shape", "surface", ITOKAWA, "--density", 1900, "--friction-angle", 30,
+                  "--format", "json", "--vtk", vtk)
+    assert surface.returncode == 0, surface.stderr
+    s = json.loads(surface.stdout)
+    failure = run(cli, "shape", "failure", ITOKAWA, "--density", 1900, "--friction-angle", 30,
+                  "--format", "json")
+    f = json.loads(failure.stdout)
+    assert s["steeper_than_friction_angle_area_fraction"] > 0.01
+    assert abs(s["steeper_than_friction_angle_area_fraction"]
+               - f["failed_at_rest_area_fraction"]) < 1e-12
+    assert s["pulled_off_area_fraction"] == 0.0 and s["period_h"] is None
+    names = [a.get("Name") for a in ET.parse(vtk).getroot().find("PolyData/Piece/CellData")]
+    assert {"slope_deg", "normal_acceleration_m_s2", "tangential_acceleration_m_s2"} <= set(names)
+    # Spun well past its surface orbit rate, part of the surface is pulled off.
+    fast = json.loads(run(cli, "shape", "surface", ITOKAWA, "--density", 1900, "--spin", 2e-3,
+                          "--format", "json").stdout)
+    assert fast["pulled_off_area_fraction"] > 0.5
+    rows = list(csv.DictReader(run(cli, "shape", "surface", ITOKAWA, "--density", 1900,
+                                   "--facets", "--format", "csv").stdout.splitlines()))
+    assert len(rows) == 768
+    # The VTK file's cells are the rows (which CSV rounds to 12 digits).
+    slope = next(a for a in ET.parse(vtk).getroot().find("PolyData/Piece/CellData")
+                 if a.get("Name") == "slope_deg").text.split()
+    assert len(slope) == 768
+    for x, r in zip(slope, rows):
+        assert abs(float(x) - float(r["slope_deg"])) <= 1e-10 * max(1.0, float(x))
+    # The normal and tangential parts make up the whole effective acceleration.
+    for r in rows[:50]:
+        n, t = float(r["normal_acceleration_m_s2"]), float(r["tangential_acceleration_m_s2"])
+        assert abs((n * n + t * t) ** 0.5 / float(r["effective_acceleration_m_s2"]) - 1) < 1e-9
+
+
+def test_cohesion_and_grain_size_give_the_bond_number_of_the_sphere_theory(cli):
+    # B = sigma_c / (rho d g_ref) with g_ref = G M / R_eq^2 = (4/3) pi G rho R_eq: the sphere
+    # theory's bond_number at the equivalent radius, exactly.
+    info = json.loads(run(cli, "shape", "info", ITOKAWA, "--density", 1900,
+                          "--format", "json").stdout)
+    proc = run(cli, "shape", "failure", ITOKAWA, "--density", 1900, "--cohesion", 25,
+               "--grain-size", 0.01, "--format", "json")
+    assert proc.returncode == 0, proc.stderr
+    s = json.loads(proc.stdout)
+    g = 4.0 / 3.0 * 3.141592653589793 * 6.6743e-11 * 1900 * info["equivalent_radius_m"]
+    assert abs(s["bond"] / (25 / (1900 * 0.01 * g)) - 1) < 1e-9
+    assert "--cohesion 25 Pa" in s["bond_from"]
+    # So strong a regolith does not fail on this body within the scan: no facet is named.
+    assert s["first_failure_spin_rad_s"] is None and s["first_failure_facet"] is None
+    for args, needle in [(("--cohesion", 25), "go together"),
+                         (("--cohesion", -1, "--grain-size", 0.01), "--cohesion = -1"),
+                         (("--grain-size", 0.01, "--cohesion", 1, "--bond", 1), "excludes")]:
+        proc = run(cli, "shape", "failure", ITOKAWA, "--density", 1900, *args)
+        assert proc.returncode == 2 and needle in proc.stderr, (args, proc.stderr)
+
+
+def test_survey_with_shapes_adds_the_shape_verdict_of_the_same_material(cli, tmp_path):
+    # One catalogued body (Itokawa) and one that has no model: the first gets shape_* columns
+    # equal to `regolith shape failure` with the survey's material, the second nulls.
+    catalog = tmp_path / "cat.csv"
+    lcdb = (DATA.parent / "lcdb" / "lcdb_spin_diameter.csv").read_text().splitlines()
+    catalog.write_text("\n".join([lcdb[0], next(l for l in lcdb if l.startswith("25143,")),
+                                  next(l for l in lcdb if l.startswith("4,"))]) + "\n")
+    shapes = tmp_path / "shapes"
+    shapes.mkdir()
+    (shapes / ITOKAWA.name).write_bytes(ITOKAWA.read_bytes())
+    (shapes / "index.csv").write_text(f"file,lcdb_number,n_facets,units\n{ITOKAWA.name},25143,768,km\n")
+    material = ("--grain-size", 0.001, "--cohesion", 1e-6, "--density", 1900,
+                "--friction-angle", 30)
+    proc = run(cli, "theory", "survey", "--catalog", catalog, *material, "--shapes", shapes,
+               "--format", "json")
+    assert proc.returncode == 0, proc.stderr
+    survey = json.loads(proc.stdout)
+    assert survey["summary"]["with_shape_model"] == 1
+    itokawa, vesta = survey["asteroids"]
+    assert vesta["shape_model"] is None and vesta["shape_failed_area_fraction"] is None
+    direct = json.loads(run(cli, "shape", "failure", ITOKAWA, "--density", 1900, "--cohesion", 1e-6,
+                            "--grain-size", 0.001, "--friction-angle", 30, "--period", 12.132,
+                            "--format", "json").stdout)
+    assert itokawa["shape_model"] == ITOKAWA.name
+    assert abs(itokawa["shape_bond"] / direct["bond"] - 1) < 1e-12
+    assert itokawa["shape_failed_area_fraction"] == direct["failed_area_fraction"] > 0.01
+    assert itokawa["shape_first_failure_mode"] == direct["first_spun_failure_mode"]
+    # An index naming a model that is not there is refused with its line.
+    (shapes / "index.csv").write_text("file,lcdb_number,n_facets\ngone.obj,25143,768\n")
+    proc = run(cli, "theory", "survey", "--catalog", catalog, *material, "--shapes", shapes)
+    assert proc.returncode == 2 and "index.csv:2" in proc.stderr and "gone.obj" in proc.stderr

@@ -101,6 +101,22 @@ FacetFailure SurfaceModel::failure(std::size_t f, double bond, double friction_a
   return out;
 }
 
+std::vector<FacetFailure> facet_failures(const SurfaceModel& model, double bond,
+                                         double friction_angle, double max_spin) {
+  theory::validate_bond(bond);  // here, not inside the threads
+  theory::validate_friction_angle(friction_angle);
+  std::vector<FacetFailure> out(model.facets());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t f = 0; f < out.size(); ++f)
+    out[f] = model.failure(f, bond, friction_angle, max_spin);
+  return out;
+}
+
+double bond_number(const SurfaceModel& model, double cohesion, double grain_density,
+                   double grain_size) {
+  return cohesion / (grain_density * grain_size * model.reference_gravity());
+}
+
 BodyFailure body_failure(const SurfaceModel& model, const std::vector<FacetFailure>& facets,
                          const std::vector<double>& spins) {
   BodyFailure b;

@@ -56,6 +56,7 @@ class SurfaceModel {
   double latitude(std::size_t f) const;
   double area(std::size_t f) const { return area_[f]; }
   const Vec3& centroid(std::size_t f) const { return centroid_[f]; }
+  const Vec3& normal(std::size_t f) const { return normal_[f]; }  ///< outward, unit
 
  private:
   bool fails(std::size_t f, double omega, double cohesion, double tan_theta,
@@ -64,6 +65,16 @@ class SurfaceModel {
   std::vector<double> potential_, area_;
   double g_ref_ = 0.0, spin_unit_ = 0.0, r_eq_ = 0.0;
 };
+
+/// Every facet's failure (SurfaceModel::failure), the facets shared among the threads.
+std::vector<FacetFailure> facet_failures(const SurfaceModel& model, double bond,
+                                         double friction_angle, double max_spin);
+
+/// The Bond number of grains of size `grain_size` [m] and density `grain_density` [kg/m^3] held
+/// by a regolith cohesion `cohesion` [Pa] on this body: B = sigma_c / (rho d g_ref), the sphere
+/// theory's definition (theory/bond_number.hpp) with the body's reference gravity.
+double bond_number(const SurfaceModel& model, double cohesion, double grain_density,
+                   double grain_size);
 
 /// The first facet to fail (the lowest failure spin; the first such facet on a tie) and the
 /// failed fraction of the surface area at each of `spins` [rad/s].
