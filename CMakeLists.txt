@@ -28,6 +28,9 @@ option(REGOLITH_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(REGOLITH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REGOLITH_PYTHON "Build the pybind11 Python module and its tests" ON)
 option(REGOLITH_TESTS "Build the tests" ON)
+# On by default where OpenMPI (or another MPI) is installed: scripts/setup.sh installs it.
+find_package(MPI QUIET COMPONENTS CXX)
+option(REGOLITH_MPI "Farm `regolith reproduce` over MPI ranks (mpirun, srun)" ${MPI_CXX_FOUND})
 
 add_library(regolith_warnings INTERFACE)
 # -Wno-psabi: the vector loops (contact/batch_gather.cpp, core/flat_columns.hpp, the touch

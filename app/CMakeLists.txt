@@ -4,6 +4,7 @@ add_executable(regolith
   figures_command.cpp
   lune_cases.cpp
   lune_commands.cpp
+  mpi_farm.cpp
   reproduce_command.cpp
   run_command.cpp
   shape_commands.cpp
@@ -12,7 +13,14 @@ add_executable(regolith
 )
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(regolith PRIVATE regolith_theory regolith_io regolith_dem_io regolith_lune regolith_shape CLI11::CLI11 OpenMP::OpenMP_CXX regolith_warnings)
+# The MPI task farm of `regolith reproduce` (mpi_farm.hpp); without MPI the binary refuses an
+# MPI launch with a message and runs as before otherwise.
+if(REGOLITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(regolith PRIVATE MPI::MPI_CXX)
+endif()
 target_compile_definitions(regolith PRIVATE
+  REGOLITH_HAVE_MPI=$<BOOL:${REGOLITH_MPI}>
   REGOLITH_VERSION="${PROJECT_VERSION}"
   REGOLITH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   REGOLITH_PYTHON_EXECUTABLE="$<IF:$<BOOL:${REGOLITH_PYTHON}>,${Python_EXECUTABLE},>"

@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool finished(const LuneCase& c) { return fs::exists(c.dir / "summary.json"); }
+bool finished(const LuneCase& c) { return case_finished(c); }
 bool started(const LuneCase& c) { return fs::exists(c.dir / "config.resolved.toml"); }
 
 void run_here(const std::vector<LuneCase>& cases, const std::vector<lune::LuneConfig>& configs,
@@ -131,17 +131,15 @@ void run_children(const std::vector<LuneCase>& cases, const BatchOptions& o) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
     running.erase(it);
-    const std::string log = (o.work_dir / "logs" / (c.name + ".log")).string();
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    std::string failure;
+    const int outcome = case_outcome(status, c, o, &failure);
+    if (outcome == 0) {
       if (!o.quiet) fmt::print(stderr, "== {} finished ({:.0f} s wall)\n", c.name, wall);
-    } else if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
+    } else if (outcome == 3) {
       stopped = true;
       if (!o.quiet) fmt::print(stderr, "== {} stopped with a checkpoint\n", c.name);
     } else {
-      failures.push_back(WIFEXITED(status) ? fmt::format("{} failed with exit status {} (see {})",
-                                                         c.name, WEXITSTATUS(status), log)
-                                           : fmt::format("{} was killed by signal {} (see {})",
-                                                         c.name, WTERMSIG(status), log));
+      failures.push_back(failure);
     }
   }
   if (!failures.empty()) {
@@ -152,16 +150,44 @@ void run_children(const std::vector<LuneCase>& cases, const BatchOptions& o) {
   if (stopped || stop_requested().load()) throw CLI::RuntimeError(3);
 }
 
-}  // namespace
-
-void run_lune_cases(const std::vector<LuneCase>& cases, const BatchOptions& options) {
-  if (options.jobs == 0) throw InputError("--jobs must be at least 1");
-  // Every config is checked before any run starts (a folder that holds a run keeps its own).
+std::vector<lune::LuneConfig> parsed_configs(const std::vector<LuneCase>& cases) {
+  // A folder that holds a run keeps its own config.
   std::vector<lune::LuneConfig> configs;
   for (const LuneCase& c : cases) {
     configs.push_back(started(c) ? lune::LuneConfig{}
                                  : lune::parse_lune_config(c.config_text, c.source, c.base_dir));
   }
+  return configs;
+}
+
+}  // namespace
+
+bool case_finished(const LuneCase& c) { return fs::exists(c.dir / "summary.json"); }
+
+void check_case_configs(const std::vector<LuneCase>& cases) { parsed_configs(cases); }
+
+pid_t start_case_process(const LuneCase& c, const BatchOptions& options, std::size_t threads) {
+  fs::create_directories(options.work_dir / "logs");
+  fs::create_directories(options.work_dir / "cases");
+  std::vector<std::string> env = child_environment(threads);
+  return spawn(c, options, env);
+}
+
+int case_outcome(int status, const LuneCase& c, const BatchOptions& o, std::string* failure) {
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3))
+    return WEXITSTATUS(status);
+  const std::string log = (o.work_dir / "logs" / (c.name + ".log")).string();
+  *failure = WIFEXITED(status)
+                 ? fmt::format("{} failed with exit status {} (see {})", c.name,
+                               WEXITSTATUS(status), log)
+                 : fmt::format("{} was killed by signal {} (see {})", c.name, WTERMSIG(status), log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+void run_lune_cases(const std::vector<LuneCase>& cases, const BatchOptions& options) {
+  if (options.jobs == 0) throw InputError("--jobs must be at least 1");
+  // Every config is checked before any run starts.
+  const std::vector<lune::LuneConfig> configs = parsed_configs(cases);
   if (options.jobs == 1) {
     run_here(cases, configs, options);
   } else {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -33,5 +35,19 @@ struct BatchOptions {
 /// Throws InputError naming the case and its log when a child fails; a child stopped by a
 /// signal (exit status 3) stops the batch with CLI's exit status 3 once the others are done.
 void run_lune_cases(const std::vector<LuneCase>& cases, const BatchOptions& options);
+
+// The parts a launcher of its own (the MPI task farm, mpi_farm.hpp) shares with run_lune_cases.
+
+/// Whether the case's folder holds a finished run (summary.json).
+bool case_finished(const LuneCase& c);
+/// Parses every config of a case not yet started; throws InputError on the first bad one.
+void check_case_configs(const std::vector<LuneCase>& cases);
+/// Starts the case as a child `regolith` (settle or simulate, or --resume when its folder holds
+/// a run) on `threads` OpenMP threads, logging to work_dir/logs/NAME.log.
+pid_t start_case_process(const LuneCase& c, const BatchOptions& options, std::size_t threads);
+/// How a child that waitpid reported ended: 0 finished, 3 stopped with a checkpoint, else failed
+/// (then `failure` names the case, the exit status or signal, and the log).
+int case_outcome(int wait_status, const LuneCase& c, const BatchOptions& options,
+                 std::string* failure);
 
 }  // namespace regolith::app

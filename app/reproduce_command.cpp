@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "figures_command.hpp"
 #include "lune/lune_config.hpp"
 #include "lune_cases.hpp"
+#include "mpi_farm.hpp"
 
 namespace regolith::app {
 
@@ -129,10 +131,14 @@ std::string case_config(const std::string& base, const std::string& source, cons
 
 std::string seed_suffix(std::size_t k) { return k == 0 ? "" : fmt::format("_seed{}", k + 1); }
 
-void reproduce(const ReproduceOptions& o) {
-  // The folder is checked first; it is this command's own (a second call continues it), locked
-  // while the command runs.
-  io::OutputFolder::check_new(o.out, "reproduce", false, "--out", true);
+// Every bed and case of the command, in the order they run: beds first (one per seed, frictionless
+// and cohesionless, so every case of a seed shares it), then every case of every seed; a hold
+// list replaces the spin-up by one hold per spin.
+struct Plan {
+  std::vector<LuneCase> beds, cases;
+};
+
+Plan plan_cases(const ReproduceOptions& o, const fs::path& out) {
   const bool paper = o.scale == "paper";
   const std::string base = !o.config.empty() ? read_text(o.config)
                            : paper           ? std::string(paper_lune)
@@ -144,40 +150,81 @@ void reproduce(const ReproduceOptions& o) {
   const ProtocolChoice protocol{o.beyond, o.beyond_step, o.beyond_end};
   const fs::path base_dir =
       o.config.empty() ? fs::current_path() : fs::absolute(o.config).parent_path();
-  io::OutputFolder folder = io::OutputFolder::claim(o.out, "reproduce", false, "--out", true);
-  for (const char* name : {"settled*/*", "B_*/*", "logs/*", "cases/*", "report.md", "*.png"}) {
-    folder.record(name);
-  }
-  const fs::path out = folder.path();
-  // One settled bed per seed (frictionless and cohesionless, so every case of a seed shares it),
-  // then every case of every seed; a hold list replaces the spin-up by one hold per spin.
-  std::vector<LuneCase> beds, cases;
+  Plan plan;
   std::vector<double> holds = o.hold_spins;
   if (holds.empty()) holds.push_back(0.0);
   for (std::size_t k = 0; k < o.seeds; ++k) {
     const std::string text = seeded(base, source, k);
     const fs::path bed = out / ("settled" + seed_suffix(k));
-    beds.push_back({bed.filename().string(), bed, text, source, base_dir, false});
+    plan.beds.push_back({bed.filename().string(), bed, text, source, base_dir, false});
     for (double bond : o.bonds) {
       for (double hold : holds) {
         std::string name = fmt::format("B_{:g}", bond);
         if (hold > 0.0) name += fmt::format("_hold{:g}", hold);
         name += seed_suffix(k);
-        cases.push_back({name, out / name,
-                         case_config(text, source, bed, bond, hold, duration, protocol),
-                         fmt::format("reproduce case {}", name), base_dir, true});
+        plan.cases.push_back({name, out / name,
+                              case_config(text, source, bed, bond, hold, duration, protocol),
+                              fmt::format("reproduce case {}", name), base_dir, true});
       }
     }
   }
+  return plan;
+}
+
+// The folder is checked first; it is this command's own (a second call continues it), locked
+// while the command runs.
+io::OutputFolder claim_folder(const ReproduceOptions& o) {
+  io::OutputFolder::check_new(o.out, "reproduce", false, "--out", true);
+  io::OutputFolder folder = io::OutputFolder::claim(o.out, "reproduce", false, "--out", true);
+  for (const char* name : {"settled*/*", "B_*/*", "logs/*", "cases/*", "report.md", "*.png"}) {
+    folder.record(name);
+  }
+  return folder;
+}
+
+std::vector<std::string> report_arguments(const fs::path& out, const Plan& plan) {
+  std::vector<std::string> args{out.string()};
+  for (const LuneCase& c : plan.cases) args.push_back(c.name);
+  return args;
+}
+
+void reproduce(const ReproduceOptions& o) {
+  io::OutputFolder folder = claim_folder(o);
+  const fs::path out = folder.path();
+  const Plan plan = plan_cases(o, out);
   BatchOptions batch;
   batch.jobs = o.jobs;
   batch.quiet = o.quiet;
   batch.work_dir = out;
-  run_lune_cases(beds, batch);
-  run_lune_cases(cases, batch);
-  std::vector<std::string> args{out.string()};
-  for (const LuneCase& c : cases) args.push_back(c.name);
-  exec_python_module("regolith.reproduce", args);
+  run_lune_cases(plan.beds, batch);
+  run_lune_cases(plan.cases, batch);
+  exec_python_module("regolith.reproduce", report_arguments(out, plan));
+}
+
+// The same over MPI ranks: rank 0 claims the folder and checks every config before any rank
+// works; the ranks share the beds, then the cases; rank 0 writes the report.
+void reproduce_over_ranks(const ReproduceOptions& o) {
+  MpiWorld world;
+  std::optional<io::OutputFolder> folder;
+  fs::path out;
+  Plan plan;
+  world.on_rank0_or_stop([&] {
+    folder.emplace(claim_folder(o));
+    out = folder->path();
+    plan = plan_cases(o, out);
+    check_case_configs(plan.beds);
+    check_case_configs(plan.cases);
+  });
+  out = world.broadcast(out.string());
+  if (world.rank() != 0) plan = plan_cases(o, out);
+  BatchOptions batch;
+  batch.quiet = o.quiet || world.rank() != 0;
+  batch.work_dir = out;
+  world.run_cases(plan.beds, batch);
+  world.run_cases(plan.cases, batch);
+  world.finalize();
+  if (world.rank() != 0) return;
+  exec_python_module("regolith.reproduce", report_arguments(out, plan));
 }
 
 }  // namespace
@@ -232,7 +279,11 @@ void add_reproduce_command(CLI::App& app) {
     if (!o->config.empty() && o->scale != "reduced") {
       throw InputError("give --config or --scale, not both (--config replaces the scale's lune)");
     }
-    reproduce(*o);
+    if (launched_by_mpi()) {
+      reproduce_over_ranks(*o);
+    } else {
+      reproduce(*o);
+    }
   });
 }
 

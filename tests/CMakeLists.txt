@@ -87,6 +87,14 @@ if(Python_EXECUTABLE)
     ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
 endif()
 
+# `regolith reproduce` farmed over MPI ranks (label mpi): run by mpirun from pytest.
+if(Python_EXECUTABLE AND REGOLITH_MPI)
+  add_test(NAME mpi_reproduce
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
+  set_tests_properties(mpi_reproduce PROPERTIES LABELS mpi TIMEOUT 1200
+    ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>;REGOLITH_MPIRUN=${MPIEXEC_EXECUTABLE}")
+endif()
+
 add_executable(regolith_fuzz_inputs safety/fuzz_inputs.cpp)
 target_link_libraries(regolith_fuzz_inputs PRIVATE regolith_dem_io regolith_lune GTest::gtest_main regolith_warnings)
 target_compile_definitions(regolith_fuzz_inputs PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
