@@ -70,3 +70,28 @@ if(REGOLITH_PYTHON)
   add_subdirectory(python)
 endif()
 add_subdirectory(bench)
+
+# The shipped data where the binary looks for it (app/install_paths.hpp): BUILD/share/regolith/data
+# in the build tree (a link to the source's data/), PREFIX/share/regolith/data once installed.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/regolith)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/regolith/data SYMBOLIC)
+
+# `cmake --install BUILD --prefix PREFIX`: bin/regolith, share/regolith/{data,examples},
+# lib/regolith/python/regolith (python/CMakeLists.txt), the man page and bash completion.
+install(TARGETS regolith RUNTIME DESTINATION bin)
+install(DIRECTORY data/ DESTINATION share/regolith/data)
+install(DIRECTORY examples/ DESTINATION share/regolith/examples)
+install(FILES scripts/regolith-completion.bash DESTINATION share/bash-completion/completions
+        RENAME regolith)
+install(FILES LICENSE CITATION.cff DESTINATION share/doc/regolith)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/regolith.1
+    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --name "failure of cohesive regolith on fast-spinning asteroids"
+            --version-string "regolith ${PROJECT_VERSION}" --output ${PROJECT_BINARY_DIR}/regolith.1
+            $<TARGET_FILE:regolith>
+    DEPENDS regolith
+    COMMENT "Writing the man page (help2man)")
+  add_custom_target(regolith_man ALL DEPENDS ${PROJECT_BINARY_DIR}/regolith.1)
+  install(FILES ${PROJECT_BINARY_DIR}/regolith.1 DESTINATION share/man/man1)
+endif()

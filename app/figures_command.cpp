@@ -3,12 +3,15 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
 #include <fmt/format.h>
+
+#include "install_paths.hpp"
 
 namespace regolith::app {
 
@@ -19,10 +22,19 @@ namespace regolith::app {
     fmt::print(stderr, "regolith: error: this build has no Python module (REGOLITH_PYTHON=OFF)\n");
     std::exit(2);
   }
-  // The build's module comes first; a PYTHONPATH the user set stays behind it.
-  std::string path = REGOLITH_PYTHON_PATH;
+  // The package beside this binary comes first; a PYTHONPATH the user set stays behind it.
+  const std::filesystem::path package = python_package_dir();
+  if (package.empty()) {
+    fmt::print(stderr, "regolith: error: no regolith Python package beside {} (looked in "
+                       "../lib/regolith/python and ../python)\n",
+               executable_dir().string());
+    std::exit(2);
+  }
+  std::string path = package.string();
   if (const char* user = std::getenv("PYTHONPATH"); user && *user) path += fmt::format(":{}", user);
   ::setenv("PYTHONPATH", path.c_str(), 1);
+  // The package finds the same data as this binary.
+  if (const auto data = find_data_dir(); !data.empty()) ::setenv("REGOLITH_DATA", data.c_str(), 0);
   ::setenv("MPLBACKEND", "Agg", 0);
 
   std::vector<std::string> args{python, "-m", module};

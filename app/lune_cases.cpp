@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -19,6 +20,8 @@
 #include "io/atomic_file.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/lune_run.hpp"
+#include "run_record.hpp"
+#include "threads_option.hpp"
 #include "stop_on_signals.hpp"
 
 extern char** environ;
@@ -42,9 +45,17 @@ void run_here(const std::vector<LuneCase>& cases, const std::vector<lune::LuneCo
     options.with_run = c.with_run;
     options.quiet = o.quiet;
     options.stop_requested = &stop_requested();
+    std::optional<RunRecord> record;
+    options.on_folder_ready = [&](const fs::path& dir) {
+      record.emplace(dir, c.with_run ? "simulate" : "settle");
+    };
     if (!o.quiet) fmt::print(stderr, "== {} ({} of {})\n", c.name, k + 1, cases.size());
     const lune::DriverResult result = started(c) ? lune::resume_lune_run(c.dir, options)
                                                  : lune::start_lune_run(configs[k], c.dir, options);
+    if (record) {
+      record->set("time_steps", lune_time_steps(c.dir));
+      record->end(result == lune::DriverResult::stopped ? "stopped" : "finished");
+    }
     if (result == lune::DriverResult::stopped) throw CLI::RuntimeError(3);
   }
 }
@@ -99,7 +110,8 @@ void run_children(const std::vector<LuneCase>& cases, const BatchOptions& o) {
   fs::create_directories(o.work_dir / "logs");
   fs::create_directories(o.work_dir / "cases");
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::string> env = child_environment(std::max<std::size_t>(1, cores / o.jobs));
+  std::vector<std::string> env =
+      child_environment(threads_asked_or(std::max<std::size_t>(1, cores / o.jobs)));
   // Ctrl-C reaches the children too (one process group): they checkpoint; we wait for them.
   StopOnSignals signals;
   std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;

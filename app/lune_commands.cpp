@@ -18,7 +18,9 @@
 #include "lune/repose_angle.hpp"
 #include "lune/shear_strength.hpp"
 #include "lune/tensile_strength.hpp"
+#include "run_record.hpp"
 #include "stop_on_signals.hpp"
+#include "threads_option.hpp"
 #include "theory/bond_number.hpp"
 
 namespace regolith::app {
@@ -45,6 +47,12 @@ void run_lune(const LuneOptions& o, bool with_run) {
   options.stop_requested = &stop_requested();
   options.overwrite = o.overwrite;
   options.accept_config_change = o.accept_config_change;
+  std::optional<RunRecord> record;
+  std::filesystem::path folder;
+  options.on_folder_ready = [&](const std::filesystem::path& dir) {
+    folder = dir;
+    record.emplace(dir, with_run ? "simulate" : "settle");
+  };
   StopOnSignals signals;
   lune::DriverResult result;
   if (!o.resume.empty()) {
@@ -65,6 +73,10 @@ void run_lune(const LuneOptions& o, bool with_run) {
     lune::LuneConfig config = lune::load_lune_config(o.config);  // before DIR is touched
     result = lune::start_lune_run(config, o.out, options);
   }
+  if (record) {
+    record->set("time_steps", lune_time_steps(folder));
+    record->end(result == lune::DriverResult::stopped ? "stopped" : "finished");
+  }
   // A stopped run is not an error, but scripts must be able to tell it from a finished one.
   if (result == lune::DriverResult::stopped) throw CLI::RuntimeError(3);
 }
@@ -82,7 +94,12 @@ struct CalibrateOptions {
 void run_calibrate(const CalibrateOptions& o) {
   const lune::LuneConfig config = lune::load_lune_config(o.config);
   std::optional<io::OutputFolder> folder;  // claimed (and locked) before the measurement
-  if (!o.out.empty()) folder.emplace(io::OutputFolder::claim(o.out, "calibration", o.overwrite));
+  std::optional<RunRecord> record;
+  if (!o.out.empty()) {
+    folder.emplace(io::OutputFolder::claim(o.out, "calibration", o.overwrite));
+    folder->record("run.json");
+    record.emplace(folder->path(), "calibrate");
+  }
   lune::ReposeSettings settings;
   settings.seeds = o.seeds;
   settings.gravity = o.gravity;
@@ -208,6 +225,7 @@ void run_calibrate(const CalibrateOptions& o) {
   io::write_file_atomically(folder->path() / "repose_profile.csv", profile);
   folder->record("calibration.json");
   io::write_file_atomically(folder->path() / "calibration.json", j.dump(2) + "\n");
+  record->end("finished");
   folder->complete();
 }
 
@@ -231,12 +249,14 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--shear", o->shear,
                 "Also measure the bulk cohesion and friction angle together by simple shear at "
                 "several normal stresses (tau = c + sigma tan theta)");
+  add_threads_option(*cmd);
   cmd->callback([o] { run_calibrate(*o); });
 }
 
 void add_lune_command(CLI::App& app, const char* name, const char* description, bool with_run) {
   auto o = std::make_shared<LuneOptions>();
   CLI::App* cmd = app.add_subcommand(name, description);
+  add_threads_option(*cmd);
   cmd->add_option("config", o->config, "Lune config (TOML); see examples/lune/ and docs/lune.md")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out,

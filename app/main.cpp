@@ -10,11 +10,14 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "core/build_info.hpp"
 #include "core/input_error.hpp"
 #include "figures_command.hpp"
+#include "install_paths.hpp"
 #include "lune_commands.hpp"
 #include "reproduce_command.hpp"
 #include "run_command.hpp"
+#include "run_record.hpp"
 #include "sim/health_check.hpp"
 #include "shape_commands.hpp"
 #include "theory_commands.hpp"
@@ -47,15 +50,38 @@ void require_finite_numbers(CLI::App& app) {
 
 }  // namespace
 
+// `regolith --version --verbose`: the build, for a bug report or a methods section.
+bool print_verbose_version(int argc, char** argv) {
+  bool version = false, verbose = false;
+  for (int k = 1; k < argc; ++k) {
+    version = version || std::strcmp(argv[k], "--version") == 0;
+    verbose = verbose || std::strcmp(argv[k], "--verbose") == 0;
+  }
+  if (!(version && verbose)) return false;
+  const auto build = regolith::app::build_record();
+  fmt::print("regolith {}\n", build["version"].get<std::string>());
+  for (const auto& [key, value] : build.items()) {
+    if (key != "version") fmt::print("{}: {}\n", key, value.get<std::string>());
+  }
+  fmt::print("engine vector version on this processor: {}\n", regolith::engine_vector_version());
+  fmt::print("processor: {}\n", regolith::processor_name());
+  fmt::print("mpi: {}\n", REGOLITH_HAVE_MPI ? "yes (regolith reproduce under mpirun/srun)" : "no");
+  return true;
+}
+
 int main(int argc, char** argv) {
+  regolith::app::set_command_line(argc, argv);
+  if (print_verbose_version(argc, argv)) return 0;
   CLI::App app{
       "regolith: failure of cohesive regolith on fast-spinning asteroids "
       "(Sanchez & Scheeres, 'Cohesive Regolith on Fast Rotating Asteroids')",
       "regolith"};
-  app.set_version_flag("--version", std::string("regolith ") + REGOLITH_VERSION);
+  app.set_version_flag("--version", std::string("regolith ") + REGOLITH_VERSION +
+                                        " (--version --verbose: the build)");
   app.require_subcommand(1);
+  const auto data = regolith::app::find_data_dir();
   regolith::app::add_theory_commands(
-      app, std::string(REGOLITH_DATA_DIR) + "/lcdb/lcdb_spin_diameter.csv");
+      app, data.empty() ? std::string() : (data / "lcdb" / "lcdb_spin_diameter.csv").string());
   regolith::app::add_figures_command(app);
   regolith::app::add_run_command(app);
   regolith::app::add_lune_commands(app);

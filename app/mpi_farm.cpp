@@ -15,6 +15,7 @@
 
 #include "core/input_error.hpp"
 #include "stop_on_signals.hpp"
+#include "threads_option.hpp"
 
 #if REGOLITH_HAVE_MPI
 #include <mpi.h>
@@ -60,10 +61,9 @@ struct Report {
 };
 
 std::size_t threads_per_case(int node_size) {
-  if (const char* t = std::getenv("OMP_NUM_THREADS"); t && std::atoi(t) > 0)
-    return static_cast<std::size_t>(std::atoi(t));
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return std::max<std::size_t>(1, cores / static_cast<unsigned>(std::max(1, node_size)));
+  return threads_asked_or(
+      std::max<std::size_t>(1, cores / static_cast<unsigned>(std::max(1, node_size))));
 }
 
 // One case as a child process, watched without blocking; a stop request is passed on to it.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <toml++/toml.h>
 
 #include "core/input_error.hpp"
@@ -18,6 +19,8 @@
 #include "lune/lune_config.hpp"
 #include "lune_cases.hpp"
 #include "mpi_farm.hpp"
+#include "run_record.hpp"
+#include "threads_option.hpp"
 
 namespace regolith::app {
 
@@ -138,11 +141,15 @@ struct Plan {
   std::vector<LuneCase> beds, cases;
 };
 
-Plan plan_cases(const ReproduceOptions& o, const fs::path& out) {
+// The base config's text: --config's (read and checked before any folder is touched) or the
+// scale's.
+std::string base_text(const ReproduceOptions& o) {
+  if (!o.config.empty()) return read_text(o.config);
+  return o.scale == "paper" ? std::string(paper_lune) : std::string(reduced_lune);
+}
+
+Plan plan_cases(const ReproduceOptions& o, const fs::path& out, const std::string& base) {
   const bool paper = o.scale == "paper";
-  const std::string base = !o.config.empty() ? read_text(o.config)
-                           : paper           ? std::string(paper_lune)
-                                             : std::string(reduced_lune);
   const std::string source =
       !o.config.empty() ? o.config : fmt::format("reproduce base ({} scale)", o.scale);
   const double duration =
@@ -171,12 +178,16 @@ Plan plan_cases(const ReproduceOptions& o, const fs::path& out) {
   return plan;
 }
 
-// The folder is checked first; it is this command's own (a second call continues it), locked
-// while the command runs.
-io::OutputFolder claim_folder(const ReproduceOptions& o) {
+// The folder (checked first, by check_new) is this command's own: a second call continues it;
+// locked while the command runs.
+void check_folder(const ReproduceOptions& o) {
   io::OutputFolder::check_new(o.out, "reproduce", false, "--out", true);
+}
+
+io::OutputFolder claim_folder(const ReproduceOptions& o) {
   io::OutputFolder folder = io::OutputFolder::claim(o.out, "reproduce", false, "--out", true);
-  for (const char* name : {"settled*/*", "B_*/*", "logs/*", "cases/*", "report.md", "*.png"}) {
+  for (const char* name :
+       {"settled*/*", "B_*/*", "logs/*", "cases/*", "report.md", "*.png", "run.json"}) {
     folder.record(name);
   }
   return folder;
@@ -188,16 +199,35 @@ std::vector<std::string> report_arguments(const fs::path& out, const Plan& plan)
   return args;
 }
 
+// Runs `work`, then ends the session's record as finished, or as stopped (exit status 3) or
+// failed when `work` throws.
+template <class Work>
+void recorded(RunRecord& record, Work work) {
+  try {
+    work();
+  } catch (const CLI::RuntimeError& e) {
+    record.end(e.get_exit_code() == 3 ? "stopped" : "failed");
+    throw;
+  }
+  record.end("finished");
+}
+
 void reproduce(const ReproduceOptions& o) {
+  check_folder(o);
+  const std::string base = base_text(o);
   io::OutputFolder folder = claim_folder(o);
   const fs::path out = folder.path();
-  const Plan plan = plan_cases(o, out);
+  const Plan plan = plan_cases(o, out, base);
   BatchOptions batch;
   batch.jobs = o.jobs;
   batch.quiet = o.quiet;
   batch.work_dir = out;
-  run_lune_cases(plan.beds, batch);
-  run_lune_cases(plan.cases, batch);
+  RunRecord record(out, "reproduce");
+  record.set("jobs", o.jobs);
+  recorded(record, [&] {
+    run_lune_cases(plan.beds, batch);
+    run_lune_cases(plan.cases, batch);
+  });
   exec_python_module("regolith.reproduce", report_arguments(out, plan));
 }
 
@@ -209,19 +239,30 @@ void reproduce_over_ranks(const ReproduceOptions& o) {
   fs::path out;
   Plan plan;
   world.on_rank0_or_stop([&] {
+    check_folder(o);
+    const std::string base = base_text(o);
     folder.emplace(claim_folder(o));
     out = folder->path();
-    plan = plan_cases(o, out);
+    plan = plan_cases(o, out, base);
     check_case_configs(plan.beds);
     check_case_configs(plan.cases);
   });
   out = world.broadcast(out.string());
-  if (world.rank() != 0) plan = plan_cases(o, out);
+  if (world.rank() != 0) plan = plan_cases(o, out, base_text(o));
   BatchOptions batch;
   batch.quiet = o.quiet || world.rank() != 0;
   batch.work_dir = out;
-  world.run_cases(plan.beds, batch);
-  world.run_cases(plan.cases, batch);
+  std::optional<RunRecord> record;
+  if (world.rank() == 0) {
+    record.emplace(out, "reproduce");
+    record->set("mpi_ranks", world.size());
+  }
+  auto work = [&] {
+    world.run_cases(plan.beds, batch);
+    world.run_cases(plan.cases, batch);
+  };
+  if (record) recorded(*record, work);
+  else work();
   world.finalize();
   if (world.rank() != 0) return;
   exec_python_module("regolith.reproduce", report_arguments(out, plan));
@@ -274,6 +315,7 @@ void add_reproduce_command(CLI::App& app) {
                   "process, one after another)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  add_threads_option(*cmd);
   cmd->callback([o, duration] {
     o->duration_given = duration->count() > 0;
     if (!o->config.empty() && o->scale != "reduced") {

@@ -23,7 +23,9 @@
 #include "io/scene.hpp"
 #include "sim/health_check.hpp"
 #include "sim/simulation.hpp"
+#include "run_record.hpp"
 #include "stop_on_signals.hpp"
+#include "threads_option.hpp"
 
 namespace regolith::app {
 
@@ -92,6 +94,9 @@ class SceneRun {
                {"scene", fs::absolute(scene_file).string()},
                {"scene_identity", scene_identity(scene_file, initial_bed_)}};
     folder_.save();
+    // What made the output (run.json) and the scene as given: published with the rest.
+    io::write_file_atomically(staging_ / "scene.toml", io::read_input_file(scene_file, "scene"));
+    open_record();
     const sim::EnergyLedger start = sim_->energy();
     health_.emplace(sim_->state(), start, settings_.max_impact_speed);
     progress_.reference_total = start.total();
@@ -122,6 +127,7 @@ class SceneRun {
     energy_.emplace(staging_ / "energy.csv", static_cast<std::int64_t>(progress_.energy_bytes));
     contacts_.emplace(staging_ / "contacts.csv",
                       static_cast<std::int64_t>(progress_.contact_bytes));
+    open_record();
     if (!o_.quiet) {
       fmt::print(stderr, "resuming {} at t = {:.6g} s (step {}, output {})\n",
                  folder_.path().string(), sim_->time(), sim_->steps_taken(),
@@ -155,6 +161,7 @@ class SceneRun {
       }
       if (stop_requested().load() && step < total_steps) {
         write_checkpoint();
+        record_->end("stopped");
         fmt::print(stderr,
                    "stopped at t = {:.6g} s after a checkpoint; continue with: regolith run "
                    "--resume {}\n",
@@ -174,6 +181,7 @@ class SceneRun {
                    static_cast<double>(total_steps - step) / rate);
       }
     }
+    record_->end("finished");
     commit();
     return 0;
   }
@@ -200,6 +208,13 @@ class SceneRun {
     progress_.list_builds = list_builds();
     io::write_checkpoint(staging_ / checkpoint_name, sim_->snapshot(),
                          {{"run", json(progress_).dump()}});
+  }
+
+  void open_record() {
+    record_.emplace(staging_, "run");
+    record_->set("scene", folder_.manifest()["partial"].value("scene", ""));
+    record_->set("time_step", {{"time_step_s", sim_->time_step()},
+                               {"reason", settings_.time_step_reason}});
   }
 
   // The finished run's files replace the earlier output's (only the files that one wrote), then
@@ -267,6 +282,7 @@ class SceneRun {
   std::optional<sim::HealthCheck> health_;
   std::optional<io::EnergyCsv> energy_;
   std::optional<io::ContactCsv> contacts_;
+  std::optional<RunRecord> record_;
 };
 
 void announce(const io::Scene& scene, std::size_t grains, const RunOptions& o) {
@@ -331,6 +347,7 @@ void add_run_command(CLI::App& app) {
       "Run a DEM scene (TOML) and write grain states (CSV, VTK .vtp/.pvd), energy.csv and "
       "contacts.csv");
   run->add_option("scene", o->scene, "Scene file (TOML); see examples/");
+  add_threads_option(*run);
   run->add_option("--out", o->out,
                   "Output folder: new, empty, or an earlier run's (with --overwrite); the "
                   "outputs appear in it only when the run completes");

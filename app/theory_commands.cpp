@@ -352,6 +352,9 @@ void run_survey(const SurveyOptions& o) {
   require_non_negative("--cohesion", o.cohesion, "Pa");
   require_positive("--density", o.density, "kg/m^3");
   require_positive("--grain-size", o.grain_size, "m");
+  if (o.catalog.empty())
+    throw InputError("no --catalog given and no shipped catalog found (set REGOLITH_DATA to "
+                     "regolith's data folder)");
   io::CatalogFilter filter;
   filter.min_quality = io::QualityCode::parse(o.min_quality, "--min-quality");
   filter.include_period_limits = o.include_period_limits;

@@ -18,9 +18,8 @@ endforeach()
 add_custom_target(regolith_python_package ALL DEPENDS ${copied_sources})
 add_dependencies(_regolith regolith_python_package)
 
-# Where the package finds the shipped data (the LCDB catalog) when run from the build tree.
-file(WRITE ${package_dir}/_paths.py
-  "# Written by CMake.\nDATA_DIR = r'${PROJECT_SOURCE_DIR}/data'\n")
+install(DIRECTORY ${package_dir} DESTINATION lib/regolith/python
+  PATTERN __pycache__ EXCLUDE)
 
 if(REGOLITH_TESTS)
   add_test(NAME python_module_and_cli

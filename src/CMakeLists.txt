@@ -1,8 +1,22 @@
+# The commit the binary is built from, refreshed at every build (cmake/build_info.cmake).
+set(build_commit_file ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)
+add_custom_target(regolith_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${build_commit_file}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${build_commit_file}
+  COMMENT "Reading the source tree's git commit")
+
 add_library(regolith_core
+  core/build_info.cpp
   core/input_error.cpp
+  ${build_commit_file}
 )
+add_dependencies(regolith_core regolith_build_commit)
 target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(regolith_core PUBLIC fmt::fmt PRIVATE regolith_warnings)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set_source_files_properties(core/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "REGOLITH_BUILD_VERSION=\"${PROJECT_VERSION}\";REGOLITH_BUILD_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";REGOLITH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";REGOLITH_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}\"")
 
 add_library(regolith_theory
   theory/asteroid_regolith.cpp

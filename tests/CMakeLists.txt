@@ -95,6 +95,14 @@ if(Python_EXECUTABLE AND REGOLITH_MPI)
     ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>;REGOLITH_MPIRUN=${MPIEXEC_EXECUTABLE}")
 endif()
 
+# An installed prefix, moved, runs on its own (label install).
+if(Python_EXECUTABLE AND REGOLITH_PYTHON)
+  add_test(NAME install_prefix
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install)
+  set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 600
+    ENVIRONMENT "REGOLITH_BUILD_DIR=${PROJECT_BINARY_DIR}")
+endif()
+
 add_executable(regolith_fuzz_inputs safety/fuzz_inputs.cpp)
 target_link_libraries(regolith_fuzz_inputs PRIVATE regolith_dem_io regolith_lune GTest::gtest_main regolith_warnings)
 target_compile_definitions(regolith_fuzz_inputs PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -53,6 +53,6 @@ def failure_mode(latitude, bond, friction_angle=PAPER_FRICTION_ANGLE):
 
 def shipped_catalog_path():
     """Path of the LCDB spin-diameter catalog shipped in data/lcdb/."""
-    from ._paths import DATA_DIR
+    from ._paths import data_dir
 
-    return f"{DATA_DIR}/lcdb/lcdb_spin_diameter.csv"
+    return f"{data_dir()}/lcdb/lcdb_spin_diameter.csv"

@@ -11,6 +11,7 @@
 import csv
 import json
 import os
+import tomllib
 
 import matplotlib
 
@@ -36,17 +37,16 @@ def _rows(path):
 def _resolved_core_radius(run_dir):
     path = os.path.join(run_dir, "config.resolved.toml")
     try:
-        text = open(path).read()
+        with open(path, "rb") as f:
+            config = tomllib.load(f)
     except OSError as error:
         raise RunError(f"{path}: {error.strerror} (not a lune run folder?)") from None
-    section = None
-    for line in text.splitlines():
-        line = line.strip()
-        if line.startswith("["):
-            section = line.strip("[]")
-        elif section == "body" and line.startswith("core_radius"):
-            return float(line.split("=", 1)[1])
-    raise RunError(f"{path}: no body.core_radius")
+    except tomllib.TOMLDecodeError as error:
+        raise RunError(f"{path}: not TOML ({error})") from None
+    try:
+        return float(config["body"]["core_radius"])
+    except (KeyError, TypeError, ValueError):
+        raise RunError(f"{path}: no body.core_radius") from None
 
 
 def speed_profile(run_dir, out_dir, save, curves=6):

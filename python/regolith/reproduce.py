@@ -8,6 +8,7 @@ import json
 import math
 import os
 import sys
+import tomllib
 
 import matplotlib
 
@@ -37,16 +38,11 @@ def regime(bond, friction_angle):
     return "strong"
 
 
-def resolved_value(text, section, key):
-    current = None
-    for line in text.splitlines():
-        line = line.strip()
-        if line.startswith("["):
-            current = line.strip("[]")
-        elif current == section and line.split("=")[0].strip() == key:
-            value = line.split("=", 1)[1].strip()
-            return float(value) if value[0] in "-0123456789" else value.strip('"')
-    raise KeyError(f"{section}.{key}")
+def resolved_config(run_dir):
+    """The run's config.resolved.toml as a dict (tomllib: comments, quoting and tables as TOML
+    says)."""
+    with open(os.path.join(run_dir, "config.resolved.toml"), "rb") as f:
+        return tomllib.load(f)
 
 
 def intact_ranges(centres):
@@ -63,9 +59,9 @@ def intact_ranges(centres):
 def case_row(out_dir, name):
     run_dir = os.path.join(out_dir, name)
     summary = json.load(open(os.path.join(run_dir, "summary.json")))
-    text = open(os.path.join(run_dir, "config.resolved.toml")).read()
-    bond = resolved_value(text, "run", "bond")
-    theta = math.radians(resolved_value(text, "run", "friction_angle_deg"))
+    config = resolved_config(run_dir)
+    bond = float(config["run"]["bond"])
+    theta = math.radians(float(config["run"]["friction_angle_deg"]))
     theory = regolith.first_failure(bond, theta)
     failure = summary.get("failure") or {}
     stage = [s for s in summary["stages"] if s["stage"] == "run"]

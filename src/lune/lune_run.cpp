@@ -1047,7 +1047,7 @@ const std::vector<std::string>& lune_output_names() {
       "config.resolved.toml", "energy.csv",         "events.jsonl",        "lost_grains.csv",
       "lofted_grains.csv",    "landed_grains.csv",  "speed_profile.csv",   "grains.pvd",
       "stages.csv",           "summary.json",       "settled.ckpt",        "*_grains.csv",
-      "snapshots.csv",
+      "snapshots.csv",        "run.json",
       "snapshots/grains_*.vtp", "checkpoints/checkpoint_*.ckpt"};
   return names;
 }
@@ -1105,6 +1105,7 @@ DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
   for (const auto& name : lune_output_names()) folder.manifest()["files"].push_back(name);
   folder.save();
   io::write_file_atomically(folder.path() / "config.resolved.toml", resolved);
+  if (options.on_folder_ready) options.on_folder_ready(folder.path());
   Driver driver(std::move(exact), folder.path(), options, &folder);
   if (!from_settled) driver.set_lattice(lattice);
   return driver.start(std::move(first), from_settled, resolved);
@@ -1144,6 +1145,7 @@ DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) 
       fmt::print(stderr, "regolith: refusing {}\n", e.what());
       continue;
     }
+    if (options.on_folder_ready) options.on_folder_ready(folder.path());
     return driver->resume(checkpoint, file.string());
   }
   throw InputError(fmt::format(

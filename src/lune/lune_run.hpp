@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -67,6 +68,9 @@ struct DriverOptions {
   /// A resume may continue with a config.resolved.toml whose keys of resumable_config_changes
   /// were edited since the checkpoint (recorded in events.jsonl); any other edit is refused.
   bool accept_config_change = false;
+  /// Called with the run's folder once it is claimed (a start) or its checkpoint accepted (a
+  /// resume), before the first step: where the caller writes what it keeps there (run.json).
+  std::function<void(const std::filesystem::path&)> on_folder_ready;
 };
 
 /// The keys a resume with accept_config_change may find edited: how long the run goes and how

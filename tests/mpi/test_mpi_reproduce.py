@@ -14,9 +14,10 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 TINY = ROOT / "examples" / "lune" / "tiny_lune.toml"
 
-# Files that carry wall times, run ids or locks: every other file of a case is compared byte for
-# byte, and summary.json without its wall-clock keys.
-VOLATILE = {".regolith.lock", "events.jsonl", "regolith-output.json", "stages.csv", "summary.json"}
+# Files that carry wall times, run ids, command lines or locks: every other file of a case is
+# compared byte for byte, and summary.json without its wall-clock keys.
+VOLATILE = {".regolith.lock", "events.jsonl", "regolith-output.json", "run.json", "stages.csv",
+            "summary.json"}
 
 
 def reproduce_args(out, duration, seeds):
@@ -73,6 +74,8 @@ def test_three_ranks_run_each_case_once_with_the_bits_of_one_process(cli, mpirun
         assert [e["event"] for e in events].count("start") == 1, name
         assert_same_case(ref / name, out / name)
     assert report_rows(out) == report_rows(ref)
+    record = json.loads((out / "run.json").read_text())
+    assert record["command"] == "reproduce" and record["sessions"][0]["mpi_ranks"] == 3
 
 
 def child_running(case_dir):

@@ -43,9 +43,10 @@ def reference_run(cli, tmp_path_factory):
 
 def outputs(folder):
     """The run's published files; in contacts.csv without neighbor_list_builds, which counts the
-    list's rebuilds and so also the one a resume makes (the physics is the same bits)."""
+    list's rebuilds and so also the one a resume makes (the physics is the same bits); without
+    run.json, whose sessions (one per start and resume, with times) differ by design."""
     out = {k: v for k, v in files(folder).items()
-           if not k.startswith(".") and k != "regolith-output.json"}
+           if not k.startswith(".") and k not in ("regolith-output.json", "run.json")}
     if "contacts.csv" in out:
         rows = out["contacts.csv"].decode().splitlines()
         out["contacts.csv"] = "\n".join(r.rsplit(",", 1)[0] for r in rows)
@@ -80,6 +81,12 @@ def test_run_killed_while_writing_resumes_bit_for_bit(cli, tmp_path, reference_r
     assert proc.returncode == 0, proc.stderr
     assert outputs(out) == outputs(reference_run)
     assert not [p for p in out.rglob(".*.tmp-*")]
+    # The killed session still shows in run.json: as it began, or, killed while publishing
+    # (grains.pvd is written then), as finished computing.
+    sessions = json.loads((out / "run.json").read_text())["sessions"]
+    first = "finished" if fault == "grains.pvd" else "running"
+    assert [s["status"] for s in sessions] == [first, "finished"]
+    assert (sessions[0]["end_utc"] is None) == (first == "running")
 
 
 @pytest.fixture(scope="module")
