@@ -2,8 +2,8 @@
 # figure maker, assembled in ${PROJECT_BINARY_DIR}/python/regolith so PYTHONPATH=build/python works.
 set(package_dir ${PROJECT_BINARY_DIR}/python/regolith)
 
-pybind11_add_module(_regolith MODULE bindings.cpp shape_bindings.cpp)
-target_link_libraries(_regolith PRIVATE regolith_theory regolith_io regolith_shape regolith_warnings)
+pybind11_add_module(_regolith MODULE bindings.cpp shape_bindings.cpp engine_bindings.cpp)
+target_link_libraries(_regolith PRIVATE regolith_theory regolith_io regolith_shape regolith_dem_io regolith_lune regolith_warnings)
 set_target_properties(_regolith PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regolith/*.py)

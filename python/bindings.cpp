@@ -10,6 +10,7 @@
 
 #include "core/input_error.hpp"
 #include "io/lcdb_catalog.hpp"
+#include "engine_bindings.hpp"
 #include "shape_bindings.hpp"
 #include "theory/asteroid_regolith.hpp"
 #include "theory/bond_number.hpp"
@@ -208,4 +209,5 @@ PYBIND11_MODULE(_regolith, m) {
         py::arg("paper_approximation") = false,
         "Vectorised assess_asteroid: diameters [m], periods [s] -> dict of arrays");
   bind_shape(m);
+  bind_engine(m);
 }

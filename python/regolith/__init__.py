@@ -14,7 +14,10 @@ import numpy as _np
 from ._regolith import (  # noqa: F401  (re-exported API)
     MODE_NAMES,
     InputError,
+    RunDiverged,
     Shape,
+    Simulation,
+    Snapshot,
     aggregate_tensile_strength,
     assess_asteroids,
     bond_number,
@@ -33,6 +36,7 @@ from ._regolith import (  # noqa: F401  (re-exported API)
     landslide_spin,
     period_from_spin,
     read_lcdb_catalog,
+    run_lune,
     retained_cap_latitude,
     spin_from_period,
     surface_gravity,
@@ -40,6 +44,7 @@ from ._regolith import (  # noqa: F401  (re-exported API)
     transition_spin,
 )
 from ._regolith import failure_mode_code as _failure_mode_code
+from .engine import write_scene  # noqa: F401
 
 #: The paper's angle of friction of the regolith aggregate, 35 deg [rad].
 PAPER_FRICTION_ANGLE = _np.radians(35.0)
