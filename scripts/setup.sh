@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libtomlplusplus-dev libeigen3-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
-  lammps libopenmpi-dev openmpi-bin help2man
+  lammps libopenmpi-dev openmpi-bin help2man python3-vtk9
 )
 
 missing=()

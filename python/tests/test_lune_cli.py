@@ -55,7 +55,7 @@ def test_every_stage_runs_and_every_output_is_written(uninterrupted):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["settled"]["grains_outside"] == 0
     vtp = sorted((out / "snapshots").glob("*.vtp"))
-    assert len(vtp) >= 5 and "latitude_deg" in vtp[-1].read_text()
+    assert len(vtp) >= 5 and b"latitude_deg" in vtp[-1].read_bytes()
     assert len(list((out / "checkpoints").glob("*.ckpt"))) == 3  # output.keep_checkpoints
 
 

@@ -1,6 +1,8 @@
 #include "io/run_output.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -34,54 +36,85 @@ void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState
   write_file_atomically(path, out.str());
 }
 
+namespace {
+
+// VTK's appended raw binary: each array's bytes after one "_" at the end of the file, each
+// block preceded by its length (header_type UInt64), the arrays pointing at their blocks by
+// offset. Exact doubles, a fifth of the ASCII size, and as fast to write as a memcpy.
+class AppendedArrays {
+ public:
+  template <class T>
+  std::string array(const char* type, const std::string& name, int components,
+                    const std::vector<T>& values) {
+    const std::string tag = fmt::format(
+        "<DataArray type=\"{}\"{}{} format=\"appended\" offset=\"{}\"/>\n", type,
+        name.empty() ? "" : fmt::format(" Name=\"{}\"", name),
+        components > 1 ? fmt::format(" NumberOfComponents=\"{}\"", components) : "",
+        data_.size());
+    const std::uint64_t bytes = values.size() * sizeof(T);
+    append(&bytes, sizeof bytes);
+    append(values.data(), bytes);
+    return tag;
+  }
+  const std::string& data() const { return data_; }
+
+ private:
+  void append(const void* p, std::size_t n) {
+    data_.append(static_cast<const char*>(p), n);
+  }
+  std::string data_;
+};
+
+std::vector<double> flat(const std::vector<Vec3>& v, std::size_t n) {
+  std::vector<double> out(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[3 * i] = v[i].x;
+    out[3 * i + 1] = v[i].y;
+    out[3 * i + 2] = v[i].z;
+  }
+  return out;
+}
+
+template <class T>
+std::vector<T> first(const std::vector<T>& v, std::size_t n) {
+  return std::vector<T>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
+}  // namespace
+
 void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& s,
                      const std::vector<GrainScalar>& extra) {
-  std::ostringstream out;  // written whole, then renamed into place
+  static_assert(std::endian::native == std::endian::little, "the .vtp says LittleEndian");
   const std::size_t n = s.owned;
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-         "  <PolyData>\n";
-  out << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n", n, n);
-  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-         "format=\"ascii\">\n";
+  AppendedArrays blocks;
+  std::string out;  // written whole, then renamed into place
+  out += "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n  <PolyData>\n";
+  out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n", n, n);
+  out += "      <Points>\n        " + blocks.array("Float64", "", 3, flat(s.position, n)) +
+         "      </Points>\n      <PointData Scalars=\"radius_m\">\n";
+  auto add = [&](const std::string& tag) { out += "        " + tag; };
+  add(blocks.array("Float64", "radius_m", 1, first(s.radius, n)));
+  add(blocks.array("Float64", "velocity_m_s", 3, flat(s.velocity, n)));
+  add(blocks.array("Float64", "angular_velocity_rad_s", 3, flat(s.angular_velocity, n)));
+  add(blocks.array("UInt8", "fixed", 1, first(s.fixed, n)));
+  add(blocks.array("UInt16", "material", 1, first(s.material, n)));
+  add(blocks.array("UInt64", "id", 1, first(s.id, n)));
+  add(blocks.array("UInt8", "tag", 1, first(s.tag, n)));
+  for (const auto& a : extra) add(blocks.array("Float64", a.name, 1, first(a.values, n)));
+  std::vector<std::int64_t> connectivity(n), offsets(n);
   for (std::size_t i = 0; i < n; ++i) {
-    out << fmt::format("{:.9g} {:.9g} {:.9g}\n", s.position[i].x, s.position[i].y, s.position[i].z);
+    connectivity[i] = static_cast<std::int64_t>(i);
+    offsets[i] = static_cast<std::int64_t>(i + 1);
   }
-  out << "        </DataArray>\n      </Points>\n      <PointData Scalars=\"radius_m\">\n";
-  auto scalar = [&](const char* name, const char* type, auto value) {
-    out << fmt::format("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type,
-                       name);
-    for (std::size_t i = 0; i < n; ++i) out << value(i) << '\n';
-    out << "        </DataArray>\n";
-  };
-  auto vector = [&](const char* name, const std::vector<Vec3>& v) {
-    out << fmt::format(
-        "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
-        "format=\"ascii\">\n",
-        name);
-    for (std::size_t i = 0; i < n; ++i)
-      out << fmt::format("{:.9g} {:.9g} {:.9g}\n", v[i].x, v[i].y, v[i].z);
-    out << "        </DataArray>\n";
-  };
-  scalar("radius_m", "Float64", [&](std::size_t i) { return fmt::format("{:.9g}", s.radius[i]); });
-  vector("velocity_m_s", s.velocity);
-  vector("angular_velocity_rad_s", s.angular_velocity);
-  scalar("fixed", "UInt8", [&](std::size_t i) { return std::to_string(s.fixed[i]); });
-  scalar("material", "UInt16", [&](std::size_t i) { return std::to_string(s.material[i]); });
-  scalar("id", "UInt64", [&](std::size_t i) { return std::to_string(s.id[i]); });
-  scalar("tag", "UInt8", [&](std::size_t i) { return std::to_string(s.tag[i]); });
-  for (const auto& array : extra) {
-    scalar(array.name.c_str(), "Float64",
-           [&](std::size_t i) { return fmt::format("{:.9g}", array.values[i]); });
-  }
-  out << "      </PointData>\n      <Verts>\n"
-         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << i << '\n';
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
-         "format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
-  out << "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  write_file_atomically(path, out.str());
+  out += "      </PointData>\n      <Verts>\n";
+  add(blocks.array("Int64", "connectivity", 1, connectivity));
+  add(blocks.array("Int64", "offsets", 1, offsets));
+  out += "      </Verts>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _";
+  out += blocks.data();
+  out += "\n  </AppendedData>\n</VTKFile>\n";
+  write_file_atomically(path, out);
 }
 
 void PvdSeries::write(const std::filesystem::path& path) const {
