@@ -95,6 +95,14 @@ if(Python_EXECUTABLE AND REGOLITH_MPI)
     ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>;REGOLITH_MPIRUN=${MPIEXEC_EXECUTABLE}")
 endif()
 
+# Stored outputs of four small runs a refactor must reproduce (label regression).
+if(Python_EXECUTABLE)
+  add_test(NAME regression_references
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/regression)
+  set_tests_properties(regression_references PROPERTIES LABELS regression
+    ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
+endif()
+
 # An installed prefix, moved, runs on its own (label install).
 if(Python_EXECUTABLE AND REGOLITH_PYTHON)
   add_test(NAME install_prefix
