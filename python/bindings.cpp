@@ -203,7 +203,9 @@ PYBIND11_MODULE(_regolith, m) {
         py::arg("density"));
   m.def("period_from_spin", py::vectorize(&period_from_spin), spin_arg, py::arg("density"));
   m.def("read_lcdb_catalog", &read_catalog, py::arg("path"), py::arg("min_quality") = "2-",
-        py::arg("include_period_limits") = false, py::arg("include_wide_field_surveys") = true);
+        py::arg("include_period_limits") = false, py::arg("include_wide_field_surveys") = true,
+        "Read an LCDB-layout spin catalog: dict of diameter_km, period_h arrays, name, quality, "
+        "survey and diameter_source lists, and the counts of rows kept and skipped (why)");
   m.def("assess_asteroids", &assess_asteroids, py::arg("diameter"), py::arg("period"),
         py::arg("cohesion"), py::arg("density"), py::arg("grain_size"), theta,
         py::arg("paper_approximation") = false,

@@ -2,7 +2,8 @@
 
 The analytic theory of Sanchez & Scheeres, "Cohesive Regolith on Fast Rotating Asteroids",
 as implemented in the C++ library (see docs/theory.md). Every function taking numbers accepts
-numpy arrays and broadcasts.
+numpy arrays and broadcasts (failed_region, whose result is a list, takes scalars only); arrays
+that do not broadcast together raise ValueError.
 
 Units: SI; angles in radians (use numpy.radians / numpy.degrees at your edge); spin is the
 non-dimensional Omega = omega / sqrt(mu / R^3); Bond number B = cohesive force / grain weight.
@@ -44,7 +45,10 @@ from ._regolith import (  # noqa: F401  (re-exported API)
     transition_spin,
 )
 from ._regolith import failure_mode_code as _failure_mode_code
+from ._numeric import wrapped as _wrapped
 from .engine import write_scene  # noqa: F401
+
+globals().update(_wrapped())
 
 #: The paper's angle of friction of the regolith aggregate, 35 deg [rad].
 PAPER_FRICTION_ANGLE = _np.radians(35.0)

@@ -89,3 +89,34 @@ def test_shipped_catalog_and_survey_agree_with_scalar_theory():
     np.testing.assert_allclose(res["spin"], spin, rtol=1e-14)
     failed = res["first_failure_spin"] <= res["spin"]
     assert list(np.asarray(res["outcome"])[~failed]) == ["intact"] * int((~failed).sum())
+
+
+def test_record_functions_broadcast_and_equal_their_scalar_calls():
+    bonds = np.array([[0.0, 0.3], [1.0, 2.0]])
+    table = regolith.first_failure(bonds, np.radians(35.0))
+    for index in np.ndindex(bonds.shape):
+        one = regolith.first_failure(float(bonds[index]), np.radians(35.0))
+        assert table["spin"][index] == one["spin"] and table["mode"][index] == one["mode"]
+    orbits = regolith.fission_orbit(np.radians([0.0, 10.0, 20.0]), 1.6)
+    assert orbits["e"].shape == (3,)
+    assert orbits["e"][0] == regolith.fission_orbit(0.0, 1.6)["e"]
+
+
+def test_arrays_that_do_not_broadcast_raise_value_error():
+    with pytest.raises(ValueError, match=r"failure_spin: arguments of shapes \[\(3,\), \(2,\)"):
+        regolith.failure_spin(np.zeros(3), np.zeros(2), 0.6)
+    with pytest.raises(ValueError, match="first_failure"):
+        regolith.first_failure(np.zeros(3), np.zeros(2))
+    with pytest.raises(ValueError, match="scalars only"):
+        regolith.failed_region(np.ones(2), 0.1, 0.6)
+
+
+def test_every_public_function_says_what_it_does():
+    for name in dir(regolith):
+        f = getattr(regolith, name)
+        if name.startswith("_") or not callable(f) or isinstance(f, type):
+            continue
+        doc = (f.__doc__ or "").strip()
+        # pybind11's own docstring is only the signature: a description must follow it.
+        described = [l for l in doc.splitlines() if l.strip() and not l.startswith(f"{name}(")]
+        assert described, f"regolith.{name} has no description"
