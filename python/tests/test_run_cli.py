@@ -128,6 +128,15 @@ radius = 0.01
     proc = run(cli, "run", str(bad), "--out", str(tmp_path / "bad"))
     assert proc.returncode == 2
     assert 'grains.grain[0].material = "granite": no such [[materials]] name' in proc.stderr
+    # A wall beside [[materials]] must be given its own modulus: the contact's default (1e7 Pa)
+    # would make it far softer than the grains, silently.
+    floor = "[[walls.plane]]\npoint = [0.0, 0.0, -0.02]\nnormal = [0.0, 0.0, 1.0]\n"
+    proc = run(cli, "run", str(write_scene(tmp_path, body + floor)), "--out", str(tmp_path / "w"))
+    assert proc.returncode == 2 and "walls.youngs_modulus: with [[materials]]" in proc.stderr
+    assert not (tmp_path / "w").exists()
+    given = body + "[walls]\nyoungs_modulus = 1e8\n" + floor
+    proc = run(cli, "run", str(write_scene(tmp_path, given)), "--out", str(tmp_path / "w2"))
+    assert proc.returncode == 0, proc.stderr
 
 
 def test_periodic_domain(cli, tmp_path):

@@ -200,6 +200,15 @@ Scene load_scene(const std::filesystem::path& path) {
   }
 
   TomlReader walls = top.table("walls");
+  // With [[materials]] there is no contact.youngs_modulus for the walls to take: a wall left at
+  // the default would be far softer than the grains against it, silently.
+  if (!setup.materials.empty() && walls.has("plane") && !walls.has("youngs_modulus") &&
+      !walls.has("normal_stiffness")) {
+    throw InputError(fmt::format(
+        "{}walls.youngs_modulus: with [[materials]], give the walls' own elastic constants "
+        "(walls.youngs_modulus [Pa], walls.poisson_ratio) or walls.normal_stiffness [N/m]",
+        walls.where()));
+  }
   auto& w = setup.wall;
   w.youngs_modulus = walls.number("youngs_modulus", p.youngs_modulus);
   w.poisson_ratio = walls.number("poisson_ratio", p.poisson_ratio);
