@@ -192,7 +192,7 @@ class SceneRun {
   void write_output() {
     health_->require(sim_->state(), sim_->energy(), sim_->steps_taken());
     const std::string stem = fmt::format("grains_{:06d}", progress_.output_index++);
-    io::write_grain_csv(staging_ / (stem + ".csv"), sim_->state());
+    io::write_grain_csv(staging_ / (stem + ".csv"), sim_->state(), sim_->time());
     io::write_grain_vtp(staging_ / (stem + ".vtp"), sim_->state());
     progress_.series.emplace_back(sim_->time(), stem + ".vtp");
     energy_->append(sim_->energy());

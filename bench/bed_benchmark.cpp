@@ -270,7 +270,7 @@ void time_orders(const sim::ParticleState& bed, const bench::BedBox& box, std::s
   const auto orders = bed_orders(bed);
   // The shuffled bed for bench/compare_lammps.py, so both codes run the same file.
   std::filesystem::create_directories(shuffled_csv.parent_path());
-  io::write_grain_csv(shuffled_csv, orders.back().second);
+  io::write_grain_csv(shuffled_csv, orders.back().second, std::nullopt);
   const std::size_t sorted_interval = reorder_interval;
   for (const std::size_t interval : {sorted_interval, std::size_t{0}}) {
     if (interval == 0 && sorted_interval == 0) break;

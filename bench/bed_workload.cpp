@@ -90,7 +90,7 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
   for (const std::size_t i : order) {
     s.add_grain(s.owned, settled.position[i], {}, {}, settled.radius[i], 3200.0, false);
   }
-  io::write_grain_csv(csv, s);
+  io::write_grain_csv(csv, s, std::nullopt);  // a bed, not a moment of a run
   return s;
 }
 

@@ -16,9 +16,11 @@
 
 namespace regolith::io {
 
-void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& s) {
+void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& s,
+                     std::optional<double> time) {
   std::ostringstream out;  // written whole, then renamed into place
-  out << grain_csv_header << '\n';
+  out << grain_csv_header << ",time_s\n";
+  const std::string at = time ? fmt::format("{:.17g}", *time) : std::string();
   // In id order, whatever order the engine holds them in (it re-orders them in space), so a
   // file lines up with the scene that made it and with earlier outputs of the run.
   std::vector<std::size_t> rows(s.owned);
@@ -28,10 +30,10 @@ void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState
     const Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angular_velocity[i];
     out << fmt::format(
         "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}"
-        ",{},{},{}\n",
+        ",{},{},{},{}\n",
         s.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
         s.mass[i] / (4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i]),
-        static_cast<int>(s.fixed[i]), s.material[i], s.tag[i]);
+        static_cast<int>(s.fixed[i]), s.material[i], s.tag[i], at);
   }
   write_file_atomically(path, out.str());
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,7 +19,10 @@
 namespace regolith::io {
 
 /// Grain states in the grain_csv_header layout (readable back as a scene's grains.file).
-void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& state);
+/// `time` [s] is the simulated time of the state, written in every row's time_s column
+/// (empty when the state has none, e.g. a bed built for a benchmark).
+void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& state,
+                     std::optional<double> time);
 
 /// A per-grain number for the .vtp files beyond the state itself (e.g. latitude_deg).
 struct GrainScalar {

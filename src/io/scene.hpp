@@ -29,7 +29,8 @@ Scene load_scene(const std::filesystem::path& path);
 /// Grain CSV columns (input and output): id, x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s,
 /// wx_rad_s, wy_rad_s, wz_rad_s, radius_m, density_kg_m3, fixed, material (index into the
 /// scene's [[materials]]; optional on input), tag (the grain's label, e.g. the lune's layer:
-/// 0 bulk, 1 fixed floor, 2 uppermost layer; ignored on input).
+/// 0 bulk, 1 fixed floor, 2 uppermost layer; ignored on input). Written files add time_s (the
+/// state's simulated time [s], in every row; ignored on input).
 extern const char* const grain_csv_header;
 
 }  // namespace regolith::io

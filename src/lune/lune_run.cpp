@@ -561,7 +561,7 @@ class Driver {
                     "wall",
                     st.name, end_reason_, s.time - d_.stage_start_time,
                     s.steps - d_.stage_start_step, wall() - stage_wall_start_));
-    io::write_grain_csv(out_ / fmt::format("{}_grains.csv", st.name), s.grains);
+    io::write_grain_csv(out_ / fmt::format("{}_grains.csv", st.name), s.grains, s.time);
     snapshot_output(&s.grains, s.time);
     const bool last_settle =
         st.kind == StageSpec::Kind::settle &&
@@ -867,7 +867,7 @@ class Driver {
 
   void write_settled(const sim::Snapshot& s) {
     io::write_checkpoint(out_ / "settled.ckpt", s, {{"config", resolved_toml(c_)}});
-    io::write_grain_csv(out_ / "settled_grains.csv", s.grains);
+    io::write_grain_csv(out_ / "settled_grains.csv", s.grains, s.time);
     const BedMeasures bed = measure_bed(s.grains, c_);
     d_.settled = bed_json(bed);
     progress_.message(fmt::format(
@@ -877,7 +877,7 @@ class Driver {
   }
 
   void finish(const sim::Snapshot& s) {
-    io::write_grain_csv(out_ / "final_grains.csv", s.grains);
+    io::write_grain_csv(out_ / "final_grains.csv", s.grains, s.time);
     const double total_wall = d_.wall_seconds + wall();
     json summary = {{"grains", c_.grains.count},
                     {"grains_now", s.grains.owned},
