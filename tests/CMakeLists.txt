@@ -103,11 +103,12 @@ if(Python_EXECUTABLE)
     ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
 endif()
 
-# An installed prefix, moved, runs on its own (label install).
+# An installed prefix, moved, runs on its own; `pip install .` builds an importable package
+# (label install).
 if(Python_EXECUTABLE AND REGOLITH_PYTHON)
   add_test(NAME install_prefix
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install)
-  set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 600
+  set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 1500
     ENVIRONMENT "REGOLITH_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endif()
 

@@ -1,12 +1,14 @@
-"""Where the package finds regolith's shipped data, at run time: $REGOLITH_DATA, else beside the
-package as an installed prefix lays it out (PREFIX/lib/regolith/python/regolith ->
-PREFIX/share/regolith/data) or as the build tree does (BUILD/python/regolith ->
-BUILD/share/regolith/data). No source or build path is written into the package."""
+"""Where the package finds regolith's shipped data, at run time: $REGOLITH_DATA, else inside the
+package (a `pip install .`), else beside it as an installed prefix lays it out
+(PREFIX/lib/regolith/python/regolith -> PREFIX/share/regolith/data) or as the build tree does
+(BUILD/python/regolith -> BUILD/share/regolith/data). No source or build path is written into
+the package."""
 
 import os
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
-_CANDIDATES = (os.path.join(_HERE, "..", "..", "..", "..", "share", "regolith", "data"),
+_CANDIDATES = (os.path.join(_HERE, "data"),
+               os.path.join(_HERE, "..", "..", "..", "..", "share", "regolith", "data"),
                os.path.join(_HERE, "..", "..", "share", "regolith", "data"))
 
 
