@@ -83,7 +83,7 @@ add_library(regolith_dem_io
   io/scene.cpp
   io/toml_reader.cpp
 )
-target_link_libraries(regolith_dem_io PUBLIC regolith_dem regolith_io tomlplusplus::tomlplusplus PRIVATE regolith_warnings)
+target_link_libraries(regolith_dem_io PUBLIC regolith_dem regolith_io regolith_scenario tomlplusplus::tomlplusplus PRIVATE regolith_warnings)
 
 # The asteroid lune scenario: shell gravity, rotating frame, lune walls.
 add_library(regolith_scenario

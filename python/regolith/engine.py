@@ -50,14 +50,15 @@ def _column(name, value, n, width=None):
 
 def write_scene(folder, positions, radii, density=3200.0, velocities=None,
                 angular_velocities=None, fixed=None, *, run=None, contact=None, walls=None,
-                planes=(), gravity=None):
+                planes=(), gravity=None, fields=None):
     """Write FOLDER/scene.toml and FOLDER/grains.csv; return the scene's path.
 
     positions (N, 3) [m]; radii (N,) [m]; density [kg/m^3], one value or (N,); velocities and
     angular_velocities (N, 3) [m/s, rad/s], default 0; fixed (N,) bool. run, contact, walls:
     dicts of the scene's [run], [contact] and [walls] keys (e.g. run={"duration": 0.01,
     "output_interval": 0.001, "max_impact_speed": 0.2}); planes: (point, normal) pairs [m] of
-    [[walls.plane]]; gravity: (3,) [m/s^2]. Grain ids are 0..N-1 in the rows' order.
+    [[walls.plane]]; gravity: (3,) [m/s^2]; fields: {name: keys} of [fields.NAME] tables
+    (shell_gravity, rotating_frame, drag: docs/dem.md). Grain ids are 0..N-1 in the rows' order.
     ValueError names a wrong shape or a non-finite number; the engine checks the rest when the
     scene is loaded (unknown keys, ranges), naming the key.
     """
@@ -87,6 +88,8 @@ def write_scene(folder, positions, radii, density=3200.0, velocities=None,
         parts.append(_table("gravity", {"acceleration": list(_column("gravity", gravity, 1, 3)[0])}))
     if contact:
         parts.append(_table("contact", contact))
+    for name, keys in (fields or {}).items():
+        parts.append(_table(f"fields.{name}", keys))
     if walls or planes:
         parts.append(_table("walls", walls or {}))
     for point, normal in planes:

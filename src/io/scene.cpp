@@ -10,12 +10,15 @@
 
 #include "core/input_error.hpp"
 #include "dynamics/external_field.hpp"
+#include "dynamics/stokes_drag.hpp"
 #include "dynamics/wall.hpp"
 #include "io/contact_table.hpp"
 #include "io/csv_reader.hpp"
 #include "io/input_file.hpp"
 #include "io/toml_reader.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "scenario/rotating_frame.hpp"
+#include "scenario/shell_gravity.hpp"
 #include "sim/time_step.hpp"
 
 namespace regolith::io {
@@ -119,6 +122,52 @@ void check_initial_overlaps(const sim::ParticleState& state, double tolerance,
       }
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// [fields.*]: the engine's fields beyond uniform gravity. Shell gravity and the rotating frame
+// are the lune's, in its mapped frame (scenario/: x along the meridian, latitude = x / R; z the
+// height above the core surface), so a scene can hold what a lune holds; drag is Stokes drag.
+void read_fields(TomlReader fields, sim::SimulationSetup& setup) {
+  if (fields.has("shell_gravity")) {
+    TomlReader t = fields.table("shell_gravity");
+    scenario::ShellBody body{t.required_number("core_radius"), t.required_number("surface_radius"),
+                             t.required_number("grain_density"),
+                             t.number("filling_fraction", 1.0)};
+    try {
+      body.validate();
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}fields.shell_gravity: {}", t.where(), e.what()));
+    }
+    t.finish();
+    setup.fields.push_back(std::make_unique<scenario::ShellGravityField>(body));
+  }
+  if (fields.has("rotating_frame")) {
+    TomlReader t = fields.table("rotating_frame");
+    scenario::RotatingFrameOptions o;
+    o.reference_radius = t.required_number("reference_radius");
+    require_positive(t.where("reference_radius") + t.key_path("reference_radius"),
+                     o.reference_radius, "m");
+    const double spin = t.required_number("spin");
+    require_non_negative(t.where("spin") + t.key_path("spin"), spin, "rad/s");
+    o.centrifugal = t.boolean("centrifugal", true);
+    o.coriolis = t.boolean("coriolis", true);
+    o.euler = false;  // a constant spin: no Euler force
+    t.finish();
+    setup.fields.push_back(std::make_unique<scenario::RotatingFrameField>(
+        o, scenario::SpinSchedule::constant(spin)));
+  }
+  if (fields.has("drag")) {
+    TomlReader t = fields.table("drag");
+    const double tau = t.required_number("relaxation_time");
+    require_positive(t.where("relaxation_time") + t.key_path("relaxation_time"), tau, "s");
+    t.finish();
+    setup.fields.push_back(std::make_unique<dynamics::StokesDrag>(tau));
+  }
+  fields.finish();
 }
 
 }  // namespace
@@ -258,6 +307,7 @@ Scene load_scene(const std::filesystem::path& path) {
   const Vec3 g = gravity.vector("acceleration", {});
   gravity.finish();
   if (g != Vec3{}) setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(g));
+  read_fields(top.table("fields"), setup);
 
   TomlReader grains = top.table("grains");
   std::vector<GrainInput> inputs;

@@ -1,0 +1,75 @@
+"""[fields.*] in a scene: the lune's shell gravity and rotating frame (its mapped frame: x along
+the meridian, latitude = x / R; z the height above the core) and Stokes drag, each against its
+analytic acceleration, and bad keys refused by name."""
+
+import math
+
+import numpy as np
+import pytest
+
+import regolith
+
+G = 6.6743e-11
+R1, R2, RHO, PHI = 1.6870424, 1.8070424, 3200.0, 0.55
+
+
+def shell_g(r):
+    """The paper's shell gravity: (4/3) pi G (R1^3 (rho1 - rho2) / r^2 + r rho2)."""
+    rho2 = PHI * RHO
+    return 4.0 / 3.0 * math.pi * G * (R1 ** 3 * (RHO - rho2) / r ** 2 + r * rho2)
+
+
+def one_grain(folder, fields, velocity=(0.0, 0.0, 0.0), x=0.0, z=0.05, steps=2000, dt=1e-3):
+    scene = regolith.write_scene(folder, positions=[[x, 0.0, z]], radii=[0.01],
+                                 velocities=[velocity],
+                                 run={"duration": steps * dt, "output_interval": steps * dt,
+                                      "time_step": dt},
+                                 contact={"youngs_modulus": 1e8}, fields=fields)
+    sim = regolith.Simulation(scene)
+    sim.run()
+    return sim
+
+
+BODY = {"core_radius": R1, "surface_radius": R2, "grain_density": RHO, "filling_fraction": PHI}
+
+
+def test_shell_gravity_pulls_down_the_height_axis_with_the_papers_g(tmp_path):
+    sim = one_grain(tmp_path, {"shell_gravity": BODY})
+    # 2 s of fall at g ~ 1.7e-4 m/s^2 moves the grain 0.3 mm: g changes by 1e-5 relative.
+    expected = shell_g(R1 + 0.05) * sim.time
+    assert sim.velocities[0, 2] == pytest.approx(-expected, rel=2e-5)
+    assert abs(sim.velocities[0, 0]) < 1e-18 and abs(sim.velocities[0, 1]) < 1e-18
+
+
+def test_the_rotating_frame_adds_the_centrifugal_lift_at_the_equator(tmp_path):
+    omega = 0.9 * math.sqrt(shell_g(R2) / R2)
+    frame = {"reference_radius": R1, "spin": omega, "coriolis": False}
+    sim = one_grain(tmp_path, {"shell_gravity": BODY, "rotating_frame": frame})
+    r = R1 + 0.05
+    expected = (r * omega ** 2 - shell_g(r)) * sim.time  # at latitude 0: cos^2 = 1, sin = 0
+    assert sim.velocities[0, 2] == pytest.approx(expected, rel=1e-3)
+    # At 30 deg the centrifugal term also pushes towards the equator: -r w^2 sin cos along x.
+    north = one_grain(tmp_path / "n", {"rotating_frame": frame}, x=R1 * math.radians(30.0))
+    lat = math.radians(30.0)
+    assert north.velocities[0, 0] == pytest.approx(
+        -r * omega ** 2 * math.sin(lat) * math.cos(lat) * north.time, rel=1e-3)
+
+
+def test_drag_relaxes_the_velocity_exponentially(tmp_path):
+    sim = one_grain(tmp_path, {"drag": {"relaxation_time": 0.5}}, velocity=(0.01, 0.0, 0.0))
+    assert sim.velocities[0, 0] == pytest.approx(0.01 * math.exp(-sim.time / 0.5), rel=1e-5)
+
+
+@pytest.mark.parametrize("fields, needle", [
+    ({"drag": {"relaxation_time": -1.0}}, "fields.drag.relaxation_time"),
+    ({"drag": {"relaxation_tim": 1.0}}, "relaxation_tim"),
+    ({"magnetic": {"strength": 1.0}}, "magnetic"),
+    ({"shell_gravity": {**BODY, "surface_radius": 1.0}}, "surface_radius"),
+    ({"rotating_frame": {"reference_radius": 1.0}}, "spin"),
+])
+def test_bad_fields_are_refused_by_name(tmp_path, fields, needle):
+    scene = regolith.write_scene(tmp_path, positions=[[0.0, 0.0, 0.05]], radii=[0.01],
+                                 run={"duration": 0.01, "output_interval": 0.01},
+                                 contact={"youngs_modulus": 1e8}, fields=fields)
+    with pytest.raises(ValueError, match=needle):
+        regolith.Simulation(scene)
