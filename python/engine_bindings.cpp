@@ -232,10 +232,41 @@ regolith.write_scene() writes a scene from numpy arrays.)")
         }, py::arg("path"), "Continue from a checkpoint file save_checkpoint wrote");
 
   m.def("run_lune", [](const std::string& target, bool resume, bool settle_only,
-                        const std::string& out, bool quiet) {
+                        const std::string& out, bool quiet,
+                        const std::function<py::object(py::dict)>& progress,
+                        double progress_interval) {
           lune::DriverOptions options;
           options.with_run = !settle_only;
           options.quiet = quiet;
+          if (!(progress_interval >= 0.0) || !std::isfinite(progress_interval))
+            throw InputError("progress_interval must be >= 0 [s] of wall clock");
+          options.progress_interval = progress_interval;
+          // The callback runs with the GIL, between steps; an exception in it stops the run with
+          // a checkpoint and is raised once the run has returned.
+          std::exception_ptr raised;
+          if (progress) {
+            options.on_progress = [&](const lune::LuneProgress& p) {
+              py::gil_scoped_acquire locked;
+              try {
+                py::dict d;
+                d["stage"] = p.stage;
+                d["stage_index"] = p.stage_index;
+                d["stages"] = p.stages;
+                d["time_s"] = p.time_s;
+                d["stage_time_s"] = p.stage_time_s;
+                d["stage_max_s"] = p.stage_max_s;
+                d["spin_over_critical"] = p.spin_over_critical;
+                d["lost"] = p.lost;
+                d["steps_per_s"] = p.steps_per_s;
+                d["eta_s"] = p.eta_s;
+                py::object answer = progress(d);
+                return answer.is_none() || answer.cast<bool>();
+              } catch (...) {
+                raised = std::current_exception();
+                return false;
+              }
+            };
+          }
           lune::DriverResult result;
           if (resume) {
             if (!out.empty()) throw InputError("run_lune(resume=True) takes the run's folder as target, no out");
@@ -248,14 +279,19 @@ regolith.write_scene() writes a scene from numpy arrays.)")
             py::gil_scoped_release unlocked;
             result = lune::start_lune_run(config, out, options);
           }
+          if (raised) std::rethrow_exception(raised);
           return std::string(result == lune::DriverResult::stopped ? "stopped" : "finished");
         },
         py::arg("target"), py::arg("resume") = false, py::arg("settle_only") = false,
-        py::arg("out") = "", py::arg("quiet") = true,
+        py::arg("out") = "", py::arg("quiet") = true, py::arg("progress") = nullptr,
+        py::arg("progress_interval") = 0.0,
         R"(A lune run as `regolith simulate` (or `settle` with settle_only) makes it.
 
 run_lune(config_path, out=FOLDER) starts one; run_lune(FOLDER, resume=True) continues it from
-its last checkpoint. Returns "finished" or "stopped". Progress goes to stderr unless quiet.)");
+its last checkpoint. Returns "finished" or "stopped". Progress lines go to stderr unless quiet;
+progress(dict) is called every progress_interval s of wall clock (2 s when 0) with stage,
+stage_index, stages, time_s, stage_time_s, stage_max_s, spin_over_critical, lost, steps_per_s,
+eta_s; returning False checkpoints and stops the run (resume it later).)");
 }
 
 }  // namespace regolith

@@ -125,3 +125,26 @@ def test_a_lune_runs_and_resumes_from_python(tmp_path):
     assert (out / "summary.json").is_file() and (out / "final_grains.csv").is_file()
     with pytest.raises(ValueError, match="has finished"):
         regolith.run_lune(str(out), resume=True)
+
+
+def test_a_progress_callback_sees_the_run_and_can_stop_it(tmp_path):
+    seen = []
+
+    def until_the_run_stage(p):
+        seen.append(p)
+        return p["stage"] != "run"  # False: checkpoint and stop
+
+    out = tmp_path / "lune"
+    assert regolith.run_lune(str(TINY), out=str(out), progress=until_the_run_stage,
+                             progress_interval=0.02) == "stopped"
+    assert seen and seen[-1]["stage"] == "run" and seen[0]["stages"] == seen[-1]["stages"]
+    assert all(a["time_s"] <= b["time_s"] for a, b in zip(seen, seen[1:]))
+    assert not (out / "summary.json").exists()
+    # An exception in the callback stops the run the same way and is raised to the caller.
+    def fails(p):
+        raise KeyError("from the callback")
+
+    with pytest.raises(KeyError, match="from the callback"):
+        regolith.run_lune(str(out), resume=True, progress=fails, progress_interval=0.001)
+    assert regolith.run_lune(str(out), resume=True) == "finished"
+    assert (out / "summary.json").is_file()

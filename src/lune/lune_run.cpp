@@ -514,7 +514,8 @@ class Driver {
         return DriverResult::finished;
       }
       const double now = wall();
-      const bool stop = t >= o_.stop_at_time || (o_.stop_requested && o_.stop_requested->load());
+      const bool stop = t >= o_.stop_at_time ||
+                        (o_.stop_requested && o_.stop_requested->load()) || stop_asked_;
       if (stop || (is_run && t >= d_.next_checkpoint_time) ||
           now - last_checkpoint_wall_ >= c_.output.checkpoint_wall_interval) {
         if (is_run && t >= d_.next_checkpoint_time) {
@@ -529,6 +530,10 @@ class Driver {
         }
       }
       if (progress_.due(now)) report(st, stage_time, step - steps_at_stage_start, now);
+      if (o_.on_progress && now - last_callback_wall_ >= callback_interval()) {
+        last_callback_wall_ = now;
+        stop_asked_ = !o_.on_progress(progress_of(st, stage_time, step - steps_at_stage_start, now));
+      }
     }
   }
 
@@ -992,6 +997,28 @@ class Driver {
            {"stages", plan_.size()}});
   }
 
+  double callback_interval() const {
+    return o_.progress_interval > 0.0 ? o_.progress_interval : 2.0;
+  }
+
+  LuneProgress progress_of(const StageSpec& st, double stage_time, std::uint64_t stage_steps,
+                           double now) const {
+    LuneProgress p;
+    p.stage = st.name;
+    p.stage_index = d_.stage;
+    p.stages = plan_.size();
+    p.time_s = sim_->time();
+    p.stage_time_s = stage_time;
+    p.stage_max_s = st.max_time;
+    p.spin_over_critical = current_spin() / c_.run.critical_spin;
+    p.lost = d_.lost;
+    p.steps_per_s = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
+    p.eta_s = p.steps_per_s > 0 ? std::max(0.0, st.max_time - stage_time) / d_.time_step /
+                                      p.steps_per_s
+                                : 0.0;
+    return p;
+  }
+
   void report(const StageSpec& st, double stage_time, std::uint64_t stage_steps, double now) {
     const double rate = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
     const double left_s = std::max(0.0, st.max_time - stage_time);
@@ -1023,6 +1050,8 @@ class Driver {
   std::string end_reason_;
   clock::time_point session_start_ = clock::now();
   double last_checkpoint_wall_ = 0.0;
+  double last_callback_wall_ = 0.0;
+  bool stop_asked_ = false;  // the progress callback asked to stop
   double stage_wall_start_ = 0.0;
   io::OutputFolder* folder_;
   RunLogs logs_;

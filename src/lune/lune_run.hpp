@@ -57,6 +57,20 @@ double rest_contact_period(const LuneConfig& config, double gravity);
 /// run.enabled and `with_run`, the run.
 std::vector<StageSpec> plan_stages(const LuneConfig& config, bool with_run);
 
+/// What a running lune reports to DriverOptions::on_progress.
+struct LuneProgress {
+  std::string stage;             ///< the stage's name (settle_..., run)
+  std::size_t stage_index = 0;   ///< from 0
+  std::size_t stages = 0;
+  double time_s = 0.0;           ///< simulated time since the run began
+  double stage_time_s = 0.0;     ///< since the stage began
+  double stage_max_s = 0.0;      ///< the stage's length (at most, for a settling stage)
+  double spin_over_critical = 0.0;
+  std::size_t lost = 0;          ///< grains removed so far
+  double steps_per_s = 0.0;
+  double eta_s = 0.0;            ///< wall clock left in the stage (at most, for settling)
+};
+
 struct DriverOptions {
   bool with_run = true;  ///< false: `regolith settle` (stop after the settling)
   bool quiet = false;
@@ -71,6 +85,9 @@ struct DriverOptions {
   /// Called with the run's folder once it is claimed (a start) or its checkpoint accepted (a
   /// resume), before the first step: where the caller writes what it keeps there (run.json).
   std::function<void(const std::filesystem::path&)> on_folder_ready;
+  /// Called every progress_interval of wall clock (2 s when 0), quiet or not; returning false
+  /// checkpoints and stops the run (DriverResult::stopped), as a signal does.
+  std::function<bool(const LuneProgress&)> on_progress;
 };
 
 /// The keys a resume with accept_config_change may find edited: how long the run goes and how
