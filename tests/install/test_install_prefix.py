@@ -1,6 +1,7 @@
 """`cmake --install` into a prefix, then moved elsewhere: the binary finds its data and Python
-package beside itself (no build or source path is compiled in), the theory and a reduced
-reproduction run from there, and `import regolith` works from the prefix."""
+package beside itself (no build or source path is compiled in), the theory, the main job's
+figures and a reduced reproduction run from there, and `import regolith` works from the
+prefix."""
 
 import os
 import pathlib
@@ -46,6 +47,11 @@ def test_an_installed_and_moved_prefix_runs_on_its_own(tmp_path):
                             "--quiet"], capture_output=True, text=True, env=env, cwd=tmp_path)
     assert repro.returncode == 0, repro.stderr
     assert (tmp_path / "repro" / "report.md").is_file()
+    # The main job's figures: the binary runs the prefix's Python package with the prefix's data.
+    figures = subprocess.run([str(binary), "figures", "--out", str(tmp_path / "figures")],
+                             capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert figures.returncode == 0, figures.stderr
+    assert (tmp_path / "figures" / "lcdb_survey.png").stat().st_size > 10000
     code = ("import regolith, sys; print(regolith.__file__); print(regolith.shipped_catalog_path());"
             "print(regolith.first_failure(0.0, 0.6108652381980153)['mode'])")
     py = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
