@@ -87,10 +87,12 @@ install(FILES LICENSE CITATION.cff DESTINATION share/doc/regolith)
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/regolith.1
+    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:regolith> -DOUT=${PROJECT_BINARY_DIR}/man_commands.h2m
+            -P ${PROJECT_SOURCE_DIR}/cmake/man_commands.cmake
     COMMAND ${HELP2MAN} --no-info --no-discard-stderr --name "failure of cohesive regolith on fast-spinning asteroids"
-            --version-string "regolith ${PROJECT_VERSION}" --output ${PROJECT_BINARY_DIR}/regolith.1
-            $<TARGET_FILE:regolith>
-    DEPENDS regolith
+            --version-string "regolith ${PROJECT_VERSION}" --include ${PROJECT_BINARY_DIR}/man_commands.h2m
+            --output ${PROJECT_BINARY_DIR}/regolith.1 $<TARGET_FILE:regolith>
+    DEPENDS regolith ${PROJECT_SOURCE_DIR}/cmake/man_commands.cmake
     COMMENT "Writing the man page (help2man)")
   add_custom_target(regolith_man ALL DEPENDS ${PROJECT_BINARY_DIR}/regolith.1)
   install(FILES ${PROJECT_BINARY_DIR}/regolith.1 DESTINATION share/man/man1)

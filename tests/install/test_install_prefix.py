@@ -61,4 +61,7 @@ def test_an_installed_and_moved_prefix_runs_on_its_own(tmp_path):
     assert module.startswith(str(prefix)) and catalog.startswith(str(prefix)) and mode == "landslide"
     man = prefix / "share/man/man1/regolith.1"
     if shutil.which("help2man"):
-        assert "reproduce" in man.read_text()
+        # Every command and sub-command's help, not only the top level's.
+        text = man.read_text()
+        for command in ("regolith reproduce", "regolith shape failure", "regolith theory survey"):
+            assert command in text, command
