@@ -15,8 +15,6 @@ std::filesystem::path executable_dir();
 /// EXE/../share/regolith/data (an installed prefix, and the build tree, where CMake links it);
 /// empty when neither is a folder.
 std::filesystem::path find_data_dir();
-/// The same, or an InputError saying where it looked.
-std::filesystem::path data_dir();
 
 /// The folder holding the `regolith` Python package: EXE/../lib/regolith/python (installed) or
 /// EXE/../python (the build tree); empty when neither exists.

@@ -143,22 +143,17 @@ void run_children(const std::vector<LuneCase>& cases, const BatchOptions& o) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.second).count();
     running.erase(it);
-    std::string failure;
-    const int outcome = case_outcome(status, c, o, &failure);
+    const int outcome = case_outcome(status);
     if (outcome == 0) {
       if (!o.quiet) fmt::print(stderr, "== {} finished ({:.0f} s wall)\n", c.name, wall);
     } else if (outcome == 3) {
       stopped = true;
       if (!o.quiet) fmt::print(stderr, "== {} stopped with a checkpoint\n", c.name);
     } else {
-      failures.push_back(failure);
+      failures.push_back(case_failure(c, o, outcome));
     }
   }
-  if (!failures.empty()) {
-    std::string text = failures.front();
-    for (std::size_t k = 1; k < failures.size(); ++k) text += "; " + failures[k];
-    throw InputError(text);
-  }
+  throw_if_failed(failures);
   if (stopped || stop_requested().load()) throw CLI::RuntimeError(3);
 }
 
@@ -185,15 +180,22 @@ pid_t start_case_process(const LuneCase& c, const BatchOptions& options, std::si
   return spawn(c, options, env);
 }
 
-int case_outcome(int status, const LuneCase& c, const BatchOptions& o, std::string* failure) {
-  if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3))
-    return WEXITSTATUS(status);
-  const std::string log = (o.work_dir / "logs" / (c.name + ".log")).string();
-  *failure = WIFEXITED(status)
-                 ? fmt::format("{} failed with exit status {} (see {})", c.name,
-                               WEXITSTATUS(status), log)
-                 : fmt::format("{} was killed by signal {} (see {})", c.name, WTERMSIG(status), log);
+int case_outcome(int status) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string case_failure(const LuneCase& c, const BatchOptions& o, int outcome) {
+  const std::string log = (o.work_dir / "logs" / (c.name + ".log")).string();
+  return outcome >= 128
+             ? fmt::format("{} was killed by signal {} (see {})", c.name, outcome - 128, log)
+             : fmt::format("{} failed with exit status {} (see {})", c.name, outcome, log);
+}
+
+void throw_if_failed(const std::vector<std::string>& failures) {
+  if (failures.empty()) return;
+  std::string text = failures.front();
+  for (std::size_t k = 1; k < failures.size(); ++k) text += "; " + failures[k];
+  throw InputError(text);
 }
 
 void run_lune_cases(const std::vector<LuneCase>& cases, const BatchOptions& options) {

@@ -45,9 +45,12 @@ void check_case_configs(const std::vector<LuneCase>& cases);
 /// Starts the case as a child `regolith` (settle or simulate, or --resume when its folder holds
 /// a run) on `threads` OpenMP threads, logging to work_dir/logs/NAME.log.
 pid_t start_case_process(const LuneCase& c, const BatchOptions& options, std::size_t threads);
-/// How a child that waitpid reported ended: 0 finished, 3 stopped with a checkpoint, else failed
-/// (then `failure` names the case, the exit status or signal, and the log).
-int case_outcome(int wait_status, const LuneCase& c, const BatchOptions& options,
-                 std::string* failure);
+/// How a child that waitpid reported ended: 0 finished, 3 stopped with a checkpoint, 128 + N
+/// killed by signal N, else its exit status (a failure; `regolith` exits with 0-4 only).
+int case_outcome(int wait_status);
+/// A failed outcome as a message naming the case, its exit status or signal, and its log.
+std::string case_failure(const LuneCase& c, const BatchOptions& options, int outcome);
+/// InputError listing the failures ("; "), when there are any.
+void throw_if_failed(const std::vector<std::string>& failures);
 
 }  // namespace regolith::app

@@ -154,10 +154,12 @@ void MpiWorld::run_cases(const std::vector<LuneCase>& cases, const BatchOptions&
       RunningCase running(cases[static_cast<std::size_t>(next)], o, threads, next);
       std::optional<int> status;
       while (!(status = running.poll())) pause_briefly();
-      std::string failure;
-      last = {next, case_outcome(*status, cases[static_cast<std::size_t>(next)], o, &failure)};
-      if (!failure.empty()) fmt::print(stderr, "regolith: rank {}: {}\n", rank_, failure);
+      last = {next, case_outcome(*status)};
+      if (last.outcome != 0 && last.outcome != 3)
+        fmt::print(stderr, "regolith: rank {}: {}\n", rank_,
+                   case_failure(cases[static_cast<std::size_t>(next)], o, last.outcome));
     }
+    MPI_Bcast(&verdict, 1, MPI_INT, 0, MPI_COMM_WORLD);  // rank 0's, once all cases are done
   } else {
     std::size_t next = 0;
     int retired = 0;
@@ -177,7 +179,7 @@ void MpiWorld::run_cases(const std::vector<LuneCase>& cases, const BatchOptions&
       }
       return no_case;
     };
-    auto record = [&](int index, int outcome, const std::string& failure) {
+    auto record = [&](int index, int outcome) {
       const LuneCase& c = cases[static_cast<std::size_t>(index)];
       if (outcome == 0) {
         if (!o.quiet) fmt::print(stderr, "== {} finished\n", c.name);
@@ -185,11 +187,7 @@ void MpiWorld::run_cases(const std::vector<LuneCase>& cases, const BatchOptions&
         stopping = true;
         if (!o.quiet) fmt::print(stderr, "== {} stopped with a checkpoint\n", c.name);
       } else {
-        failures.push_back(!failure.empty() ? failure
-                                            : fmt::format("{} failed (exit status {}; see {})",
-                                                          c.name, outcome,
-                                                          (o.work_dir / "logs" /
-                                                           (c.name + ".log")).string()));
+        failures.push_back(case_failure(c, o, outcome));
       }
     };
     bool own_done = false;
@@ -206,7 +204,7 @@ void MpiWorld::run_cases(const std::vector<LuneCase>& cases, const BatchOptions&
         Report report;
         MPI_Recv(&report, 2, MPI_INT, probe.MPI_SOURCE, tag_request, MPI_COMM_WORLD,
                  MPI_STATUS_IGNORE);
-        if (report.index != no_case) record(report.index, report.outcome, "");
+        if (report.index != no_case) record(report.index, report.outcome);
         const int k = take(probe.MPI_SOURCE);
         MPI_Send(&k, 1, MPI_INT, probe.MPI_SOURCE, tag_reply, MPI_COMM_WORLD);
         if (k == no_case) ++retired;
@@ -214,10 +212,7 @@ void MpiWorld::run_cases(const std::vector<LuneCase>& cases, const BatchOptions&
       }
       if (own) {
         if (const auto status = own->poll()) {
-          std::string failure;
-          const int index = own->index();
-          record(index, case_outcome(*status, cases[static_cast<std::size_t>(index)], o, &failure),
-                 failure);
+          record(own->index(), case_outcome(*status));
           own.reset();
           continue;
         }
@@ -227,14 +222,9 @@ void MpiWorld::run_cases(const std::vector<LuneCase>& cases, const BatchOptions&
     }
     if (stop_requested().load()) stopping = true;
     verdict = !failures.empty() ? 2 : stopping ? 3 : 0;
-    if (!failures.empty()) {
-      std::string text = failures.front();
-      for (std::size_t k = 1; k < failures.size(); ++k) text += "; " + failures[k];
-      MPI_Bcast(&verdict, 1, MPI_INT, 0, MPI_COMM_WORLD);
-      throw InputError(text);
-    }
+    MPI_Bcast(&verdict, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    throw_if_failed(failures);
   }
-  MPI_Bcast(&verdict, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (verdict == 0) return;
   throw CLI::RuntimeError(rank_ == 0 ? verdict : 0);
 }

@@ -144,18 +144,29 @@ shape::CellColumn column(const char* name, std::size_t n, Value value) {
   return c;
 }
 
-std::vector<shape::CellColumn> surface_columns(const shape::SurfaceModel& model, double spin) {
-  const std::size_t n = model.facets();
-  return {column("slope_deg", n,
-                 [&](std::size_t f) { return radians_to_degrees(model.load(f, spin).slope); }),
-          column("effective_acceleration_m_s2", n,
-                 [&](std::size_t f) { return norm(model.load(f, spin).acceleration); }),
-          column("normal_acceleration_m_s2", n,
-                 [&](std::size_t f) { return model.load(f, spin).normal; }),
-          column("tangential_acceleration_m_s2", n,
-                 [&](std::size_t f) { return model.load(f, spin).along; }),
-          column("geopotential_m2_s2", n,
-                 [&](std::size_t f) { return model.load(f, spin).geopotential; })};
+// The surface's per-facet quantities with their units: the VTK cells and the table's rows.
+struct SurfaceQuantity {
+  const char* name;
+  double (*value)(const shape::SurfaceLoad&);
+};
+const SurfaceQuantity surface_quantities[] = {
+    {"slope_deg", [](const shape::SurfaceLoad& l) { return radians_to_degrees(l.slope); }},
+    {"effective_acceleration_m_s2", [](const shape::SurfaceLoad& l) { return norm(l.acceleration); }},
+    {"normal_acceleration_m_s2", [](const shape::SurfaceLoad& l) { return l.normal; }},
+    {"tangential_acceleration_m_s2", [](const shape::SurfaceLoad& l) { return l.along; }},
+    {"geopotential_m2_s2", [](const shape::SurfaceLoad& l) { return l.geopotential; }}};
+
+std::vector<shape::SurfaceLoad> loads_at(const shape::SurfaceModel& model, double spin) {
+  std::vector<shape::SurfaceLoad> loads(model.facets());
+  for (std::size_t f = 0; f < loads.size(); ++f) loads[f] = model.load(f, spin);
+  return loads;
+}
+
+std::vector<shape::CellColumn> surface_columns(const std::vector<shape::SurfaceLoad>& loads) {
+  std::vector<shape::CellColumn> cells;
+  for (const SurfaceQuantity& q : surface_quantities)
+    cells.push_back(column(q.name, loads.size(), [&](std::size_t f) { return q.value(loads[f]); }));
+  return cells;
 }
 
 Record facet_place(const shape::SurfaceModel& model, std::size_t f) {
@@ -174,19 +185,14 @@ void run_surface(const ShapeOptions& o) {
   const LoadedShape s = load_shape(o);
   const shape::SurfaceModel model(s.mesh, o.density);
   const double theta = degrees_to_radians(o.friction_angle_deg);
+  const std::vector<shape::SurfaceLoad> loads = loads_at(model, spin);
   if (!o.vtk.empty())
-    io::write_file_atomically(o.vtk, shape::mesh_vtp(s.mesh, surface_columns(model, spin),
-                                                     "slope_deg"));
+    io::write_file_atomically(o.vtk, shape::mesh_vtp(s.mesh, surface_columns(loads), "slope_deg"));
   if (o.facets) {
     Record rows = Record::array();
     for (std::size_t f = 0; f < model.facets(); ++f) {
-      const shape::SurfaceLoad l = model.load(f, spin);
       Record r = facet_place(model, f);
-      r["slope_deg"] = radians_to_degrees(l.slope);
-      r["effective_acceleration_m_s2"] = norm(l.acceleration);
-      r["normal_acceleration_m_s2"] = l.normal;
-      r["tangential_acceleration_m_s2"] = l.along;
-      r["geopotential_m2_s2"] = l.geopotential;
+      for (const SurfaceQuantity& q : surface_quantities) r[q.name] = q.value(loads[f]);
       rows.push_back(r);
     }
     emit(rows, o.output);
@@ -196,7 +202,7 @@ void run_surface(const ShapeOptions& o) {
   double u_lo = std::numeric_limits<double>::infinity(), u_hi = -u_lo;
   double a_lo = u_lo, a_hi = -u_lo;
   for (std::size_t f = 0; f < model.facets(); ++f) {
-    const shape::SurfaceLoad l = model.load(f, spin);
+    const shape::SurfaceLoad& l = loads[f];
     const double w = model.area(f);
     area += w;
     mean_slope += w * l.slope;
@@ -245,7 +251,7 @@ void run_failure(const ShapeOptions& o) {
   if (spin > 0.0) spins.push_back(spin);
   const shape::BodyFailure body = shape::body_failure(model, failures, spins);
   if (!o.vtk.empty()) {
-    std::vector<shape::CellColumn> cells = surface_columns(model, spin);
+    std::vector<shape::CellColumn> cells = surface_columns(loads_at(model, spin));
     const std::size_t n = model.facets();
     cells.push_back(column("failure_spin_rad_s", n, [&](std::size_t f) { return failures[f].spin; }));
     cells.push_back(

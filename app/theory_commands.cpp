@@ -353,8 +353,8 @@ void run_survey(const SurveyOptions& o) {
   require_positive("--density", o.density, "kg/m^3");
   require_positive("--grain-size", o.grain_size, "m");
   if (o.catalog.empty())
-    throw InputError("no --catalog given and no shipped catalog found (set REGOLITH_DATA to "
-                     "regolith's data folder)");
+    throw InputError("no --catalog given and no shipped catalog found (REGOLITH_DATA unset or "
+                     "not a folder, and no ../share/regolith/data beside the binary)");
   io::CatalogFilter filter;
   filter.min_quality = io::QualityCode::parse(o.min_quality, "--min-quality");
   filter.include_period_limits = o.include_period_limits;

@@ -117,22 +117,7 @@ class PySimulation {
     const sim::EnergyLedger e = sim_->energy();
     py::dict d;
     d["time"] = e.time;
-    d["kinetic_translational"] = e.kinetic_translational;
-    d["kinetic_rotational"] = e.kinetic_rotational;
-    d["hertz"] = e.hertz;
-    d["cohesion"] = e.cohesion;
-    d["tangential_spring"] = e.tangential_spring;
-    d["rolling_spring"] = e.rolling_spring;
-    d["wall_elastic"] = e.wall_elastic;
-    d["field_potential"] = e.field_potential;
-    d["dissipated_normal_damping"] = e.dissipated_normal_damping;
-    d["dissipated_tangential_damping"] = e.dissipated_tangential_damping;
-    d["dissipated_sliding"] = e.dissipated_sliding;
-    d["dissipated_rolling"] = e.dissipated_rolling;
-    d["dissipated_wall_damping"] = e.dissipated_wall_damping;
-    d["dissipated_field"] = e.dissipated_field;
-    d["carried_off"] = e.carried_off;
-    d["supplied"] = e.supplied;
+    sim::for_each_ledger_entry(e, [&](const char* name, double v) { d[name] = v; });
     d["kinetic"] = e.kinetic();
     d["mechanical"] = e.mechanical();
     d["total"] = e.total();
@@ -145,14 +130,8 @@ class PySimulation {
 
  private:
   void require_finite() const {
-    const sim::ParticleState& s = sim_->state();
-    for (std::size_t i = 0; i < s.owned; ++i) {
-      const Vec3& x = s.position[i];
-      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
-        throw sim::RunDiverged("grain " + std::to_string(s.id[i]) +
-                               " has a non-finite position at step " +
-                               std::to_string(sim_->steps_taken()));
-    }
+    if (const auto bad = sim::nonfinite_grain(sim_->state()))
+      throw sim::RunDiverged(*bad + " at step " + std::to_string(sim_->steps_taken()));
   }
 
   io::RunSettings run_;

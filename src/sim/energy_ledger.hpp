@@ -41,4 +41,26 @@ struct EnergyLedger {
   double total() const { return mechanical() + dissipated() + carried_off - supplied; }
 };
 
+/// Calls f(name, value) for each of the ledger's entries (time and the derived sums left out),
+/// in energy.csv's order: for diagnoses that name an entry and for bindings that list them.
+template <class F>
+void for_each_ledger_entry(const EnergyLedger& e, F&& f) {
+  f("kinetic_translational", e.kinetic_translational);
+  f("kinetic_rotational", e.kinetic_rotational);
+  f("hertz", e.hertz);
+  f("cohesion", e.cohesion);
+  f("tangential_spring", e.tangential_spring);
+  f("rolling_spring", e.rolling_spring);
+  f("wall_elastic", e.wall_elastic);
+  f("field_potential", e.field_potential);
+  f("dissipated_normal_damping", e.dissipated_normal_damping);
+  f("dissipated_tangential_damping", e.dissipated_tangential_damping);
+  f("dissipated_sliding", e.dissipated_sliding);
+  f("dissipated_rolling", e.dissipated_rolling);
+  f("dissipated_wall_damping", e.dissipated_wall_damping);
+  f("dissipated_field", e.dissipated_field);
+  f("carried_off", e.carried_off);
+  f("supplied", e.supplied);
+}
+
 }  // namespace regolith::sim

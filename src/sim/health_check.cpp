@@ -10,27 +10,6 @@ namespace {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// The ledger's entries with their names, for a diagnosis that says which one went bad.
-template <class F>
-void for_each_entry(const EnergyLedger& e, F&& f) {
-  f("kinetic_translational", e.kinetic_translational);
-  f("kinetic_rotational", e.kinetic_rotational);
-  f("hertz", e.hertz);
-  f("cohesion", e.cohesion);
-  f("tangential_spring", e.tangential_spring);
-  f("rolling_spring", e.rolling_spring);
-  f("wall_elastic", e.wall_elastic);
-  f("field_potential", e.field_potential);
-  f("dissipated_normal_damping", e.dissipated_normal_damping);
-  f("dissipated_tangential_damping", e.dissipated_tangential_damping);
-  f("dissipated_sliding", e.dissipated_sliding);
-  f("dissipated_rolling", e.dissipated_rolling);
-  f("dissipated_wall_damping", e.dissipated_wall_damping);
-  f("dissipated_field", e.dissipated_field);
-  f("carried_off", e.carried_off);
-  f("supplied", e.supplied);
-}
-
 }  // namespace
 
 std::optional<std::string> nonfinite_grain(const ParticleState& s) {
@@ -51,7 +30,7 @@ HealthCheck::HealthCheck(const ParticleState& state, const EnergyLedger& start, 
                          double factor)
     : reference_total_(start.total()), factor_(factor) {
   double magnitudes = 0.0;
-  for_each_entry(start, [&](const char*, double v) {
+  for_each_ledger_entry(start, [&](const char*, double v) {
     if (std::isfinite(v)) magnitudes += std::abs(v);
   });
   double mobile_mass = 0.0;
@@ -65,7 +44,7 @@ std::optional<std::string> HealthCheck::diagnose(const ParticleState& state,
                                                  const EnergyLedger& now) const {
   if (auto grain = nonfinite_grain(state)) return grain;
   std::optional<std::string> bad;
-  for_each_entry(now, [&](const char* name, double v) {
+  for_each_ledger_entry(now, [&](const char* name, double v) {
     if (!bad && !std::isfinite(v)) bad = fmt::format("the energy ledger's {} is {}", name, v);
   });
   if (bad) return bad;
