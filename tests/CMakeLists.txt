@@ -78,38 +78,30 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
   set_tests_properties(vector_registers_clean PROPERTIES LABELS build)
 endif()
 
-# What regolith promises about a user's files (docs/files.md): the built program against every
-# case of issue 25, and a mutation fuzzer over every input reader (label safety).
+# A folder of pytest tests against the built program, as one CTest entry with a label.
+function(regolith_pytest name folder label timeout environment)
+  add_test(NAME ${name}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+    ENVIRONMENT "${environment}")
+endfunction()
+
 if(Python_EXECUTABLE)
-  add_test(NAME safety_cli
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/safety)
-  set_tests_properties(safety_cli PROPERTIES LABELS safety
-    ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
-endif()
-
-# `regolith reproduce` farmed over MPI ranks (label mpi): run by mpirun from pytest.
-if(Python_EXECUTABLE AND REGOLITH_MPI)
-  add_test(NAME mpi_reproduce
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
-  set_tests_properties(mpi_reproduce PROPERTIES LABELS mpi TIMEOUT 1200
-    ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>;REGOLITH_MPIRUN=${MPIEXEC_EXECUTABLE}")
-endif()
-
-# Stored outputs of four small runs a refactor must reproduce (label regression).
-if(Python_EXECUTABLE)
-  add_test(NAME regression_references
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/regression)
-  set_tests_properties(regression_references PROPERTIES LABELS regression
-    ENVIRONMENT "REGOLITH_CLI=$<TARGET_FILE:regolith>")
-endif()
-
-# An installed prefix, moved, runs on its own; `pip install .` builds an importable package
-# (label install).
-if(Python_EXECUTABLE AND REGOLITH_PYTHON)
-  add_test(NAME install_prefix
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install)
-  set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 1500
-    ENVIRONMENT "REGOLITH_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  # What regolith promises about a user's files (docs/files.md): the built program against
+  # every case of issue 25 (the mutation fuzzer over every input reader is below).
+  regolith_pytest(safety_cli safety safety 1500 "REGOLITH_CLI=$<TARGET_FILE:regolith>")
+  # Stored outputs of four small runs a refactor must reproduce.
+  regolith_pytest(regression_references regression regression 1500
+                  "REGOLITH_CLI=$<TARGET_FILE:regolith>")
+  if(REGOLITH_MPI)
+    # `regolith reproduce` farmed over MPI ranks, run by mpirun from pytest.
+    regolith_pytest(mpi_reproduce mpi mpi 1200
+                    "REGOLITH_CLI=$<TARGET_FILE:regolith>;REGOLITH_MPIRUN=${MPIEXEC_EXECUTABLE}")
+  endif()
+  if(REGOLITH_PYTHON)
+    # An installed prefix, moved, runs on its own; `pip install .` builds an importable package.
+    regolith_pytest(install_prefix install install 1500 "REGOLITH_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  endif()
 endif()
 
 add_executable(regolith_fuzz_inputs safety/fuzz_inputs.cpp)
