@@ -29,9 +29,9 @@ class CMakeBuild(build_ext):
         for name in os.listdir(built):
             if name.startswith("_regolith") and name.endswith(".so"):
                 shutil.copy2(os.path.join(built, name), self.get_ext_fullpath(ext.name))
-        data = os.path.join(target, "data")
-        shutil.rmtree(data, ignore_errors=True)
-        shutil.copytree(os.path.join(ROOT, "data"), data)
+        # Copied over what is there (setuptools' own build folder), nothing removed.
+        shutil.copytree(os.path.join(ROOT, "data"), os.path.join(target, "data"),
+                        dirs_exist_ok=True)
 
 
 setup(ext_modules=[Extension("regolith._regolith", sources=[])], cmdclass={"build_ext": CMakeBuild})

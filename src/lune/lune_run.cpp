@@ -1174,7 +1174,10 @@ DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) 
       fmt::print(stderr, "regolith: refusing {}\n", e.what());
       continue;
     }
-    if (options.on_folder_ready) options.on_folder_ready(folder.path());
+    if (options.on_folder_ready) {
+      folder.record("run.json");  // a folder an earlier version started does not list it yet
+      options.on_folder_ready(folder.path());
+    }
     return driver->resume(checkpoint, file.string());
   }
   throw InputError(fmt::format(
