@@ -70,6 +70,8 @@ def test_an_elastic_collision_keeps_its_energy_to_second_order_in_the_step(tmp_p
         sim.run()
         errors.append(abs(sim.energy()["total"] / e0 - 1))
         assert errors[-1] < fraction ** -2.0
+        # Equal and opposite pair forces: momentum (0 here; each grain's m v is 1.3e-3) kept to
+        # rounding.
         assert np.allclose((m[:, None] * sim.velocities).sum(axis=0), p0, atol=1e-18)
         assert sim.velocities[0, 0] < 0 < sim.velocities[1, 0]  # swapped
     assert errors[-1] < errors[0] / 10

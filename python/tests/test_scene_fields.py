@@ -47,16 +47,20 @@ def test_the_rotating_frame_adds_the_centrifugal_lift_at_the_equator(tmp_path):
     sim = one_grain(tmp_path, {"shell_gravity": BODY, "rotating_frame": frame})
     r = R1 + 0.05
     expected = (r * omega ** 2 - shell_g(r)) * sim.time  # at latitude 0: cos^2 = 1, sin = 0
+    # The net is a fifth of either term, so the grain's fall of ~0.1 mm (4e-5 of r) moves it by
+    # some 4e-4 relative over the 2 s: hence 1e-3.
     assert sim.velocities[0, 2] == pytest.approx(expected, rel=1e-3)
     # At 30 deg the centrifugal term also pushes towards the equator: -r w^2 sin cos along x.
     north = one_grain(tmp_path / "n", {"rotating_frame": frame}, x=R1 * math.radians(30.0))
     lat = math.radians(30.0)
-    assert north.velocities[0, 0] == pytest.approx(
+    assert north.velocities[0, 0] == pytest.approx(  # the same bound: the grain drifts as above
         -r * omega ** 2 * math.sin(lat) * math.cos(lat) * north.time, rel=1e-3)
 
 
 def test_drag_relaxes_the_velocity_exponentially(tmp_path):
     sim = one_grain(tmp_path, {"drag": {"relaxation_time": 0.5}}, velocity=(0.01, 0.0, 0.0))
+    # Drag is integrated at second order (docs/dem.md): (dt / tau)^2 = 4e-6 per relaxation time,
+    # four of them here, so 1e-5.
     assert sim.velocities[0, 0] == pytest.approx(0.01 * math.exp(-sim.time / 0.5), rel=1e-5)
 
 

@@ -25,7 +25,7 @@ def test_info_gives_the_indexed_volume_and_a_spin_unit(cli):
     info = json.loads(proc.stdout)
     assert info["facets"] == 768
     volume_km3 = float(index_row(ITOKAWA.name)["volume_km3"])
-    assert abs(info["volume_m3"] / 1e9 / volume_km3 - 1) < 1e-5
+    assert abs(info["volume_m3"] / 1e9 / volume_km3 - 1) < 1e-5  # the index has 6 digits
     # sqrt(G M / R^3) = sqrt(4 pi G rho / 3) for any shape: the spin unit depends on rho only.
     expected = (4.0 / 3.0 * 3.141592653589793 * 6.6743e-11 * 1900) ** 0.5
     assert abs(info["spin_unit_rad_s"] / expected - 1) < 1e-9
@@ -143,7 +143,8 @@ def test_surface_at_rest_agrees_with_the_cohesionless_failure_at_rest(cli, tmp_p
     assert len(slope) == 768
     for x, r in zip(slope, rows):
         assert abs(float(x) - float(r["slope_deg"])) <= 1e-10 * max(1.0, float(x))
-    # The normal and tangential parts make up the whole effective acceleration.
+    # The normal and tangential parts make up the whole effective acceleration (each read from
+    # 12-digit CSV: 1e-9).
     for r in rows[:50]:
         n, t = float(r["normal_acceleration_m_s2"]), float(r["tangential_acceleration_m_s2"])
         assert abs((n * n + t * t) ** 0.5 / float(r["effective_acceleration_m_s2"]) - 1) < 1e-9

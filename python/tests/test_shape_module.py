@@ -26,10 +26,12 @@ def test_arrays_have_one_row_per_facet_and_describe_a_closed_outward_mesh(itokaw
     for a in (itokawa.centroids, itokawa.normals):
         assert a.shape == (f, 3)
     assert np.allclose(np.linalg.norm(itokawa.normals, axis=1), 1.0, atol=1e-12)
-    # Divergence theorem: V = sum_f A_f (c_f . n_f) / 3 for a closed, outward mesh.
+    # Divergence theorem: V = sum_f A_f (c_f . n_f) / 3 for a closed, outward mesh, exact up to
+    # the sums' rounding (768 terms: 1e-12 is far above it).
     volume = np.sum(itokawa.areas * np.einsum("ij,ij->i", itokawa.centroids, itokawa.normals)) / 3
     assert abs(volume / itokawa.volume - 1) < 1e-12
-    # The spin frame puts the centre of mass at the origin.
+    # The spin frame puts the centre of mass at the origin (to rounding of km-sized coordinates:
+    # 1e-9 of the radius is some 1e-7 m).
     tri = itokawa.vertices[itokawa.triangles]
     tet = np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])) / 6
     centre = (tet[:, None] * tri.sum(axis=1) / 4).sum(axis=0) / tet.sum()
@@ -43,6 +45,7 @@ def test_surface_and_failure_equal_the_cli_rows(itokawa, cli):
          "--friction-angle", "30", "--facets", "--period", "12.132", "--format", "csv"],
         capture_output=True, text=True, check=True).stdout.splitlines()))
     failure = itokawa.failure(0.3, np.radians(30.0))
+    # The same code computes both; the CSV rounds to 12 significant digits: hence rtol 1e-10.
     spin = np.array([float(r["failure_spin_rad_s"]) for r in rows])
     assert np.allclose(failure["spin"], spin, rtol=1e-10)
     names = np.asarray(regolith.MODE_NAMES)[failure["mode_code"]]
@@ -54,6 +57,7 @@ def test_surface_and_failure_equal_the_cli_rows(itokawa, cli):
 
 
 def test_bond_number_is_the_sphere_theorys_at_the_equivalent_radius(itokawa):
+    # The same formula on both sides, evaluated in a different order: a few ulps.
     b = itokawa.bond_number(25.0, 0.01)
     assert abs(b / regolith.bond_number(25.0, 1900.0, 0.01, itokawa.equivalent_radius) - 1) < 1e-12
     assert abs(itokawa.bond_number(25.0, 0.01, grain_density=3800.0) / b - 0.5) < 1e-12

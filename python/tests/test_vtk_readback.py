@@ -84,4 +84,5 @@ def test_the_shape_mesh_reads_back_with_its_cells(cli, tmp_path):
     cells = data.GetCellData()
     slope = vtk_to_numpy(cells.GetArray("slope_deg"))
     table = list(csv.DictReader(open(rows)))
+    # The .vtp carries 17 digits, the CSV 12: hence rtol 1e-10.
     assert np.allclose(slope, [float(r["slope_deg"]) for r in table], rtol=1e-10, atol=0)
