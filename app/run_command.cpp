@@ -38,6 +38,7 @@ struct RunOptions {
   std::string scene;
   std::string out;
   std::string resume;
+  std::string from;  // a checkpoint regolith.Simulation wrote from this scene
   bool overwrite = false;
   bool quiet = false;
 };
@@ -65,21 +66,19 @@ struct Progress {
                                  series, reference_total, health_scale, list_builds)
 };
 
-std::string scene_identity(const fs::path& scene_file, const sim::ParticleState& bed) {
-  return io::content_hash(io::read_input_file(scene_file, "scene")) + "-" + io::bed_hash(bed);
-}
-
 class SceneRun {
  public:
   SceneRun(io::OutputFolder folder, io::Scene scene, const RunOptions& o)
       : folder_(std::move(folder)), settings_(scene.run), o_(o) {
     staging_ = folder_.path() / staging_name;
-    initial_bed_ = scene.setup.grains;
     sim_ = std::make_unique<sim::Simulation>(std::move(scene.setup));
   }
 
   // A new run: the staging folder starts empty, the first output and checkpoint come at once.
-  void start(const fs::path& scene_file) {
+  // From a checkpoint, the run continues that state (time, steps, contact histories) to the
+  // scene's duration; its first output is the checkpoint's state.
+  void start(const fs::path& scene_file, const std::string& identity,
+             const io::Checkpoint* from, const fs::path& from_file) {
     std::error_code ignored;
     if (fs::is_directory(fs::symlink_status(staging_, ignored))) {
       for (const auto& entry : fs::directory_iterator(staging_)) {
@@ -92,11 +91,18 @@ class SceneRun {
     json& partial = folder_.manifest()["partial"];
     partial = {{"run_id", progress_.run_id},
                {"scene", fs::absolute(scene_file).string()},
-               {"scene_identity", scene_identity(scene_file, initial_bed_)}};
+               {"scene_identity", identity}};
+    if (from) partial["from_checkpoint"] = fs::absolute(from_file).string();
     folder_.save();
+    if (from) sim_->restore(from->snapshot);
     // What made the output (run.json) and the scene as given: published with the rest.
     io::write_file_atomically(staging_ / "scene.toml", io::read_input_file(scene_file, "scene"));
     open_record();
+    if (from) {
+      record_->set("started_from", {{"checkpoint", fs::absolute(from_file).string()},
+                                    {"time_s", sim_->time()},
+                                    {"steps", sim_->steps_taken()}});
+    }
     const sim::EnergyLedger start = sim_->energy();
     health_.emplace(sim_->state(), start, settings_.max_impact_speed);
     progress_.reference_total = start.total();
@@ -276,7 +282,6 @@ class SceneRun {
   std::int64_t builds_offset_ = 0;
   const RunOptions& o_;
   fs::path staging_;
-  sim::ParticleState initial_bed_;
   std::unique_ptr<sim::Simulation> sim_;
   Progress progress_;
   std::optional<sim::HealthCheck> health_;
@@ -294,22 +299,66 @@ void announce(const io::Scene& scene, std::size_t grains, const RunOptions& o) {
   fmt::print(stderr, "time step: {}\n", scene.run.time_step_reason);
 }
 
+// A checkpoint regolith.Simulation.save_checkpoint wrote from this very scene, short of its
+// duration; anything else is refused with what it is instead.
+io::Checkpoint start_checkpoint(const fs::path& file, const fs::path& scene_file,
+                                const std::string& identity, const io::Scene& scene) {
+  io::require_regular_file(file, "checkpoint");
+  io::Checkpoint checkpoint = io::read_checkpoint_file(file);
+  const auto& a = checkpoint.attachments;
+  if (a.count("run")) {
+    throw InputError(fmt::format("--from {}: a regolith run folder's own checkpoint; continue "
+                                 "that run with --resume DIR",
+                                 file.string()));
+  }
+  const auto written = a.find("scene_identity");
+  if (written == a.end()) {
+    throw InputError(fmt::format("--from {}: the checkpoint names no scene (it was not written "
+                                 "by regolith.Simulation.save_checkpoint)",
+                                 file.string()));
+  }
+  if (written->second != identity) {
+    const auto named = a.find("scene");
+    throw InputError(fmt::format(
+        "--from {}: written from another scene ({}), or {} (or its grains file) has changed "
+        "since",
+        file.string(), named == a.end() ? "unnamed" : named->second, scene_file.string()));
+  }
+  const double dt = scene.setup.options.time_step;
+  const auto total_steps = static_cast<std::size_t>(std::ceil(scene.run.duration / dt - 1e-9));
+  if (checkpoint.snapshot.steps >= total_steps) {
+    throw InputError(fmt::format(
+        "--from {}: the checkpoint is at t = {:.6g} s, not before the scene's run.duration = "
+        "{:.6g} s; nothing is left to run",
+        file.string(), checkpoint.snapshot.time, scene.run.duration));
+  }
+  return checkpoint;
+}
+
 int start_run(const RunOptions& o) {
   if (o.scene.empty() || o.out.empty()) throw InputError("give SCENE and --out DIR (or --resume DIR)");
   io::require_regular_file(o.scene, "scene");
   // Everything is checked before DIR is touched: the scene, then the folder.
   io::Scene scene = io::load_scene(o.scene);
+  const std::string identity = io::scene_identity(o.scene, scene.setup.grains);
+  std::optional<io::Checkpoint> from;
+  if (!o.from.empty()) {
+    from = start_checkpoint(o.from, o.scene, identity, scene);
+    scene.setup.grains = from->snapshot.grains;
+    scene.setup.grains.clear_ghosts();
+  }
   io::OutputFolder::check_new(o.out, "run", o.overwrite);
   announce(scene, scene.setup.grains.owned, o);
   io::OutputFolder folder = io::OutputFolder::claim(o.out, "run", o.overwrite);
   SceneRun run(std::move(folder), std::move(scene), o);
-  run.start(o.scene);
+  run.start(o.scene, identity, from ? &*from : nullptr, o.from);
   return run.loop();
 }
 
 int resume_run(const RunOptions& o) {
-  if (!o.scene.empty() || !o.out.empty()) {
-    throw InputError("--resume DIR takes no SCENE nor --out: the run's scene is in its manifest");
+  if (!o.scene.empty() || !o.out.empty() || !o.from.empty()) {
+    throw InputError(
+        "--resume DIR takes no SCENE, --out nor --from: the run's scene is in its manifest");
   }
   io::OutputFolder folder = io::OutputFolder::reopen(o.resume, "run");
   const json partial = folder.manifest().value("partial", json());
@@ -319,7 +368,7 @@ int resume_run(const RunOptions& o) {
   }
   const fs::path scene_file = partial.value("scene", "");
   io::Scene scene = io::load_scene(scene_file);
-  if (scene_identity(scene_file, scene.setup.grains) != partial.value("scene_identity", "")) {
+  if (io::scene_identity(scene_file, scene.setup.grains) != partial.value("scene_identity", "")) {
     throw InputError(fmt::format(
         "--resume {}: the scene {} (or its grains file) has changed since the run started; "
         "resuming it would mix two runs (start a new run instead)",
@@ -354,6 +403,9 @@ void add_run_command(CLI::App& app) {
   run->add_option("--resume", o->resume,
                   "Continue the interrupted run in this folder (stopped by SIGINT/SIGTERM or "
                   "killed), bit for bit");
+  run->add_option("--from", o->from,
+                  "Start from a checkpoint regolith.Simulation.save_checkpoint wrote from SCENE "
+                  "and run on to its run.duration");
   run->add_flag("--overwrite", o->overwrite,
                 "Replace the earlier run output in --out (only the files it wrote; once the new "
                 "run has completed)");

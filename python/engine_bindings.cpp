@@ -16,6 +16,7 @@
 
 #include "core/input_error.hpp"
 #include "io/checkpoint.hpp"
+#include "io/run_identity.hpp"
 #include "io/scene.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/lune_run.hpp"
@@ -33,11 +34,14 @@ class PySimulation {
   explicit PySimulation(const std::string& scene_path) {
     io::Scene scene = io::load_scene(scene_path);
     run_ = scene.run;
+    scene_path_ = std::filesystem::absolute(scene_path).string();
+    identity_ = io::scene_identity(scene_path, scene.setup.grains);
     sim_ = std::make_unique<sim::Simulation>(std::move(scene.setup));
   }
 
   void step(long long n) {
     if (n < 0) throw InputError("step(n): n must be >= 0");
+    require_no_views("step");
     py::gil_scoped_release unlocked;
     sim_->run(static_cast<std::size_t>(n));
     require_finite();
@@ -124,6 +128,56 @@ class PySimulation {
     return d;
   }
 
+  // Read-only arrays over the engine's own columns, in its order (no copy). Stepping may reorder
+  // or reallocate those columns, so the engine refuses to change while any of them is alive.
+  py::dict views(const py::object& self) {
+    const sim::ParticleState& s = sim_->state();
+    const std::size_t n = s.owned;
+    py::dict d;
+    auto keep = [&](const char* name, py::array a) {
+      a.attr("setflags")(py::arg("write") = false);
+      views_.append(py::weakref(a));
+      d[name] = a;
+    };
+    auto vectors = [&](const char* name, const std::vector<Vec3>& c) {
+      static_assert(sizeof(Vec3) == 3 * sizeof(double));
+      keep(name, py::array_t<double>({n, std::size_t{3}}, {sizeof(Vec3), sizeof(double)},
+                                     &c.data()->x, self));
+    };
+    auto scalars = [&](const char* name, const auto& c) {
+      using T = typename std::decay_t<decltype(c)>::value_type;
+      keep(name, py::array_t<T>({n}, {sizeof(T)}, c.data(), self));
+    };
+    scalars("ids", s.id);
+    vectors("positions", s.position);
+    vectors("velocities", s.velocity);
+    vectors("angular_velocities", s.angular_velocity);
+    vectors("forces", s.force);
+    vectors("torques", s.torque);
+    scalars("radii", s.radius);
+    scalars("masses", s.mass);
+    return d;
+  }
+
+  // The engine changes only when no view of it is alive (they would read moved memory).
+  void require_no_views(const char* what) {
+    py::list alive;
+    for (const py::handle w : views_) {
+      if (!w.cast<py::weakref>()().is_none()) alive.append(w);
+    }
+    views_ = alive;
+    if (!alive.empty()) {
+      throw std::runtime_error(std::string(what) + ": " + std::to_string(alive.size()) +
+                               " array(s) from views() are still alive; del them (or copy "
+                               "what you need) first");
+    }
+  }
+
+  void save_checkpoint(const std::string& path) const {
+    io::write_checkpoint(path, sim_->snapshot(),
+                         {{"scene", scene_path_}, {"scene_identity", identity_}});
+  }
+
   sim::Simulation& engine() { return *sim_; }
   const sim::Simulation& engine() const { return *sim_; }
   const io::RunSettings& settings() const { return run_; }
@@ -135,6 +189,9 @@ class PySimulation {
   }
 
   io::RunSettings run_;
+  std::string scene_path_;
+  std::string identity_;
+  py::list views_;  // weak references to the arrays views() handed out
   std::unique_ptr<sim::Simulation> sim_;
 };
 
@@ -148,8 +205,9 @@ void bind_engine(py::module_& m) {
   py::class_<PySimulation>(m, "Simulation", R"(The DEM engine, built from a scene file.
 
 Simulation(scene_path): the scene `regolith run` reads (TOML: grains, contact law, walls,
-gravity, time step; docs/dem.md), so a scene stepped here gives the CLI's bits. Arrays are
-copies in grain-id order (the engine keeps its own spatial order); SI units throughout.
+gravity, time step; docs/dem.md), so a scene stepped here gives the CLI's bits. The array
+properties are copies in grain-id order; views() gives the engine's memory itself, read-only, in
+its own (spatial) order. SI units throughout.
 regolith.write_scene() writes a scene from numpy arrays.)")
       .def(py::init<const std::string&>(), py::arg("scene_path"))
       .def("step", &PySimulation::step, py::arg("n") = 1,
@@ -201,14 +259,22 @@ regolith.write_scene() writes a scene from numpy arrays.)")
            "The energy ledger [J]: kinetic and stored terms, what each dissipation took, total")
       .def("snapshot", [](const PySimulation& s) { return s.engine().snapshot(); },
            "The state to restore() later (the same scene's Simulation)")
-      .def("restore", [](PySimulation& s, const sim::Snapshot& snap) { s.engine().restore(snap); },
-           py::arg("snapshot"), "Continue from a snapshot, bit for bit")
-      .def("save_checkpoint", [](const PySimulation& s, const std::string& path) {
-          io::write_checkpoint(path, s.engine().snapshot());
-        }, py::arg("path"), "Write the snapshot to a checkpoint file (atomically)")
+      .def("restore", [](PySimulation& s, const sim::Snapshot& snap) {
+          s.require_no_views("restore");
+          s.engine().restore(snap);
+        }, py::arg("snapshot"), "Continue from a snapshot, bit for bit")
+      .def("save_checkpoint", &PySimulation::save_checkpoint, py::arg("path"),
+           "Write the snapshot to a checkpoint file (atomically), naming this scene: "
+           "`regolith run SCENE --from PATH --out DIR` continues it to run.duration")
       .def("load_checkpoint", [](PySimulation& s, const std::string& path) {
+          s.require_no_views("load_checkpoint");
           s.engine().restore(io::read_checkpoint(path));
-        }, py::arg("path"), "Continue from a checkpoint file save_checkpoint wrote");
+        }, py::arg("path"), "Continue from a checkpoint file save_checkpoint wrote")
+      .def("views", [](py::object self) { return self.cast<PySimulation&>().views(self); },
+           R"(Read-only arrays over the engine's own memory, no copy: ids, positions [m],
+velocities [m/s], angular_velocities [rad/s], forces [N], torques [N m], radii [m], masses [kg],
+in the engine's order (spatial; `ids` says which grain each row is). step(), run(), restore()
+and load_checkpoint() refuse while any of them is alive: del them or copy first.)");
 
   m.def("run_lune", [](const std::string& target, bool resume, bool settle_only,
                         const std::string& out, bool quiet,

@@ -3,6 +3,7 @@ conserves energy in an elastic collision, snapshots and checkpoints continue bit
 bad input raises ValueError naming it."""
 
 import csv
+import json
 import pathlib
 import subprocess
 
@@ -150,3 +151,65 @@ def test_a_progress_callback_sees_the_run_and_can_stop_it(tmp_path):
         regolith.run_lune(str(out), resume=True, progress=fails, progress_interval=0.001)
     assert regolith.run_lune(str(out), resume=True) == "finished"
     assert (out / "summary.json").is_file()
+
+
+def test_a_python_checkpoint_is_continued_by_regolith_run_to_the_same_bits(cli, tmp_path):
+    scene = head_on(tmp_path / "scene", {"damping": "linear_dashpot", "normal_damping": 0.3},
+                    gravity=[0.0, -0.5, 0.0])
+    whole = subprocess.run([cli, "run", scene, "--out", tmp_path / "whole", "--quiet"],
+                           capture_output=True, text=True)
+    assert whole.returncode == 0, whole.stderr
+    sim = regolith.Simulation(scene)
+    sim.step(333)  # mid-collision: the contact history must travel in the checkpoint
+    ckpt = tmp_path / "py.ckpt"
+    sim.save_checkpoint(str(ckpt))
+    cont = subprocess.run([cli, "run", scene, "--from", ckpt, "--out", tmp_path / "cont",
+                           "--quiet"], capture_output=True, text=True)
+    assert cont.returncode == 0, cont.stderr
+    # The continued run ends where the uninterrupted one does, to the last bit (17 digits).
+    x0, v0 = last_grains(tmp_path / "whole")
+    x1, v1 = last_grains(tmp_path / "cont")
+    assert np.array_equal(x0, x1) and np.array_equal(v0, v1)
+    first = sorted((tmp_path / "cont").glob("grains_*.csv"))[0]
+    assert float(next(csv.DictReader(open(first)))["time_s"]) == sim.time
+    record = json.loads((tmp_path / "cont" / "run.json").read_text())
+    assert record["sessions"][0]["started_from"]["steps"] == 333
+
+
+def test_regolith_run_refuses_a_checkpoint_of_another_scene(cli, tmp_path):
+    scene = head_on(tmp_path / "a")
+    other = head_on(tmp_path / "b", duration=0.03)  # another run.duration: another scene
+    sim = regolith.Simulation(other)
+    sim.step(10)
+    sim.save_checkpoint(str(tmp_path / "b.ckpt"))
+    proc = subprocess.run([cli, "run", scene, "--from", tmp_path / "b.ckpt", "--out",
+                           tmp_path / "out"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "written from another scene" in proc.stderr
+    assert not (tmp_path / "out").exists()
+    done = regolith.Simulation(scene)
+    done.run()
+    done.save_checkpoint(str(tmp_path / "done.ckpt"))
+    proc = subprocess.run([cli, "run", scene, "--from", tmp_path / "done.ckpt", "--out",
+                           tmp_path / "out"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "nothing is left to run" in proc.stderr
+
+
+def test_views_read_the_engine_memory_and_keep_it_from_moving(tmp_path):
+    sim = regolith.Simulation(head_on(tmp_path / "s"))
+    sim.step(50)
+    v = sim.views()
+    order = np.argsort(v["ids"])
+    assert np.array_equal(v["positions"][order], sim.positions)
+    assert np.array_equal(v["velocities"][order], sim.velocities)
+    assert np.array_equal(v["masses"][order], sim.masses)
+    with pytest.raises(ValueError, match="read-only"):
+        v["positions"][0, 0] = 1.0
+    # A setter writes in place: the view sees it at once.
+    sim.velocities = np.zeros((3, 3))
+    assert not v["velocities"].any()
+    with pytest.raises(RuntimeError, match="still alive"):
+        sim.step()
+    x = v["positions"].copy()
+    del v
+    sim.step()  # no view left: the engine may move again
+    assert sim.steps == 51 and x.shape == (3, 3)

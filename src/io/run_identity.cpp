@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "io/input_file.hpp"
+
 namespace regolith::io {
 
 namespace {
@@ -56,6 +58,10 @@ std::string new_run_id() {
   std::random_device source;
   const std::uint64_t id = (static_cast<std::uint64_t>(source()) << 32) ^ source();
   return fmt::format("{:016x}", id);
+}
+
+std::string scene_identity(const std::filesystem::path& scene_file, const sim::ParticleState& bed) {
+  return content_hash(read_input_file(scene_file, "scene")) + "-" + bed_hash(bed);
 }
 
 }  // namespace regolith::io

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,11 @@ std::string content_hash(std::string_view bytes);
 /// content_hash of the grains' ids, positions, velocities, spins, radii, masses, fixed flags,
 /// materials and tags.
 std::string bed_hash(const sim::ParticleState& grains);
+
+/// A scene's identity: content_hash of the scene file's bytes, then bed_hash of its grains (so an
+/// edited scene or grains file reads as another scene). `regolith run` keeps it in the folder's
+/// manifest; regolith.Simulation writes it into its checkpoints for `regolith run --from`.
+std::string scene_identity(const std::filesystem::path& scene_file, const sim::ParticleState& bed);
 
 /// A fresh run id: 16 hex digits from the system's random source.
 std::string new_run_id();
