@@ -83,7 +83,7 @@ add_library(regolith_dem_io
   io/scene.cpp
   io/toml_reader.cpp
 )
-target_link_libraries(regolith_dem_io PUBLIC regolith_dem regolith_io regolith_scenario tomlplusplus::tomlplusplus PRIVATE regolith_warnings)
+target_link_libraries(regolith_dem_io PUBLIC regolith_dem regolith_io regolith_scenario regolith_sphere tomlplusplus::tomlplusplus PRIVATE regolith_warnings)
 
 # The asteroid lune scenario: shell gravity, rotating frame, lune walls.
 add_library(regolith_scenario
@@ -93,6 +93,15 @@ add_library(regolith_scenario
   scenario/shell_gravity.cpp
 )
 target_link_libraries(regolith_scenario PUBLIC regolith_dem PRIVATE regolith_warnings)
+
+# The full sphere: the body's shell gravity and rotating frame in Cartesian coordinates about
+# its centre, and a spherical core wall (no mapped box).
+add_library(regolith_sphere
+  sphere/body_spin.cpp
+  sphere/radial_shell_gravity.cpp
+  sphere/sphere_wall.cpp
+)
+target_link_libraries(regolith_sphere PUBLIC regolith_scenario PRIVATE regolith_warnings)
 
 # The lune run: its config, the bed's construction and measures, the staged protocol and driver.
 add_library(regolith_lune

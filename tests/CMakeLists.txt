@@ -43,6 +43,7 @@ add_executable(regolith_physics_tests
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp
+  physics/test_sphere_scenario.cpp
   physics/test_reorder.cpp
   physics/test_threads.cpp
   physics/test_touch_search.cpp
@@ -93,6 +94,11 @@ if(Python_EXECUTABLE)
   # Stored outputs of four small runs a refactor must reproduce.
   regolith_pytest(regression_references regression regression 1500
                   "REGOLITH_CLI=$<TARGET_FILE:regolith>")
+  if(REGOLITH_PYTHON)
+    # The full sphere's example, reduced: a cohesive shell spun up sheds at the equator.
+    regolith_pytest(sphere_example sphere sphere 1200
+                    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;REGOLITH_CLI=$<TARGET_FILE:regolith>")
+  endif()
   if(REGOLITH_MPI)
     # `regolith reproduce` farmed over MPI ranks, run by mpirun from pytest.
     regolith_pytest(mpi_reproduce mpi mpi 1200

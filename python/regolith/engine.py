@@ -50,15 +50,16 @@ def _column(name, value, n, width=None):
 
 def write_scene(folder, positions, radii, density=3200.0, velocities=None,
                 angular_velocities=None, fixed=None, *, run=None, contact=None, walls=None,
-                planes=(), gravity=None, fields=None):
+                planes=(), spheres=(), gravity=None, fields=None):
     """Write FOLDER/scene.toml and FOLDER/grains.csv; return the scene's path.
 
     positions (N, 3) [m]; radii (N,) [m]; density [kg/m^3], one value or (N,); velocities and
     angular_velocities (N, 3) [m/s, rad/s], default 0; fixed (N,) bool. run, contact, walls:
     dicts of the scene's [run], [contact] and [walls] keys (e.g. run={"duration": 0.01,
     "output_interval": 0.001, "max_impact_speed": 0.2}); planes: (point, normal) pairs [m] of
-    [[walls.plane]]; gravity: (3,) [m/s^2]; fields: {name: keys} of [fields.NAME] tables
-    (shell_gravity, rotating_frame, drag: docs/dem.md). Grain ids are 0..N-1 in the rows' order.
+    [[walls.plane]]; spheres: (centre, radius, side) triples [m] of [[walls.sphere]] (side
+    "outside": a core, "inside": a container); gravity: (3,) [m/s^2]; fields: {name: keys} of [fields.NAME] tables
+    (shell_gravity, rotating_frame, radial_gravity, body_spin, drag: docs/dem.md). Grain ids are 0..N-1 in the rows' order.
     ValueError names a wrong shape or a non-finite number; the engine checks the rest when the
     scene is loaded (unknown keys, ranges), naming the key.
     """
@@ -90,11 +91,14 @@ def write_scene(folder, positions, radii, density=3200.0, velocities=None,
         parts.append(_table("contact", contact))
     for name, keys in (fields or {}).items():
         parts.append(_table(f"fields.{name}", keys))
-    if walls or planes:
+    if walls or planes or spheres:
         parts.append(_table("walls", walls or {}))
     for point, normal in planes:
         parts.append("[[walls.plane]]\n" f"point = {_toml_value(list(map(float, point)))}\n"
                      f"normal = {_toml_value(list(map(float, normal)))}\n")
+    for centre, radius, side in spheres:
+        parts.append("[[walls.sphere]]\n" f"centre = {_toml_value(list(map(float, centre)))}\n"
+                     f"radius = {_toml_value(float(radius))}\nside = {_toml_value(str(side))}\n")
     parts.append(_table("grains", {"file": "grains.csv"}))
     scene = os.path.join(folder, "scene.toml")
     with open(scene, "w") as f:

@@ -32,7 +32,13 @@ class ExternalField {
   virtual double potential_energy(const sim::ParticleState& state, double time) const = 0;
   /// [W] power the field removes from the grains (a drag); 0 for conservative fields.
   virtual double dissipated_power(const sim::ParticleState& /*state*/) const { return 0.0; }
-  /// Whether dissipated_power can be other than 0 (the step then reads it at both ends).
+  /// [W] power a field that changes in time gives the grains beyond its potential's share (a
+  /// frame spun up: the spin's work); the ledger books it as supplied. 0 for a steady field.
+  virtual double supplied_power(const sim::ParticleState& /*state*/, double /*time*/) const {
+    return 0.0;
+  }
+  /// Whether dissipated_power or supplied_power can be other than 0 (the step then reads them
+  /// at both ends).
   virtual bool dissipates() const { return false; }
   virtual std::string describe() const = 0;
 };

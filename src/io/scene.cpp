@@ -19,6 +19,9 @@
 #include "neighbor/neighbor_list.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "scenario/shell_gravity.hpp"
+#include "sphere/body_spin.hpp"
+#include "sphere/radial_shell_gravity.hpp"
+#include "sphere/sphere_wall.hpp"
 #include "sim/time_step.hpp"
 
 namespace regolith::io {
@@ -128,23 +131,66 @@ void check_initial_overlaps(const sim::ParticleState& state, double tolerance,
 
 namespace {
 
+scenario::ShellBody read_shell_body(TomlReader& t, const char* name) {
+  scenario::ShellBody body{t.required_number("core_radius"), t.required_number("surface_radius"),
+                           t.required_number("grain_density"), t.number("filling_fraction", 1.0)};
+  try {
+    body.validate();
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}fields.{}: {}", t.where(), name, e.what()));
+  }
+  return body;
+}
+
+// [fields.body_spin]: the whole body's rotating frame (sphere/body_spin.hpp), a constant spin or
+// a linear spin-up to spin_max.
+std::unique_ptr<dynamics::ExternalField> read_body_spin(TomlReader t) {
+  sphere::BodySpinOptions o;
+  o.centre = t.vector("centre", {});
+  o.axis = t.vector("axis", {0.0, 0.0, 1.0});
+  if (!(norm(o.axis) > 0.0)) {
+    throw InputError(
+        fmt::format("{}{}: must be a non-zero vector", t.where("axis"), t.key_path("axis")));
+  }
+  const double spin = t.required_number("spin");
+  require_non_negative(t.where("spin") + t.key_path("spin"), spin, "rad/s");
+  const double rate = t.number("spin_rate", 0.0);
+  require_non_negative(t.where("spin_rate") + t.key_path("spin_rate"), rate, "rad/s^2");
+  const double spin_max = t.number("spin_max", rate > 0.0 ? 0.0 : spin);
+  if (rate > 0.0 && !(spin_max > spin)) {
+    throw InputError(fmt::format(
+        "{}{} = {}: a spin-up (spin_rate > 0) needs spin_max [rad/s] above spin = {}",
+        t.where("spin_max"), t.key_path("spin_max"), format_number(spin_max),
+        format_number(spin)));
+  }
+  o.centrifugal = t.boolean("centrifugal", true);
+  o.coriolis = t.boolean("coriolis", true);
+  o.euler = t.boolean("euler", true);
+  t.finish();
+  return std::make_unique<sphere::BodySpinField>(o, sphere::spin_ramp(spin, rate, spin_max),
+                                                 rate > 0.0);
+}
+
 // [fields.*]: the engine's fields beyond uniform gravity. Shell gravity and the rotating frame
 // are the lune's, in its mapped frame (scenario/: x along the meridian, latitude = x / R; z the
-// height above the core surface), so a scene can hold what a lune holds; drag is Stokes drag.
+// height above the core surface), so a scene can hold what a lune holds; radial_gravity and
+// body_spin are the same laws in plain Cartesian coordinates about the body's centre, for a
+// scene that holds the whole body (sphere/); drag is Stokes drag.
 void read_fields(TomlReader fields, sim::SimulationSetup& setup) {
   if (fields.has("shell_gravity")) {
     TomlReader t = fields.table("shell_gravity");
-    scenario::ShellBody body{t.required_number("core_radius"), t.required_number("surface_radius"),
-                             t.required_number("grain_density"),
-                             t.number("filling_fraction", 1.0)};
-    try {
-      body.validate();
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}fields.shell_gravity: {}", t.where(), e.what()));
-    }
+    const scenario::ShellBody body = read_shell_body(t, "shell_gravity");
     t.finish();
     setup.fields.push_back(std::make_unique<scenario::ShellGravityField>(body));
   }
+  if (fields.has("radial_gravity")) {
+    TomlReader t = fields.table("radial_gravity");
+    const scenario::ShellBody body = read_shell_body(t, "radial_gravity");
+    const Vec3 centre = t.vector("centre", {});
+    t.finish();
+    setup.fields.push_back(std::make_unique<sphere::RadialShellGravity>(body, centre));
+  }
+  if (fields.has("body_spin")) setup.fields.push_back(read_body_spin(fields.table("body_spin")));
   if (fields.has("rotating_frame")) {
     TomlReader t = fields.table("rotating_frame");
     scenario::RotatingFrameOptions o;
@@ -251,7 +297,8 @@ Scene load_scene(const std::filesystem::path& path) {
   TomlReader walls = top.table("walls");
   // With [[materials]] there is no contact.youngs_modulus for the walls to take: a wall left at
   // the default would be far softer than the grains against it, silently.
-  if (!setup.materials.empty() && walls.has("plane") && !walls.has("youngs_modulus") &&
+  if (!setup.materials.empty() && (walls.has("plane") || walls.has("sphere")) &&
+      !walls.has("youngs_modulus") &&
       !walls.has("normal_stiffness")) {
     throw InputError(fmt::format(
         "{}walls.youngs_modulus: with [[materials]], give the walls' own elastic constants "
@@ -272,6 +319,20 @@ Scene load_scene(const std::filesystem::path& path) {
     }
     plane.finish();
     setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(point, normal));
+  }
+  for (auto& sphere : walls.array_of_tables("sphere")) {
+    const Vec3 centre = sphere.vector("centre", {});
+    const double radius = sphere.required_number("radius");
+    require_positive(sphere.where("radius") + sphere.key_path("radius"), radius, "m");
+    const std::string side = sphere.string("side", "outside");
+    if (side != "outside" && side != "inside") {
+      throw InputError(fmt::format("{}{} = \"{}\": must be \"outside\" (a core, the grains "
+                                   "around it) or \"inside\" (a container)",
+                                   sphere.where("side"), sphere.key_path("side"), side));
+    }
+    sphere.finish();
+    setup.walls.push_back(std::make_unique<sphere::SphereWall>(
+        centre, radius, side == "outside" ? sphere::SphereSide::outside : sphere::SphereSide::inside));
   }
   walls.finish();
   w.validate(fmt::format("{}walls.", walls.where()));

@@ -754,7 +754,11 @@ void Simulation::step() {
   // Drag power at both ends of the step (trapezoid): the ledger stays second order, as the
   // trajectory is.
   double field_power = 0.0;
-  for (const auto& field : fields_) field_power += field->dissipated_power(s);
+  double supplied_power = 0.0;
+  for (const auto& field : fields_) {
+    field_power += field->dissipated_power(s);
+    supplied_power += field->supplied_power(s, time_);
+  }
   // The clock and the walls move to the step's end now: nothing before the blocks' finishing
   // (walls and fields, at t + dt) reads them, and a team need not wait for it to be done.
   time_ += dt;
@@ -792,7 +796,10 @@ void Simulation::step() {
 #pragma omp single
       {
         lap(phase_times_.neighbors);
-        for (const auto& field : fields_) field_power += field->dissipated_power(s);
+        for (const auto& field : fields_) {
+          field_power += field->dissipated_power(s);
+          supplied_power += field->supplied_power(s, time_);
+        }
         prepare_forces();
       }
     } else {
@@ -812,6 +819,7 @@ void Simulation::step() {
   dissipated_.dissipated_rolling += tally_.rolling_slip;
   dissipated_.dissipated_wall_damping += tally_.wall_damping;
   dissipated_.dissipated_field += 0.5 * field_power * dt;
+  dissipated_.supplied += 0.5 * supplied_power * dt;
   ++steps_;
 }
 
