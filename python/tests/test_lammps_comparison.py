@@ -13,8 +13,10 @@ Parameter mapping (LAMMPS 'units si'):
                                -> rolling_stiffness = k_roll R*^2 (LAMMPS' rolling displacement is
                                   R* times our angle, its torque R* times its pseudo-force),
                                   rolling_friction = mu_roll.
-  dmt E eta nu gamma           -> tensile_strength sigma with pi r^2 sigma = 4 pi gamma R*, i.e.
-                                  sigma = 2 gamma / r for equal radii.
+  dmt E eta nu gamma           -> surface_energy = gamma: the pull 4 pi gamma R* at any radii (the
+                                  DMT cases of unequal radii below); or, for equal radii,
+                                  tensile_strength sigma with pi r^2 sigma = 4 pi gamma R*, i.e.
+                                  sigma = 2 gamma / r (the paper's law, the other cohesive cases).
 LAMMPS puts spins into the slip velocity with the full radius: slip_lever = "radius" here.
 Facts of this LAMMPS build (29 Sep 2021 / 2022 Debian) that shape the comparison: it evaluates
 the dashpot with half-step velocities, so its dissipative results converge at first order in dt
@@ -40,9 +42,9 @@ NU = 0.25
 R_EFF = RADIUS / 2.0
 
 
-def geometry(angle_deg, gap=5e-7):
+def geometry(angle_deg, radius2=RADIUS, gap=5e-7):
     """Grain 2 lies at `angle_deg` from the x axis (in the x-z plane) as seen from grain 1."""
-    d = 2 * RADIUS + gap
+    d = RADIUS + radius2 + gap
     a = math.radians(angle_deg)
     return (-0.5 * d * math.cos(a), 0.0, -0.5 * d * math.sin(a)), \
            (0.5 * d * math.cos(a), 0.0, 0.5 * d * math.sin(a))
@@ -59,6 +61,13 @@ CASES = {
                                duration=0.006),
     "cohesive_sticks": dict(speed=0.02, angle=0.0, spin=0.0, friction=False, sigma=1000.0,
                             duration=0.02),
+    # DMT adhesion (surface_energy) between a 1 cm and a 5 mm grain: 4 pi gamma R*, where the
+    # paper's law would pull with 2 pi r1^2 r2^2 / (r1^2 + r2^2) sigma, 2.4 times as hard for
+    # the same pull between equal grains.
+    "dmt_unequal_separates": dict(speed=0.5, angle=0.0, spin=0.0, friction=False, sigma=0.0,
+                                  gamma=5.0, radius2=0.005, duration=0.006),
+    "dmt_unequal_sticks": dict(speed=0.02, angle=0.0, spin=0.0, friction=False, sigma=0.0,
+                               gamma=5.0, radius2=0.005, duration=0.02),
 }
 ETA = 0.3      # [kg/s] normal dashpot
 K_T = 2e4      # [N/m]
@@ -68,9 +77,12 @@ MU_ROLL = 0.1
 
 
 def lammps(case, dt, workdir):
-    (x1, y1, z1), (x2, y2, z2) = geometry(case["angle"])
+    radius2 = case.get("radius2", RADIUS)
+    (x1, y1, z1), (x2, y2, z2) = geometry(case["angle"], radius2)
     v = case["speed"]
-    if case["sigma"] > 0.0:
+    if case.get("gamma"):
+        normal = f"dmt {E} {ETA} {NU} {case['gamma']}"
+    elif case["sigma"] > 0.0:
         gamma = case["sigma"] * RADIUS / 2.0
         normal = f"dmt {E} {ETA} {NU} {gamma}"
     else:
@@ -88,6 +100,7 @@ create_box 1 box
 create_atoms 1 single {x1!r} {y1!r} {z1!r}
 create_atoms 1 single {x2!r} {y2!r} {z2!r}
 set group all diameter {2 * RADIUS} density {DENSITY}
+set atom 2 diameter {2 * radius2} density {DENSITY}
 velocity all set 0 0 0
 set atom 1 vx {0.5 * v}
 set atom 2 vx {-0.5 * v}
@@ -113,7 +126,8 @@ write_dump all custom final.txt id x y z vx vy vz omegax omegay omegaz modify so
 
 
 def ours(cli, case, dt, workdir):
-    (x1, y1, z1), (x2, y2, z2) = geometry(case["angle"])
+    radius2 = case.get("radius2", RADIUS)
+    (x1, y1, z1), (x2, y2, z2) = geometry(case["angle"], radius2)
     v = case["speed"]
     friction = case["friction"]
     scene = f"""[run]
@@ -127,6 +141,7 @@ normal_damping = {ETA}
 no_attraction = false
 slip_lever = "radius"
 tensile_strength = {case['sigma']}
+surface_energy = {case.get('gamma', 0.0)}
 tangential_stiffness = {K_T if friction else 0.0}
 friction = {MU if friction else 0.0}
 rolling_stiffness = {K_ROLL * R_EFF ** 2 if friction else 0.0}
@@ -140,7 +155,7 @@ density = {DENSITY}
 [[grains.grain]]
 position = [{x2!r}, {y2!r}, {z2!r}]
 velocity = [{-0.5 * v}, 0.0, 0.0]
-radius = {RADIUS}
+radius = {radius2}
 density = {DENSITY}
 """
     os.makedirs(workdir, exist_ok=True)
@@ -154,9 +169,9 @@ density = {DENSITY}
     return [[float(r[k]) for k in keys] for r in rows]
 
 
-def separated(state):
+def separated(state, radius2=RADIUS):
     d = math.dist(state[0][:3], state[1][:3])
-    return d > 2 * RADIUS
+    return d > RADIUS + radius2
 
 
 def difference(a, b, speed):
@@ -177,10 +192,12 @@ def test_same_outcome_as_lammps_and_converging_with_the_step(cli, tmp_path, name
     for dt in (1e-6, 5e-7):
         ref = lammps(case, dt, tmp_path / f"lmp_{dt}")
         mine = ours(cli, case, dt, tmp_path / f"ours_{dt}")
-        assert separated(mine) == separated(ref), f"{name}: stick/separate differ at dt={dt}"
+        r2 = case.get("radius2", RADIUS)
+        assert separated(mine, r2) == separated(ref, r2), \
+            f"{name}: stick/separate differ at dt={dt}"
         diffs.append(difference(mine, ref, case["speed"]))
-    if name == "cohesive_sticks":
-        assert not separated(mine)
+    if name.endswith("_sticks"):
+        assert not separated(mine, case.get("radius2", RADIUS))
         return  # a stuck pair rings on; its phase at the end is not an outcome to compare
     assert diffs[0] < 1e-3, f"{name}: difference {diffs[0]:.2e} at dt = 1e-6 s"
     # LAMMPS' half-step dashpot makes it first order: the gap must close as dt halves (unless

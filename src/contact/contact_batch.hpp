@@ -212,7 +212,7 @@ REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b
 template <class Law>
 void evaluate_batch(const Law& law, ContactBatch& b, double dt) {
   // Two loops rather than a select per pair: without cohesion the pull's division is dropped.
-  if (law.parameters->tensile_strength != 0.0)
+  if (law.parameters->cohesive())
     evaluate_pairs<true>(law, b, dt);
   else
     evaluate_pairs<false>(law, b, dt);

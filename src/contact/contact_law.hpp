@@ -55,8 +55,9 @@ struct ContactLaw {
 
   // Always inlined: the batch loop's clones for wider instruction sets (contact_batch.hpp) may
   // not otherwise inline a function compiled for the baseline, and a call stops vectorisation.
-  // Cohesive = false: the caller knows the tensile strength is zero, and the pull (a division
-  // per pair) is left out; the results are those of Cohesive = true, to the bit.
+  // Cohesive = false: the caller knows there is no cohesion (ContactParameters::cohesive), and
+  // the pull (a division per pair) is left out; the results are those of Cohesive = true, to
+  // the bit.
   template <bool Cohesive = true>
   [[gnu::always_inline]] PairForces evaluate(const PairKinematics& k, ContactHistory& history,
                                              double dt, ContactTally& tally) const {
@@ -87,8 +88,10 @@ struct ContactLaw {
     const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
     double f_elastic_damped = f_hertz + gamma * overlap_rate;
     if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
-    // A tensile strength of zero gives a pull of exactly +0 either way (radii are positive).
-    const double f_c = Cohesive ? cohesive_force(k.radius_i, k.radius_j, p.tensile_strength) : 0.0;
+    // No cohesion gives a pull of exactly +0 either way (radii are positive).
+    const double f_c = Cohesive ? cohesive_pull(k.radius_i, k.radius_j, r_eff, p.tensile_strength,
+                                                p.surface_energy)
+                                : 0.0;
     const double f_n = f_elastic_damped - f_c;
     const double f_limit = Limit == LimitForce::total ? std::abs(f_n) : f_hertz;
 

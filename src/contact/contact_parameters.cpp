@@ -25,6 +25,7 @@ void ContactParameters::validate(std::string_view prefix) const {
   require_non_negative(key(prefix, "normal_damping"), normal_damping, "kg/s");
   require_closed_interval(key(prefix, "restitution"), restitution, 1e-6, 1.0);
   require_non_negative(key(prefix, "tensile_strength"), tensile_strength, "Pa");
+  require_non_negative(key(prefix, "surface_energy"), surface_energy, "J/m^2");
   require_non_negative(key(prefix, "tangential_stiffness"), tangential_stiffness, "N/m");
   require_non_negative(key(prefix, "tangential_damping"), tangential_damping, "kg/s");
   require_non_negative(key(prefix, "friction"), friction);

@@ -40,6 +40,7 @@ struct ContactParameters {
   double normal_damping = 0.0;        ///< gamma_n [kg/s] for the linear dashpot
   double restitution = 1.0;           ///< e in (0, 1] for constant_restitution
   double tensile_strength = 0.0;      ///< sigma_yy [Pa], contact tensile strength (cohesion)
+  double surface_energy = 0.0;        ///< gamma [J/m^2], DMT adhesion 4 pi gamma R* (cohesion.hpp)
   double tangential_stiffness = 0.0;  ///< k_t [N/m]
   double tangential_damping = 0.0;    ///< gamma_t [kg/s]
   double friction = 0.0;              ///< mu >= 0
@@ -49,6 +50,7 @@ struct ContactParameters {
   bool no_attraction = true;  ///< clamp elastic+dashpot >= 0 (no spurious dashpot pull)
   SlipLever slip_lever = SlipLever::contact_point;
 
+  bool cohesive() const { return tensile_strength != 0.0 || surface_energy != 0.0; }
   /// Throws InputError naming `prefix` + the field for a value outside its range.
   void validate(std::string_view prefix = "contact.") const;
 };

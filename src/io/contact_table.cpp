@@ -30,6 +30,7 @@ contact::ContactParameters read_contact_table(TomlReader& contact, contact::Cont
   p.normal_damping = contact.number("normal_damping", p.normal_damping);
   p.restitution = contact.number("restitution", p.restitution);
   p.tensile_strength = contact.number("tensile_strength", p.tensile_strength);
+  p.surface_energy = contact.number("surface_energy", p.surface_energy);
   p.tangential_stiffness = contact.number("tangential_stiffness", p.tangential_stiffness);
   p.tangential_damping = contact.number("tangential_damping", p.tangential_damping);
   p.friction = contact.number("friction", p.friction);
@@ -48,21 +49,25 @@ contact::ContactParameters read_contact_table(TomlReader& contact, contact::Cont
 }
 
 toml::table contact_table(const contact::ContactParameters& p) {
-  return toml::table{{"youngs_modulus", p.youngs_modulus},
-                     {"poisson_ratio", p.poisson_ratio},
-                     {"normal_stiffness", p.normal_stiffness},
-                     {"damping", damping_name(p.damping)},
-                     {"normal_damping", p.normal_damping},
-                     {"restitution", p.restitution},
-                     {"tensile_strength", p.tensile_strength},
-                     {"tangential_stiffness", p.tangential_stiffness},
-                     {"tangential_damping", p.tangential_damping},
-                     {"friction", p.friction},
-                     {"rolling_stiffness", p.rolling_stiffness},
-                     {"rolling_friction", p.rolling_friction},
-                     {"limit_force", limit_name(p.limit_force)},
-                     {"no_attraction", p.no_attraction},
-                     {"slip_lever", lever_name(p.slip_lever)}};
+  toml::table t{{"youngs_modulus", p.youngs_modulus},
+                {"poisson_ratio", p.poisson_ratio},
+                {"normal_stiffness", p.normal_stiffness},
+                {"damping", damping_name(p.damping)},
+                {"normal_damping", p.normal_damping},
+                {"restitution", p.restitution},
+                {"tensile_strength", p.tensile_strength},
+                {"tangential_stiffness", p.tangential_stiffness},
+                {"tangential_damping", p.tangential_damping},
+                {"friction", p.friction},
+                {"rolling_stiffness", p.rolling_stiffness},
+                {"rolling_friction", p.rolling_friction},
+                {"limit_force", limit_name(p.limit_force)},
+                {"no_attraction", p.no_attraction},
+                {"slip_lever", lever_name(p.slip_lever)}};
+  // Written only when used: a config resolved before DMT adhesion existed then reads as this
+  // version's own, and a run it started resumes (lune/lune_run.cpp compares the two).
+  if (p.surface_energy != 0.0) t.insert("surface_energy", p.surface_energy);
+  return t;
 }
 
 }  // namespace regolith::io

@@ -54,7 +54,7 @@ TimeStepChoice choose_time_step(const ParticleState& state, const contact::Conta
   limits.push_back(
       {2.87 * std::pow(m_eff * m_eff / (r_eff * e_from_kn * e_from_kn * max_impact_speed), 0.2),
        fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
-  const double f_c = contact::cohesive_force(r, r, p.tensile_strength);
+  const double f_c = contact::cohesive_pull(r, r, 0.5 * r, p.tensile_strength, p.surface_energy);
   if (f_c > 0.0) {
     limits.push_back({contact::loaded_contact_period(kn, f_c, m_eff),
                       fmt::format("cohesive contact at rest (overlap {:.3g} m)",
