@@ -13,7 +13,7 @@ namespace {
 // order.
 template <class Visit>
 void for_each_touching_pair(const sim::Simulation& simulation, Visit&& visit) {
-  const sim::ParticleState& s = simulation.state();
+  const state::ParticleState& s = simulation.state();
   const auto& list = simulation.neighbors();
   for (std::size_t i = 0; i < s.owned; ++i) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
@@ -32,7 +32,7 @@ double bed_modulus(const contact::ContactParameters& p) {
 }
 
 // The settled bed after 10 steps of the workload: its list built, its contacts' springs loaded.
-std::unique_ptr<sim::Simulation> stepped_bed(const sim::ParticleState& bed, const BedBox& box) {
+std::unique_ptr<sim::Simulation> stepped_bed(const state::ParticleState& bed, const BedBox& box) {
   auto sim = make_bed_simulation(bed, box, false, 1);
   sim->run(10);
   return sim;
@@ -40,7 +40,7 @@ std::unique_ptr<sim::Simulation> stepped_bed(const sim::ParticleState& bed, cons
 
 ContactPass contact_pass_of(const sim::Simulation& simulation,
                             const contact::ContactParameters& p) {
-  const sim::ParticleState& s = simulation.state();
+  const state::ParticleState& s = simulation.state();
   const auto& list = simulation.neighbors();
   ContactPass out;
   out.position = s.position;
@@ -65,7 +65,7 @@ ContactPass contact_pass_of(const sim::Simulation& simulation,
 }  // namespace
 
 ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p) {
-  const sim::ParticleState& s = simulation.state();
+  const state::ParticleState& s = simulation.state();
   const auto& list = simulation.neighbors();
   const double e_star = bed_modulus(p);
   ContactList out;
@@ -83,7 +83,7 @@ ContactList touching_pairs(const sim::Simulation& simulation, const contact::Con
   return out;
 }
 
-ContactPass bed_contact_pass(const sim::ParticleState& bed, const BedBox& box) {
+ContactPass bed_contact_pass(const state::ParticleState& bed, const BedBox& box) {
   return contact_pass_of(*stepped_bed(bed, box), bed_contact());
 }
 
@@ -122,7 +122,7 @@ double contact_pass(const BedLaw& law, ContactPass& pass, double dt) {
   return tally.hertz_energy + tally.sliding;
 }
 
-ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box) {
+ContactList bed_contacts(const state::ParticleState& bed, const BedBox& box) {
   return touching_pairs(*stepped_bed(bed, box), bed_contact());
 }
 

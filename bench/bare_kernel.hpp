@@ -32,7 +32,7 @@ struct ContactList {
 ContactList touching_pairs(const sim::Simulation& simulation, const contact::ContactParameters& p);
 
 /// The settled bed's touching pairs after 10 steps of the workload (bench/bed_workload.hpp).
-ContactList bed_contacts(const sim::ParticleState& bed, const BedBox& box);
+ContactList bed_contacts(const state::ParticleState& bed, const BedBox& box);
 
 /// One pass of `law` over every pair (histories updated as in a step); returns a checksum of the
 /// forces so the compiler cannot drop the work.
@@ -54,7 +54,7 @@ struct ContactPass {
 };
 
 /// The settled bed's contact pass after 10 steps of the workload (like bed_contacts).
-ContactPass bed_contact_pass(const sim::ParticleState& bed, const BedBox& box);
+ContactPass bed_contact_pass(const state::ParticleState& bed, const BedBox& box);
 
 /// One contact-force pass (forces zeroed first, histories updated as in a step); returns a
 /// checksum of its tally (the forces stay in `pass`).

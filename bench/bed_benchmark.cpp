@@ -73,7 +73,7 @@ bench::PinnedToCpu pinned_if_alone(int threads, int cpu = one_thread_cpu) {
   return bench::PinnedToCpu(threads == 1 ? cpu : -1);
 }
 
-Timing time_steps(const sim::ParticleState& grains, const bench::BedBox& box, std::size_t steps,
+Timing time_steps(const state::ParticleState& grains, const bench::BedBox& box, std::size_t steps,
                   int threads, int cpu = one_thread_cpu) {
   const auto pin = pinned_if_alone(threads, cpu);
   auto sim = bench::make_bed_simulation(grains, box, false, threads, reorder_interval);
@@ -93,7 +93,7 @@ struct RepeatedTiming {
   Timing last;  // the last repeat's, for its counts
 };
 
-RepeatedTiming repeated_timing(const sim::ParticleState& grains, const bench::BedBox& box,
+RepeatedTiming repeated_timing(const state::ParticleState& grains, const bench::BedBox& box,
                                std::size_t steps, int threads, int repeats) {
   std::vector<double> rates;
   Timing last{};
@@ -106,7 +106,7 @@ RepeatedTiming repeated_timing(const sim::ParticleState& grains, const bench::Be
 
 // Each CPU's speed on one thread (at most eight of them, and one_thread_cpu), the bed timed on
 // each in turn, `rounds` times: shows whether the cores ran alike during the benchmark.
-void probe_cpus(const sim::ParticleState& bed, const bench::BedBox& box, int rounds,
+void probe_cpus(const state::ParticleState& bed, const bench::BedBox& box, int rounds,
                 const char* when) {
   std::vector<int> cpus = bench::allowed_cpus();
   if (cpus.size() > 8) cpus.resize(8);
@@ -151,7 +151,7 @@ double resident_bytes() {
   return -1.0;
 }
 
-void breakdown(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
+void breakdown(const state::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
                int threads) {
   const auto pin = pinned_if_alone(threads);
   auto timed = bench::make_bed_simulation(bed, box, true, threads, reorder_interval);
@@ -194,7 +194,7 @@ struct KernelRatios {
   double kernel, pass;  // [s per step of the bed], medians
 };
 
-KernelRatios kernel_ratios(const sim::ParticleState& bed, const bench::BedBox& box,
+KernelRatios kernel_ratios(const state::ParticleState& bed, const bench::BedBox& box,
                            std::size_t steps, int rounds) {
   bench::ContactList contacts = bench::bed_contacts(bed, box);
   bench::ContactPass pass = bench::bed_contact_pass(bed, box);
@@ -231,7 +231,7 @@ std::string rates_per_round(const std::vector<double>& rates, const std::vector<
 
 // The bed's grains in another order, every column moved together (ParticleState::permute),
 // numbered anew in that order, as a file another program wrote would number them.
-sim::ParticleState in_order(sim::ParticleState bed, const std::vector<std::uint32_t>& order) {
+state::ParticleState in_order(state::ParticleState bed, const std::vector<std::uint32_t>& order) {
   bed.permute(order);
   std::iota(bed.id.begin(), bed.id.end(), std::uint64_t{0});
   return bed;
@@ -240,7 +240,7 @@ sim::ParticleState in_order(sim::ParticleState bed, const std::vector<std::uint3
 // Three orders a user's file may list a bed in: as settled here (sorted along x), layered by
 // height (layers one mean diameter thick, each along y then x: how a bed poured from a lattice
 // filled layer by layer is numbered, as by LAMMPS' create_atoms), and shuffled (seeded).
-std::vector<std::pair<std::string, sim::ParticleState>> bed_orders(const sim::ParticleState& bed) {
+std::vector<std::pair<std::string, state::ParticleState>> bed_orders(const state::ParticleState& bed) {
   const std::size_t n = bed.owned;
   std::vector<std::uint32_t> identity(n);
   std::iota(identity.begin(), identity.end(), 0u);
@@ -264,7 +264,7 @@ std::vector<std::pair<std::string, sim::ParticleState>> bed_orders(const sim::Pa
 // (`reorder_interval`, so the first step sorts it) and without it (the order kept, as the
 // engine ran every scene before the drivers sorted them): rates and their ratio to the first
 // order's, from rounds that time every case in turn.
-void time_orders(const sim::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
+void time_orders(const state::ParticleState& bed, const bench::BedBox& box, std::size_t steps,
                  const std::vector<int>& threads, int repeats,
                  const std::filesystem::path& shuffled_csv) {
   const auto orders = bed_orders(bed);
@@ -329,7 +329,7 @@ class BusyNeighbour {
 // each for `seconds` of wall clock from its start (what a user's run sees, the team's first
 // second included), none pinned: rates, their ratio to one thread in the same round, and the
 // default's team at the end.
-void time_beside_busy_core(const sim::ParticleState& bed, const bench::BedBox& box,
+void time_beside_busy_core(const state::ParticleState& bed, const bench::BedBox& box,
                            double seconds, int busy_cpu, int repeats) {
   const BusyNeighbour busy(busy_cpu);
   if (!busy.running()) {
@@ -451,13 +451,13 @@ int run_benchmark(int argc, char** argv) {
       grains, bench::bed_length, bench::time_step, steps, repeats, omp_get_max_threads(),
       reorder_interval,
       one_thread_cpu >= 0 ? fmt::format("on CPU {}", one_thread_cpu) : std::string("not pinned"));
-  sim::ParticleState first_bed;
+  state::ParticleState first_bed;
   double one_thread_rate = 0.0;
   nlohmann::json summary = nlohmann::json::object();
   for (const double width : widths) {
     const bench::BedBox box{bench::bed_length, width};
     const auto csv = std::filesystem::path(out) / fmt::format("bed_{}.csv", width);
-    const sim::ParticleState bed = reuse_beds && std::filesystem::exists(csv)
+    const state::ParticleState bed = reuse_beds && std::filesystem::exists(csv)
                                        ? bench::read_bed(csv)
                                        : bench::settled_bed(grains, box, csv);
     if (bed.owned != grains) {
@@ -511,7 +511,7 @@ int run_benchmark(int argc, char** argv) {
                           busy_seconds, bench::allowed_cpus().front(), repeats);
   if (moving && first_bed.owned > 0) {
     const bench::BedBox box{bench::bed_length, widths.front()};
-    const sim::ParticleState stirred = bench::stirred_bed(first_bed);
+    const state::ParticleState stirred = bench::stirred_bed(first_bed);
     const std::size_t moving_steps = std::min<std::size_t>(steps, 3000);
     fmt::print("moving bed ({} m bed set sliding, {} steps):\n", widths.front(), moving_steps);
     double rate_1 = 0.0;

@@ -31,7 +31,7 @@ contact::ContactParameters bed_contact() {
   return p;
 }
 
-std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, const BedBox& box,
+std::unique_ptr<sim::Simulation> make_bed_simulation(state::ParticleState grains, const BedBox& box,
                                                      bool time_phases, int threads,
                                                      std::size_t reorder_interval) {
   sim::SimulationSetup setup;
@@ -53,13 +53,13 @@ std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, 
   return std::make_unique<sim::Simulation>(std::move(setup));
 }
 
-sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed) {
+state::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> diameter(0.02, 0.03), jitter(-0.1, 0.1);
   const double spacing = 0.0315;  // [m] > the largest diameter: no initial overlap
   const auto nx = static_cast<std::size_t>(box.length / spacing);
   const auto ny = static_cast<std::size_t>(box.width / spacing);
-  sim::ParticleState s;
+  state::ParticleState s;
   for (std::size_t k = 0; s.owned < n; ++k) {
     for (std::size_t j = 0; j < ny && s.owned < n; ++j) {
       for (std::size_t i = 0; i < nx && s.owned < n; ++i) {
@@ -72,12 +72,12 @@ sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed
   return s;
 }
 
-sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv) {
+state::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv) {
   auto sim = make_bed_simulation(poured_grains(n, box, 12345), box);
   std::fprintf(stderr, "settling %zu grains in a %g x %g m periodic box for 1 s...\n", n,
                box.length, box.width);
   while (sim->time() < 1.0) sim->run(1000);
-  sim::ParticleState settled = sim->state();
+  state::ParticleState settled = sim->state();
   settled.clear_ghosts();
   // Grains in order along the bed, numbered anew in that order (the CSV lists grains by id), so
   // the file and the bed read back from it are sorted along x.
@@ -86,7 +86,7 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return settled.position[a].x < settled.position[b].x;
   });
-  sim::ParticleState s;
+  state::ParticleState s;
   for (const std::size_t i : order) {
     s.add_grain(s.owned, settled.position[i], {}, {}, settled.radius[i], 3200.0, false);
   }
@@ -94,7 +94,7 @@ sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::file
   return s;
 }
 
-sim::ParticleState read_bed(const std::filesystem::path& csv) {
+state::ParticleState read_bed(const std::filesystem::path& csv) {
   std::ifstream in(csv);
   if (!in) throw InputError(fmt::format("{}: cannot open the bed", csv.string()));
   io::CsvReader reader(in, csv.string());
@@ -106,7 +106,7 @@ sim::ParticleState read_bed(const std::filesystem::path& csv) {
     if (!c) throw InputError(fmt::format("{}: the bed has no '{}' column", csv.string(), names[k]));
     col[k] = *c;
   }
-  sim::ParticleState s;
+  state::ParticleState s;
   while (auto row = reader.next()) {
     double value[5];
     for (std::size_t k = 0; k < 5; ++k) {
@@ -125,9 +125,9 @@ sim::ParticleState read_bed(const std::filesystem::path& csv) {
   return s;
 }
 
-std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed, const BedBox& box,
+std::pair<state::ParticleState, BedBox> repeated_bed(const state::ParticleState& bed, const BedBox& box,
                                                    std::size_t copies) {
-  sim::ParticleState s;
+  state::ParticleState s;
   for (std::size_t c = 0; c < copies; ++c) {
     const Vec3 shift{0.0, static_cast<double>(c) * box.width, 0.0};
     for (std::size_t i = 0; i < bed.owned; ++i) {
@@ -137,7 +137,7 @@ std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed
   return {std::move(s), BedBox{box.length, static_cast<double>(copies) * box.width}};
 }
 
-sim::ParticleState stirred_bed(sim::ParticleState bed) {
+state::ParticleState stirred_bed(state::ParticleState bed) {
   for (std::size_t i = 0; i < bed.owned; ++i)
     bed.velocity[i] = {0.5 + 0.01 * static_cast<double>(i % 7), 0.2, 0.0};
   return bed;

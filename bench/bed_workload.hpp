@@ -31,30 +31,30 @@ contact::ContactParameters bed_contact();
 /// A simulation of `grains` in `box` (periodic in x and y, floor plane at z = 0, gravity), with
 /// `threads` OpenMP threads (0: the engine's default), re-ordering the grains every
 /// `reorder_interval` steps (0: never; SimulationOptions::reorder_interval).
-std::unique_ptr<sim::Simulation> make_bed_simulation(sim::ParticleState grains, const BedBox& box,
+std::unique_ptr<sim::Simulation> make_bed_simulation(state::ParticleState grains, const BedBox& box,
                                                      bool time_phases = false, int threads = 0,
                                                      std::size_t reorder_interval = 0);
 
 /// `n` grains on a loose lattice above the floor with random velocities (seeded).
-sim::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed);
+state::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned seed);
 
 /// Pours and settles `n` grains for 1 s of simulated time, zeroes their velocities and returns
 /// them; the bed is also written to `csv` (a grain CSV, for the LAMMPS run).
-sim::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv);
+state::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv);
 
 /// The bed settled_bed wrote to `csv`, read back bit for bit (the CSV holds 17 significant
 /// digits). Throws InputError naming the file and line when a column is missing or unreadable.
-sim::ParticleState read_bed(const std::filesystem::path& csv);
+state::ParticleState read_bed(const std::filesystem::path& csv);
 
 /// `copies` of a settled bed side by side across it (along y), in a box `copies` times wider:
 /// the bed of issue 4's scaling target, as thick and as dense as the original.
-std::pair<sim::ParticleState, BedBox> repeated_bed(const sim::ParticleState& bed, const BedBox& box,
+std::pair<state::ParticleState, BedBox> repeated_bed(const state::ParticleState& bed, const BedBox& box,
                                                    std::size_t copies);
 
 /// The settled bed set sliding: grain i given (0.5 + 0.01 (i mod 7), 0.2, 0) m/s, so the
 /// grains shear past each other and cross the periodic faces, and the neighbour list is rebuilt
 /// every few steps (every 6 on the 0.3 m bed): a bed that flows, as in a landslide, where the
 /// settled bed rebuilds about once in a thousand steps.
-sim::ParticleState stirred_bed(sim::ParticleState bed);
+state::ParticleState stirred_bed(state::ParticleState bed);
 
 }  // namespace regolith::bench

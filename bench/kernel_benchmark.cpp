@@ -18,8 +18,8 @@ using namespace regolith;
 
 // Google Benchmark calls a benchmark several times (to size it, and per repetition): each bed
 // is settled once.
-const sim::ParticleState& bed_of_width(const bench::BedBox& box) {
-  static std::map<double, sim::ParticleState> beds;
+const state::ParticleState& bed_of_width(const bench::BedBox& box) {
+  static std::map<double, state::ParticleState> beds;
   auto it = beds.find(box.width);
   if (it == beds.end()) {
     const auto csv = std::filesystem::temp_directory_path() / "regolith_kernel_bench_bed.csv";
@@ -45,7 +45,7 @@ void count_per_contact(benchmark::State& state, std::size_t contacts, std::size_
 // The law alone, on columns gathered once.
 void contact_kernel(benchmark::State& state) {
   const bench::BedBox box = box_of(state);
-  const sim::ParticleState& bed = bed_of_width(box);
+  const state::ParticleState& bed = bed_of_width(box);
   bench::ContactList contacts = bench::bed_contacts(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
   const bench::BedLaw law{&p, p.normal_damping};
@@ -59,7 +59,7 @@ void contact_kernel(benchmark::State& state) {
 // added back onto the grains.
 void contact_pass(benchmark::State& state) {
   const bench::BedBox box = box_of(state);
-  const sim::ParticleState& bed = bed_of_width(box);
+  const state::ParticleState& bed = bed_of_width(box);
   bench::ContactPass pass = bench::bed_contact_pass(bed, box);
   const contact::ContactParameters p = bench::bed_contact();
   const bench::BedLaw law{&p, p.normal_damping};

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     double worst_largest_ok = 0.0;  // over the cases: the N from which all are within 1 %
     for (const Case& c : cases) {
       const contact::ContactParameters& law = c.cohesive ? wet.run.contact : dry.run.contact;
-      sim::ParticleState probe;
+      state::ParticleState probe;
       probe.add_grain(0, {}, {}, {}, radius, density, false);
       probe.add_grain(1, {1, 0, 0}, {}, {}, radius, density, false);
       contact::WallParameters wall;

@@ -73,7 +73,7 @@ class PySimulation {
 
   // The owned grains in id order (the engine keeps them in its own, spatial order).
   std::vector<std::size_t> id_order() const {
-    const sim::ParticleState& s = sim_->state();
+    const state::ParticleState& s = sim_->state();
     std::vector<std::size_t> order(s.owned);
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
@@ -131,7 +131,7 @@ class PySimulation {
   // Read-only arrays over the engine's own columns, in its order (no copy). Stepping may reorder
   // or reallocate those columns, so the engine refuses to change while any of them is alive.
   py::dict views(const py::object& self) {
-    const sim::ParticleState& s = sim_->state();
+    const state::ParticleState& s = sim_->state();
     const std::size_t n = s.owned;
     py::dict d;
     auto keep = [&](const char* name, py::array a) {

@@ -54,17 +54,37 @@ add_library(regolith_io
 )
 target_link_libraries(regolith_io PUBLIC regolith_core nlohmann_json::nlohmann_json PRIVATE regolith_warnings)
 
-add_library(regolith_dem
+# The DEM engine, one library per layer, each linking only the layers below it
+# (tests/build/check_layers.py fails on an include that reaches upward):
+#   state (the grains' columns) <- contact (the law), dynamics (walls, fields)
+#   <- neighbor (the list and its histories) <- sim (the integrator, the step's loops).
+add_library(regolith_state
+  state/particle_state.cpp
+)
+target_link_libraries(regolith_state PUBLIC regolith_core PRIVATE regolith_warnings)
+
+add_library(regolith_contact
   contact/batch_gather.cpp
   contact/contact_parameters.cpp
   contact/normal_damping.cpp
+)
+target_link_libraries(regolith_contact PUBLIC regolith_core PRIVATE regolith_warnings)
+
+add_library(regolith_dynamics
   dynamics/external_field.cpp
   dynamics/stokes_drag.cpp
   dynamics/wall.cpp
+)
+target_link_libraries(regolith_dynamics PUBLIC regolith_state PRIVATE regolith_warnings)
+
+add_library(regolith_neighbor
   neighbor/neighbor_list.cpp
+)
+target_link_libraries(regolith_neighbor PUBLIC regolith_state regolith_contact PRIVATE OpenMP::OpenMP_CXX regolith_warnings)
+
+add_library(regolith_dem
   sim/health_check.cpp
   sim/leapfrog.cpp
-  sim/particle_state.cpp
   sim/simulation.cpp
   sim/spatial_order.cpp
   sim/free_cores.cpp
@@ -72,7 +92,7 @@ add_library(regolith_dem
   sim/touch_search.cpp
   sim/wall_contacts.cpp
 )
-target_link_libraries(regolith_dem PUBLIC regolith_core PRIVATE OpenMP::OpenMP_CXX regolith_warnings)
+target_link_libraries(regolith_dem PUBLIC regolith_contact regolith_dynamics regolith_neighbor PRIVATE OpenMP::OpenMP_CXX regolith_warnings)
 
 # Scene files and run outputs of the DEM engine.
 add_library(regolith_dem_io
@@ -92,7 +112,7 @@ add_library(regolith_scenario
   scenario/rotating_frame.cpp
   scenario/shell_gravity.cpp
 )
-target_link_libraries(regolith_scenario PUBLIC regolith_dem PRIVATE regolith_warnings)
+target_link_libraries(regolith_scenario PUBLIC regolith_dynamics PRIVATE regolith_warnings)
 
 # The full sphere: the body's shell gravity and rotating frame in Cartesian coordinates about
 # its centre, and a spherical core wall (no mapped box).

@@ -79,6 +79,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
   set_tests_properties(vector_registers_clean PROPERTIES LABELS build)
 endif()
 
+# The layers of src/CMakeLists.txt hold: no source includes a header of a library its own does
+# not link (label build).
+if(Python_EXECUTABLE)
+  add_test(NAME layers_hold
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build/check_layers.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layers_hold PROPERTIES LABELS build)
+endif()
+
 # A folder of pytest tests against the built program, as one CTest entry with a label.
 function(regolith_pytest name folder label timeout environment)
   add_test(NAME ${name}

@@ -32,12 +32,12 @@ REGOLITH_VECTOR_CLONES void add_weights(const double* mass, const std::uint8_t* 
 
 }  // namespace
 
-void UniformGravity::add_forces(const sim::ParticleState& state, double /*time*/, GrainRange grains,
+void UniformGravity::add_forces(const state::ParticleState& state, double /*time*/, GrainRange grains,
                                 std::vector<Vec3>& force) const {
   add_weights(state.mass.data(), state.fixed.data(), g_, force.data(), grains.begin, grains.end);
 }
 
-double UniformGravity::potential_energy(const sim::ParticleState& state, double /*time*/) const {
+double UniformGravity::potential_energy(const state::ParticleState& state, double /*time*/) const {
   double u = 0.0;
   for (std::size_t i = 0; i < state.owned; ++i) {
     if (!state.fixed[i]) u -= state.mass[i] * dot(g_, state.position[i]);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // External force fields act on each owned grain: uniform gravity here; the asteroid scenario adds
 // shell gravity and the rotating-frame forces. Velocity-dependent fields (Coriolis, drag) see the
@@ -26,15 +26,15 @@ class ExternalField {
   /// simulation calls it for disjoint ranges from several threads at once, so it writes only
   /// those grains' forces, changes nothing else, and reads no other grain's velocity (a
   /// finished range's grains get their closing kick meanwhile).
-  virtual void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
+  virtual void add_forces(const state::ParticleState& state, double time, GrainRange grains,
                           std::vector<Vec3>& force) const = 0;
   /// [J] potential energy of the owned grains in this field at `time` (0 if it has none).
-  virtual double potential_energy(const sim::ParticleState& state, double time) const = 0;
+  virtual double potential_energy(const state::ParticleState& state, double time) const = 0;
   /// [W] power the field removes from the grains (a drag); 0 for conservative fields.
-  virtual double dissipated_power(const sim::ParticleState& /*state*/) const { return 0.0; }
+  virtual double dissipated_power(const state::ParticleState& /*state*/) const { return 0.0; }
   /// [W] power a field that changes in time gives the grains beyond its potential's share (a
   /// frame spun up: the spin's work); the ledger books it as supplied. 0 for a steady field.
-  virtual double supplied_power(const sim::ParticleState& /*state*/, double /*time*/) const {
+  virtual double supplied_power(const state::ParticleState& /*state*/, double /*time*/) const {
     return 0.0;
   }
   /// Whether dissipated_power or supplied_power can be other than 0 (the step then reads them
@@ -47,9 +47,9 @@ class ExternalField {
 class UniformGravity final : public ExternalField {
  public:
   explicit UniformGravity(const Vec3& acceleration) : g_(acceleration) {}
-  void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
+  void add_forces(const state::ParticleState& state, double time, GrainRange grains,
                   std::vector<Vec3>& force) const override;
-  double potential_energy(const sim::ParticleState& state, double time) const override;
+  double potential_energy(const state::ParticleState& state, double time) const override;
   std::string describe() const override;
   const Vec3& acceleration() const { return g_; }
 

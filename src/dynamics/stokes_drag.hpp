@@ -12,13 +12,13 @@ class StokesDrag final : public ExternalField {
  public:
   /// `relaxation_time` tau [s] > 0.
   explicit StokesDrag(double relaxation_time);
-  void add_forces(const sim::ParticleState& state, double time, GrainRange grains,
+  void add_forces(const state::ParticleState& state, double time, GrainRange grains,
                   std::vector<Vec3>& force) const override;
-  double potential_energy(const sim::ParticleState& /*state*/, double /*time*/) const override {
+  double potential_energy(const state::ParticleState& /*state*/, double /*time*/) const override {
     return 0.0;
   }
   /// [W] sum of m v^2 / tau over the free grains.
-  double dissipated_power(const sim::ParticleState& state) const override;
+  double dissipated_power(const state::ParticleState& state) const override;
   bool dissipates() const override { return true; }
   std::string describe() const override;
   double relaxation_time() const { return tau_; }

@@ -38,7 +38,7 @@ std::string content_hash(std::string_view bytes) {
   return h.hex();
 }
 
-std::string bed_hash(const sim::ParticleState& g) {
+std::string bed_hash(const state::ParticleState& g) {
   Fnv1a h;
   const std::size_t n = g.owned;
   h.add(&n, sizeof n);
@@ -60,7 +60,7 @@ std::string new_run_id() {
   return fmt::format("{:016x}", id);
 }
 
-std::string scene_identity(const std::filesystem::path& scene_file, const sim::ParticleState& bed) {
+std::string scene_identity(const std::filesystem::path& scene_file, const state::ParticleState& bed) {
   return content_hash(read_input_file(scene_file, "scene")) + "-" + bed_hash(bed);
 }
 

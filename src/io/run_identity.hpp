@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // What makes a run folder one run's own: a random run id given at the start, and hashes of the
 // resolved config (or scene) and of the initial bed. Every checkpoint carries them; a resume
@@ -17,12 +17,12 @@ std::string content_hash(std::string_view bytes);
 
 /// content_hash of the grains' ids, positions, velocities, spins, radii, masses, fixed flags,
 /// materials and tags.
-std::string bed_hash(const sim::ParticleState& grains);
+std::string bed_hash(const state::ParticleState& grains);
 
 /// A scene's identity: content_hash of the scene file's bytes, then bed_hash of its grains (so an
 /// edited scene or grains file reads as another scene). `regolith run` keeps it in the folder's
 /// manifest; regolith.Simulation writes it into its checkpoints for `regolith run --from`.
-std::string scene_identity(const std::filesystem::path& scene_file, const sim::ParticleState& bed);
+std::string scene_identity(const std::filesystem::path& scene_file, const state::ParticleState& bed);
 
 /// A fresh run id: 16 hex digits from the system's random source.
 std::string new_run_id();

@@ -16,7 +16,7 @@
 
 namespace regolith::io {
 
-void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& s,
+void write_grain_csv(const std::filesystem::path& path, const state::ParticleState& s,
                      std::optional<double> time) {
   std::ostringstream out;  // written whole, then renamed into place
   out << grain_csv_header << ",time_s\n";
@@ -84,7 +84,7 @@ std::vector<T> first(const std::vector<T>& v, std::size_t n) {
 
 }  // namespace
 
-void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& s,
+void write_grain_vtp(const std::filesystem::path& path, const state::ParticleState& s,
                      const std::vector<GrainScalar>& extra) {
   static_assert(std::endian::native == std::endian::little, "the .vtp says LittleEndian");
   const std::size_t n = s.owned;

@@ -9,7 +9,7 @@
 #include "contact/contact_tally.hpp"
 #include "io/append_file.hpp"
 #include "sim/energy_ledger.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // Writers for a run's outputs: grain states as CSV and VTK PolyData (.vtp, with a .pvd series
 // for ParaView), the energy ledger and contact statistics as CSV. Every column names its unit.
@@ -21,7 +21,7 @@ namespace regolith::io {
 /// Grain states in the grain_csv_header layout (readable back as a scene's grains.file).
 /// `time` [s] is the simulated time of the state, written in every row's time_s column
 /// (empty when the state has none, e.g. a bed built for a benchmark).
-void write_grain_csv(const std::filesystem::path& path, const sim::ParticleState& state,
+void write_grain_csv(const std::filesystem::path& path, const state::ParticleState& state,
                      std::optional<double> time);
 
 /// A per-grain number for the .vtp files beyond the state itself (e.g. latitude_deg).
@@ -32,7 +32,7 @@ struct GrainScalar {
 
 /// Grain states as VTK XML PolyData: points with radius, velocity, angular velocity, fixed,
 /// material, id, tag and the `extra` arrays.
-void write_grain_vtp(const std::filesystem::path& path, const sim::ParticleState& state,
+void write_grain_vtp(const std::filesystem::path& path, const state::ParticleState& state,
                      const std::vector<GrainScalar>& extra = {});
 
 /// A ParaView time series (.pvd) of the .vtp files written so far.

@@ -107,7 +107,7 @@ std::vector<GrainInput> read_grain_csv(const std::filesystem::path& path) {
   return grains;
 }
 
-void check_initial_overlaps(const sim::ParticleState& state, double tolerance,
+void check_initial_overlaps(const state::ParticleState& state, double tolerance,
                             const std::vector<GrainInput>& inputs) {
   neighbor::NeighborList list(1e-12 + 1e-9 * (state.owned ? state.radius[0] : 1.0));
   list.update(state, true);

@@ -7,7 +7,7 @@
 
 namespace regolith::lune {
 
-void add_rough_floor(sim::ParticleState& grains, const LuneConfig& c, double length, double width,
+void add_rough_floor(state::ParticleState& grains, const LuneConfig& c, double length, double width,
                      RandomStream& random, std::uint64_t& next_id) {
   const double d_min = c.grains.diameter_min, d_max = c.grains.diameter_max;
   const auto across = std::max<std::size_t>(1, static_cast<std::size_t>(width / d_max));
@@ -24,7 +24,7 @@ void add_rough_floor(sim::ParticleState& grains, const LuneConfig& c, double len
   }
 }
 
-std::size_t add_loose_lattice(sim::ParticleState& grains, const LuneConfig& c, double length,
+std::size_t add_loose_lattice(state::ParticleState& grains, const LuneConfig& c, double length,
                               double width, double height, double gravity, RandomStream& random,
                               std::uint64_t& next_id) {
   const double d_min = c.grains.diameter_min, d_max = c.grains.diameter_max;
@@ -49,7 +49,7 @@ std::size_t add_loose_lattice(sim::ParticleState& grains, const LuneConfig& c, d
   return added;
 }
 
-sim::SimulationSetup calibration_setup(const sim::ParticleState& grains,
+sim::SimulationSetup calibration_setup(const state::ParticleState& grains,
                                        const contact::ContactParameters& contact, double dt) {
   sim::SimulationSetup setup;
   setup.grains = grains;

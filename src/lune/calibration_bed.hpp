@@ -8,7 +8,7 @@
 #include "core/random.hpp"
 #include "dynamics/external_field.hpp"
 #include "lune/lune_config.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 #include "sim/simulation.hpp"
 
 // The pieces the calibration tests (repose_angle, tensile_strength) build their beds from: a
@@ -19,7 +19,7 @@ namespace regolith::lune {
 
 /// One layer of fixed grains of the config's sizes on a grid of one largest diameter, over
 /// [0, length] x [0, width] at z = radius.
-void add_rough_floor(sim::ParticleState& grains, const LuneConfig& config, double length,
+void add_rough_floor(state::ParticleState& grains, const LuneConfig& config, double length,
                      double width, RandomStream& random, std::uint64_t& next_id);
 
 /// Free grains on a simple cubic lattice a little looser than touching (pitch 1.05 largest
@@ -28,13 +28,13 @@ void add_rough_floor(sim::ParticleState& grains, const LuneConfig& config, doubl
 /// velocity (1 % of sqrt(g d)) so the lattice collapses into a packing. Returns how many.
 inline double lattice_pitch(const LuneConfig& config) { return 1.05 * config.grains.diameter_max; }
 
-std::size_t add_loose_lattice(sim::ParticleState& grains, const LuneConfig& config, double length,
+std::size_t add_loose_lattice(state::ParticleState& grains, const LuneConfig& config, double length,
                               double width, double height, double gravity, RandomStream& random,
                               std::uint64_t& next_id);
 
 /// A setup for `grains` (ghosts dropped) with `contact`, walls of the same material, time step
 /// `dt`; the caller adds walls, fields and the box.
-sim::SimulationSetup calibration_setup(const sim::ParticleState& grains,
+sim::SimulationSetup calibration_setup(const state::ParticleState& grains,
                                        const contact::ContactParameters& contact, double dt);
 
 // Gravity fading linearly to zero over `ramp` seconds from `start`: the cohesive bed unloads
@@ -44,7 +44,7 @@ class FadingGravity final : public dynamics::ExternalField {
  public:
   FadingGravity(double g, double start, double ramp) : g_(g), start_(start), ramp_(ramp) {}
   double scale(double time) const { return std::clamp(1.0 - (time - start_) / ramp_, 0.0, 1.0); }
-  void add_forces(const sim::ParticleState& s, double time, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& s, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override {
     const double g = g_ * scale(time);
     for (std::size_t i = grains.begin; i < grains.end; ++i) {
@@ -52,7 +52,7 @@ class FadingGravity final : public dynamics::ExternalField {
     }
   }
   // The ledger is not used here; a time-dependent field has no conserved potential anyway.
-  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
+  double potential_energy(const state::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "gravity fading to zero"; }
 
  private:

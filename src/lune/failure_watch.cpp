@@ -16,7 +16,7 @@ namespace regolith::lune {
 
 using json = nlohmann::json;
 
-void FailureWatch::start(const sim::ParticleState& g) {
+void FailureWatch::start(const state::ParticleState& g) {
   start_.clear();
   for (std::size_t i = 0; i < g.owned; ++i) start_[g.id[i]] = g.position[i];
 }
@@ -27,7 +27,7 @@ FailureWatch::FailureWatch(const LuneConfig& config)
                  OnsetSettings{config.run.onset_displacement, config.run.onset_rising_intervals,
                                config.run.onset_rise}) {}
 
-std::vector<double> FailureWatch::bin_mean_displacements(const sim::ParticleState& g) const {
+std::vector<double> FailureWatch::bin_mean_displacements(const state::ParticleState& g) const {
   std::vector<double> sum(latitude_bins, 0.0);
   std::vector<std::size_t> count(latitude_bins, 0);
   const scenario::LuneGeometry lune = c_->lune();
@@ -46,7 +46,7 @@ std::vector<double> FailureWatch::bin_mean_displacements(const sim::ParticleStat
   return mean;
 }
 
-std::vector<double> FailureWatch::bin_displacements(const sim::ParticleState& g) const {
+std::vector<double> FailureWatch::bin_displacements(const state::ParticleState& g) const {
   std::vector<double> largest(latitude_bins, -1.0);
   const scenario::LuneGeometry lune = c_->lune();
   for (std::size_t i = 0; i < g.owned; ++i) {
@@ -62,7 +62,7 @@ std::vector<double> FailureWatch::bin_displacements(const sim::ParticleState& g)
 
 bool FailureWatch::observe_profile(double time, double run_time, double spin,
                                    const std::vector<double>& bins,
-                                   const sim::ParticleState& grains) {
+                                   const state::ParticleState& grains) {
   const auto top = std::max_element(bins.begin(), bins.end());
   // The noise window: the bed's own motion before anything can fail (its settling residual and
   // its elastic answer to the first spin), the first spin-up interval or a tenth of a hold.
@@ -95,7 +95,7 @@ bool FailureWatch::observe_profile(double time, double run_time, double spin,
 
 std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_time, double omega,
                                         double spin) {
-  const sim::ParticleState& g = sim.state();
+  const state::ParticleState& g = sim.state();
   const auto& list = sim.neighbors();
   std::vector<std::uint16_t> contacts(g.size(), 0);
   for (std::size_t i = 0; i < g.owned; ++i) {
@@ -172,7 +172,7 @@ const char* FailureWatch::lofted_header() {
          "vz_m_s,eccentricity,a_over_r,bound,theory_eccentricity,theory_a_over_r,theory_bound";
 }
 
-json FailureWatch::summary(const sim::ParticleState& g, double interval) const {
+json FailureWatch::summary(const state::ParticleState& g, double interval) const {
   json out = {{"onset", onset_},
               {"first_lofted", first_lofted_},
               {"lofted", lofted_.size()},

@@ -42,12 +42,12 @@ class FailureWatch {
   explicit FailureWatch(const LuneConfig& config);
 
   /// Records the grains' start positions (the run's settled state).
-  void start(const sim::ParticleState& grains);
+  void start(const state::ParticleState& grains);
 
   /// A speed profile: 60 mean horizontal speeds [m/s], bin b covering -90 + 3b .. -87 + 3b deg.
   /// Returns true when it marks the onset.
   bool observe_profile(double time, double run_time, double spin,
-                       const std::vector<double>& bin_speeds, const sim::ParticleState& grains);
+                       const std::vector<double>& bin_speeds, const state::ParticleState& grains);
 
   /// Looks for newly lofted grains; returns how many it recorded.
   std::size_t check_lofting(const sim::Simulation& sim, double run_time, double omega, double spin);
@@ -56,7 +56,7 @@ class FailureWatch {
   /// step, time_s, run_time_s, id, latitude_deg of each lofted grain's first contact after.
   const std::string& landed_rows() const { return landed_rows_; }
   static const char* lofted_header();
-  nlohmann::json summary(const sim::ParticleState& now, double interval) const;
+  nlohmann::json summary(const state::ParticleState& now, double interval) const;
   const nlohmann::json& onset() const { return onset_; }
   /// The grain's position at the run's start (nullptr for an unknown id).
   const Vec3* start_position(std::uint64_t id) const {
@@ -71,10 +71,10 @@ class FailureWatch {
  private:
   /// The largest displacement [m] of a free grain from its start, in each latitude bin (by its
   /// start); -1 for a bin without free grains.
-  std::vector<double> bin_displacements(const sim::ParticleState& grains) const;
+  std::vector<double> bin_displacements(const state::ParticleState& grains) const;
   /// The mean displacement [m] of the free grains from their start in each bin (by start); -1
   /// for a bin without free grains.
-  std::vector<double> bin_mean_displacements(const sim::ParticleState& grains) const;
+  std::vector<double> bin_mean_displacements(const state::ParticleState& grains) const;
 
   const LuneConfig* c_;
   std::unordered_map<std::uint64_t, Vec3> start_;

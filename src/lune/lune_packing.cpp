@@ -61,7 +61,7 @@ Lattice initial_lattice(const LuneConfig& c) {
   return out;
 }
 
-std::size_t fix_floor_grains(sim::ParticleState& g, double tolerance) {
+std::size_t fix_floor_grains(state::ParticleState& g, double tolerance) {
   std::size_t fixed = 0;
   for (std::size_t i = 0; i < g.owned; ++i) {
     if (g.position[i].z - g.radius[i] < tolerance) {
@@ -73,7 +73,7 @@ std::size_t fix_floor_grains(sim::ParticleState& g, double tolerance) {
   return fixed;
 }
 
-std::size_t tag_uppermost_layer(sim::ParticleState& g) {
+std::size_t tag_uppermost_layer(state::ParticleState& g) {
   std::vector<std::size_t> by_x(g.owned);
   std::iota(by_x.begin(), by_x.end(), 0);
   std::sort(by_x.begin(), by_x.end(),
@@ -108,7 +108,7 @@ std::size_t tag_uppermost_layer(sim::ParticleState& g) {
   return tagged;
 }
 
-BedMeasures measure_bed(const sim::ParticleState& g, const LuneConfig& c) {
+BedMeasures measure_bed(const state::ParticleState& g, const LuneConfig& c) {
   BedMeasures m;
   const scenario::LuneGeometry lune = c.lune();
   const double r1 = lune.radius;

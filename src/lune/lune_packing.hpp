@@ -1,7 +1,7 @@
 #pragma once
 
 #include "lune/lune_config.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // Building the regolith bed of a lune and measuring it: the paper's initial lattice, the fixed
 // floor layer, the uppermost layer, and the settled layer's thickness, packing and flatness.
@@ -12,7 +12,7 @@ namespace regolith::lune {
 enum GrainTag : std::uint8_t { bulk = 0, floor_layer = 1, uppermost_layer = 2 };
 
 struct Lattice {
-  sim::ParticleState grains;
+  state::ParticleState grains;
   double top = 0.0;               ///< [m] highest grain top
   double start_half_width = 0.0;  ///< [m] where the side walls start, outside every grain
 };
@@ -27,11 +27,11 @@ Lattice initial_lattice(const LuneConfig& config);
 
 /// Fixes the grains whose bottom is within `tolerance` [m] of the floor z = 0 (the rough core)
 /// and tags them floor_layer; returns how many.
-std::size_t fix_floor_grains(sim::ParticleState& grains, double tolerance);
+std::size_t fix_floor_grains(state::ParticleState& grains, double tolerance);
 
 /// Tags uppermost_layer the free grains that no other free grain covers: none with a higher
 /// centre whose horizontal distance is below the sum of the radii. Returns how many.
-std::size_t tag_uppermost_layer(sim::ParticleState& grains);
+std::size_t tag_uppermost_layer(state::ParticleState& grains);
 
 struct BedMeasures {
   double thickness = 0.0;      ///< [m] median of the bed's top over 6 deg bins, |lat| < 60 deg
@@ -42,6 +42,6 @@ struct BedMeasures {
   std::size_t outside = 0;        ///< grains whose centre is outside the lune or below the floor
 };
 
-BedMeasures measure_bed(const sim::ParticleState& grains, const LuneConfig& config);
+BedMeasures measure_bed(const state::ParticleState& grains, const LuneConfig& config);
 
 }  // namespace regolith::lune

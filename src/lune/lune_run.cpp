@@ -400,7 +400,7 @@ class Driver {
   }
 
   void begin_stage(const StageSpec& st, sim::Snapshot& state) {
-    sim::ParticleState& g = state.grains;
+    state::ParticleState& g = state.grains;
     if (st.flatten) {
       double top = 0.0;
       for (std::size_t i = 0; i < g.owned; ++i) top = std::max(top, g.position[i].z + g.radius[i]);
@@ -581,7 +581,7 @@ class Driver {
   }
 
   // ---- building a stage -----------------------------------------------------------------------
-  double choose_step(const StageSpec& st, const sim::ParticleState& g) {
+  double choose_step(const StageSpec& st, const state::ParticleState& g) {
     const auto& contact = st.kind == StageSpec::Kind::run ? c_.run.contact : c_.settle.contact;
     const double steps = st.kind == StageSpec::Kind::run ? c_.run.steps_per_contact : 50.0;
     const auto choice =
@@ -604,7 +604,7 @@ class Driver {
     return w;
   }
 
-  std::unique_ptr<sim::Simulation> build(const StageSpec& st, const sim::ParticleState& grains) {
+  std::unique_ptr<sim::Simulation> build(const StageSpec& st, const state::ParticleState& grains) {
     const bool is_run = st.kind == StageSpec::Kind::run;
     sim::SimulationSetup setup;
     setup.grains = grains;
@@ -677,7 +677,7 @@ class Driver {
   void check_rise() {
     if (!c_.run.spin_up || !c_.run.stop_on_rise || d_.frozen_at >= 0.0) return;
     if (!protocol().raising(sim_->time() - d_.stage_start_time)) return;
-    const sim::ParticleState& g = sim_->state();
+    const state::ParticleState& g = sim_->state();
     for (std::size_t i = 0; i < g.owned; ++i) {
       if (g.tag[i] != uppermost_layer) continue;
       const Vec3* start = watch_->start_position(g.id[i]);
@@ -703,7 +703,7 @@ class Driver {
   // Mean horizontal speed in 60 bins of 3 deg of latitude (the paper's speed profile).
   void speed_profile() {
     require_healthy();
-    const sim::ParticleState& g = sim_->state();
+    const state::ParticleState& g = sim_->state();
     constexpr std::size_t bins = latitude_bins;
     std::vector<double> sum(bins, 0.0);
     std::vector<std::size_t> count(bins, 0);
@@ -750,7 +750,7 @@ class Driver {
 
   // ---- grains leaving ---------------------------------------------------------------------------
   void remove_lost_grains() {
-    const sim::ParticleState& g = sim_->state();
+    const state::ParticleState& g = sim_->state();
     std::vector<std::uint8_t> leaving(g.owned, 0);
     bool any = false;
     for (std::size_t i = 0; i < g.owned; ++i) {
@@ -759,7 +759,7 @@ class Driver {
     if (!any) return;
     // A grain thrown out by a blow-up (an infinite height) is not a lost grain: stop instead.
     require_healthy();
-    const sim::ParticleState gone = sim_->remove_grains(leaving);
+    const state::ParticleState gone = sim_->remove_grains(leaving);
     for (std::size_t i = 0; i < gone.owned; ++i) {
       const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
       const double lat = radians_to_degrees(c_.lune().latitude(x.x));
@@ -830,9 +830,9 @@ class Driver {
     series.write(out_ / "grains.pvd");
   }
 
-  void snapshot_output(const sim::ParticleState* grains = nullptr, double time = -1.0) {
+  void snapshot_output(const state::ParticleState* grains = nullptr, double time = -1.0) {
     if (!grains) require_healthy();
-    const sim::ParticleState& g = grains ? *grains : sim_->state();
+    const state::ParticleState& g = grains ? *grains : sim_->state();
     if (time < 0.0) time = sim_->time();
     io::GrainScalar latitude{"latitude_deg", {}};
     for (std::size_t i = 0; i < g.owned; ++i) {

@@ -58,7 +58,7 @@ Heap collapse(const LuneConfig& c, const contact::ContactParameters& contact,
   const double d_max = c.grains.diameter_max;
   const double d = c.grains.mean_diameter();
   RandomStream random(seed);
-  sim::ParticleState grains;
+  state::ParticleState grains;
   std::uint64_t id = 0;
   add_rough_floor(grains, c, s.box_length, s.box_width, random, id);
   // The column behind the gate.
@@ -67,7 +67,7 @@ Heap collapse(const LuneConfig& c, const contact::ContactParameters& contact,
   const double mass = c.body.grain_density * c.grains.mean_volume();
   const double threshold =
       c.settle.kinetic_energy_threshold * static_cast<double>(free) * mass * s.gravity * d;
-  auto build = [&](bool gate, const sim::ParticleState& g, double dt) {
+  auto build = [&](bool gate, const state::ParticleState& g, double dt) {
     sim::SimulationSetup setup = calibration_setup(g, contact, dt);
     setup.options.periodic = {false, true, false};
     setup.options.box_lo = {-1.0, 0.0, -1.0};
@@ -99,7 +99,7 @@ Heap collapse(const LuneConfig& c, const contact::ContactParameters& contact,
   settle(*heap, 0.5, "gate removed, heap at rest");
 
   // The heap's top in bins of one largest diameter along x (the floor where no grain is free).
-  const sim::ParticleState& g = heap->state();
+  const state::ParticleState& g = heap->state();
   const auto bins = static_cast<std::size_t>(s.box_length / d_max);
   std::vector<double> top(bins, 0.0);
   for (std::size_t i = 0; i < g.owned; ++i) {

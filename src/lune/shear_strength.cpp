@@ -53,7 +53,7 @@ PreparedBed prepare(const LuneConfig& c, const contact::ContactParameters& packi
   PreparedBed bed;
   bed.width = std::max(3.0, std::round(s.box_width / pitch)) * pitch;
   RandomStream random(seed);
-  sim::ParticleState grains;
+  state::ParticleState grains;
   std::uint64_t id = 0;
   add_rough_floor(grains, c, bed.width, bed.width, random, id);
   const std::size_t free =
@@ -89,7 +89,7 @@ PreparedBed prepare(const LuneConfig& c, const contact::ContactParameters& packi
   run_until_still(*unloader, 1e-2 * threshold, 1.5 * fade, 3.0 * fade, "bed unloaded", progress);
 
   bed.start = unloader->snapshot();
-  sim::ParticleState& g = bed.start.grains;
+  state::ParticleState& g = bed.start.grains;
   g.clear_ghosts();
   double top = 0.0;
   for (std::size_t i = 0; i < g.owned; ++i) {

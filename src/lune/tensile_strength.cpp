@@ -41,7 +41,7 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
   const double pitch = lattice_pitch(c);
   const double width = std::max(3.0, std::round(s.box_width / pitch)) * pitch;
   RandomStream random(seed);
-  sim::ParticleState grains;
+  state::ParticleState grains;
   std::uint64_t id = 0;
   add_rough_floor(grains, c, width, width, random, id);
   const std::size_t free =
@@ -49,7 +49,7 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
 
   // gravity: 1 full, -1 fading from the start time over 20 sqrt(d/g) (both with drag), 0 none.
   const double fade_time = 20.0 * std::sqrt(d / s.gravity);
-  auto build = [&](const sim::ParticleState& g, const contact::ContactParameters& contact,
+  auto build = [&](const state::ParticleState& g, const contact::ContactParameters& contact,
                    double dt, int gravity, double start_time) {
     sim::SimulationSetup setup = calibration_setup(g, contact, dt);
     setup.options.periodic = {true, true, false};
@@ -98,7 +98,7 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
 
   // The plate: the free grains within one largest diameter of the top, fixed and pulled up.
   sim::Snapshot start = puller->snapshot();
-  sim::ParticleState& bed = start.grains;
+  state::ParticleState& bed = start.grains;
   bed.clear_ghosts();
   double top = 0.0;
   for (std::size_t i = 0; i < bed.owned; ++i) {

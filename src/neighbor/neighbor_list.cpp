@@ -32,7 +32,7 @@ void refill(std::vector<T>& buffer, std::size_t size) {
 
 // A grain that no force moves (fixed: zero inverse mass). Two of them exert no force on each
 // other, so the list leaves their pair out.
-bool immovable(const sim::ParticleState& state, std::size_t i) {
+bool immovable(const state::ParticleState& state, std::size_t i) {
   return state.inverse_mass[i] == 0.0;
 }
 
@@ -69,7 +69,7 @@ NeighborList::NeighborList(double skin) : skin_(skin) {
   if (!(skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
 }
 
-bool NeighborList::needs_rebuild(const sim::ParticleState& state) const {
+bool NeighborList::needs_rebuild(const state::ParticleState& state) const {
   if (!built_for(state)) return true;
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (moved_too_far(i, state.position[i])) return true;
@@ -86,14 +86,14 @@ std::size_t NeighborList::heap_bytes() const {
                                       cell_start_, sorted_, candidates_);
 }
 
-bool NeighborList::update(const sim::ParticleState& state, bool force_rebuild) {
+bool NeighborList::update(const state::ParticleState& state, bool force_rebuild) {
   if (!force_rebuild && builds_ > 0 && !needs_rebuild(state)) return false;
   rebuild(state);
   return true;
 }
 
 std::vector<NeighborList::StoredHistory> NeighborList::stored_histories(
-    const sim::ParticleState& state) const {
+    const state::ParticleState& state) const {
   const std::vector<std::uint64_t>& ids = state.id;
   std::vector<StoredHistory> out;
   for (std::size_t i = 0; i < grains(); ++i) {
@@ -108,7 +108,7 @@ std::vector<NeighborList::StoredHistory> NeighborList::stored_histories(
   return out;
 }
 
-void NeighborList::restore_histories(const sim::ParticleState& state,
+void NeighborList::restore_histories(const state::ParticleState& state,
                                      const std::vector<StoredHistory>& stored) {
   // (Grains fixed since the histories were stored, as the lune's floor is after settling, no
   // longer act on each other.)
@@ -144,7 +144,7 @@ void NeighborList::restore_histories(const sim::ParticleState& state,
 // own grain's last row, then for its own id in the partner's (the ghost's owner's) last row.
 // Rows are short (a few entries), so this costs a few loads per entry where a table keyed by
 // id pairs cost an insertion per contact and a lookup per entry (most of a rebuild's time).
-void NeighborList::find_last_rows(const sim::ParticleState& state) {
+void NeighborList::find_last_rows(const state::ParticleState& state) {
   last_row_.clear();
   if (last_.offsets.size() < 2) return;  // the first build, or no grain at the last one
   const std::size_t owned = state.owned;
@@ -176,7 +176,7 @@ void NeighborList::find_last_rows(const sim::ParticleState& state) {
   }
 }
 
-void NeighborList::carry_histories(const sim::ParticleState& state, std::size_t begin,
+void NeighborList::carry_histories(const state::ParticleState& state, std::size_t begin,
                                    std::size_t end) {
   if (last_row_.empty()) return;
   const std::size_t owned = state.owned;
@@ -203,7 +203,7 @@ void NeighborList::carry_histories(const sim::ParticleState& state, std::size_t 
 
 // Linked cells, no smaller than the largest interaction range, and the grains sorted by cell
 // (a counting sort, so the order within a cell is the grains' order).
-void NeighborList::bin_grains(const sim::ParticleState& state) {
+void NeighborList::bin_grains(const state::ParticleState& state) {
   const std::size_t n = state.size();
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
           std::numeric_limits<double>::max()};
@@ -256,7 +256,7 @@ void NeighborList::bin_grains(const sim::ParticleState& state) {
 
 // Rows [begin, end): each row's entries appended to `found` in increasing order, and the row's
 // count written to offsets_[i + 1].
-void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begin, std::size_t end,
+void NeighborList::search_rows(const state::ParticleState& state, std::size_t begin, std::size_t end,
                                std::vector<std::uint32_t>& found) {
   const std::size_t owned = state.owned;
   const auto& d = cells_;
@@ -308,7 +308,7 @@ void NeighborList::search_rows(const sim::ParticleState& state, std::size_t begi
   found.resize(size);
 }
 
-void NeighborList::rebuild(const sim::ParticleState& state) {
+void NeighborList::rebuild(const state::ParticleState& state) {
   const std::size_t n = state.size();
   const std::size_t owned = state.owned;
   // The team's shares: equal, contiguous runs of rows, one per thread.

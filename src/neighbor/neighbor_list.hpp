@@ -7,7 +7,7 @@
 
 #include "contact/contact_history.hpp"
 #include "core/vec3.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // Verlet neighbour list built from linked cells. Each owned grain i lists the grains j within
 // r_i + r_j + skin: owned j > i and ghosts whose id exceeds i's (a half list: each pair once,
@@ -25,11 +25,11 @@ class NeighborList {
   explicit NeighborList(double skin);
 
   /// Rebuilds when needed (or when forced); returns true if it rebuilt.
-  bool update(const sim::ParticleState& state, bool force_rebuild = false);
+  bool update(const state::ParticleState& state, bool force_rebuild = false);
   /// Rebuilds, shared out over the OpenMP team that calls it: every thread of the team must call
   /// it, with the same state, and outside any worksharing construct. Called outside a parallel
   /// region it runs on the calling thread alone. The list does not depend on the team's size.
-  void rebuild(const sim::ParticleState& state);
+  void rebuild(const state::ParticleState& state);
 
   std::size_t grains() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   std::size_t begin(std::size_t i) const { return offsets_[i]; }
@@ -58,10 +58,10 @@ class NeighborList {
   std::size_t heap_bytes() const;
 
   /// True when some grain has moved more than half the skin since the last build.
-  bool needs_rebuild(const sim::ParticleState& state) const;
+  bool needs_rebuild(const state::ParticleState& state) const;
   /// Whether the list has been built for as many owned grains and ghosts as `state` has (if not,
   /// it must be rebuilt whatever the grains did).
-  bool built_for(const sim::ParticleState& state) const {
+  bool built_for(const state::ParticleState& state) const {
     return builds_ > 0 && state.owned == owned_at_build_ && state.size() == size_at_build_;
   }
   /// Whether grain i, now at x, has moved more than half the skin since the last build (needs
@@ -81,12 +81,12 @@ class NeighborList {
     std::uint64_t id_b;
     contact::ContactHistory history;  ///< as seen from the grain with id_a
   };
-  std::vector<StoredHistory> stored_histories(const sim::ParticleState& state) const;
+  std::vector<StoredHistory> stored_histories(const state::ParticleState& state) const;
   /// Puts stored histories back on the current list entries (after a rebuild). A pair of two
   /// grains that are now both fixed is not on the list: its history is dropped. Throws
   /// std::invalid_argument if another stored pair is not on the list (it would have to be in
   /// contact).
-  void restore_histories(const sim::ParticleState& state, const std::vector<StoredHistory>& stored);
+  void restore_histories(const state::ParticleState& state, const std::vector<StoredHistory>& stored);
 
  private:
   struct LastBuild {
@@ -100,11 +100,11 @@ class NeighborList {
     double x, y, z;
     double reach;  ///< radius + skin [m]
   };
-  void bin_grains(const sim::ParticleState& state);
-  void search_rows(const sim::ParticleState& state, std::size_t begin, std::size_t end,
+  void bin_grains(const state::ParticleState& state);
+  void search_rows(const state::ParticleState& state, std::size_t begin, std::size_t end,
                    std::vector<std::uint32_t>& found);
-  void find_last_rows(const sim::ParticleState& state);
-  void carry_histories(const sim::ParticleState& state, std::size_t begin, std::size_t end);
+  void find_last_rows(const state::ParticleState& state);
+  void carry_histories(const state::ParticleState& state, std::size_t begin, std::size_t end);
 
   double skin_;
   std::vector<std::size_t> offsets_;

@@ -72,7 +72,7 @@ template <class T>
 
 }  // namespace
 
-void RotatingFrameField::add_forces(const sim::ParticleState& s, double time,
+void RotatingFrameField::add_forces(const state::ParticleState& s, double time,
                                     dynamics::GrainRange grains, std::vector<Vec3>& force) const {
   const FrameLoop loop{s.position.data(),
                        s.velocity.data(),
@@ -88,7 +88,7 @@ void RotatingFrameField::add_forces(const sim::ParticleState& s, double time,
   add_frame_forces(loop, grains.begin, grains.end);
 }
 
-double RotatingFrameField::potential_energy(const sim::ParticleState& s, double time) const {
+double RotatingFrameField::potential_energy(const state::ParticleState& s, double time) const {
   if (!options_.centrifugal) return 0.0;
   const double omega = spin_.rate(time);
   double u = 0.0;

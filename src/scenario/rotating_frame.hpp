@@ -79,12 +79,12 @@ inline FrameForces frame_forces(double m, const Vec3& x, const Vec3& v, double o
 class RotatingFrameField final : public dynamics::ExternalField {
  public:
   RotatingFrameField(RotatingFrameOptions options, SpinSchedule spin);
-  void add_forces(const sim::ParticleState& state, double time, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& state, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override;
   /// Centrifugal potential -m r^2 omega^2 cos^2(delta) / 2 (of the current spin). In the mapped
   /// frame the tangential term is exact only at r = R, so the ledger sees a small remainder of
   /// order (height / R).
-  double potential_energy(const sim::ParticleState& state, double time) const override;
+  double potential_energy(const state::ParticleState& state, double time) const override;
   std::string describe() const override;
 
  private:

@@ -35,7 +35,7 @@ double shell_potential(const ShellBody& b, double r) {
 
 ShellGravityField::ShellGravityField(const ShellBody& body) : body_(body) { body_.validate(); }
 
-void ShellGravityField::add_forces(const sim::ParticleState& s, double /*time*/,
+void ShellGravityField::add_forces(const state::ParticleState& s, double /*time*/,
                                    dynamics::GrainRange grains, std::vector<Vec3>& force) const {
   for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (s.fixed[i]) continue;
@@ -43,7 +43,7 @@ void ShellGravityField::add_forces(const sim::ParticleState& s, double /*time*/,
   }
 }
 
-double ShellGravityField::potential_energy(const sim::ParticleState& s, double /*time*/) const {
+double ShellGravityField::potential_energy(const state::ParticleState& s, double /*time*/) const {
   double u = 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.fixed[i]) u += s.mass[i] * shell_potential(body_, body_.core_radius + s.position[i].z);

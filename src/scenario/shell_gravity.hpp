@@ -34,9 +34,9 @@ double shell_potential(const ShellBody& body, double r);
 class ShellGravityField final : public dynamics::ExternalField {
  public:
   explicit ShellGravityField(const ShellBody& body);
-  void add_forces(const sim::ParticleState& state, double time, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& state, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override;
-  double potential_energy(const sim::ParticleState& state, double time) const override;
+  double potential_energy(const state::ParticleState& state, double time) const override;
   std::string describe() const override;
 
  private:

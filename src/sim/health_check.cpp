@@ -12,7 +12,7 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 
 }  // namespace
 
-std::optional<std::string> nonfinite_grain(const ParticleState& s) {
+std::optional<std::string> nonfinite_grain(const state::ParticleState& s) {
   for (std::size_t i = 0; i < s.owned; ++i) {
     const char* what = !finite(s.position[i])           ? "position"
                        : !finite(s.velocity[i])         ? "velocity"
@@ -26,7 +26,7 @@ std::optional<std::string> nonfinite_grain(const ParticleState& s) {
   return std::nullopt;
 }
 
-HealthCheck::HealthCheck(const ParticleState& state, const EnergyLedger& start, double speed,
+HealthCheck::HealthCheck(const state::ParticleState& state, const EnergyLedger& start, double speed,
                          double factor)
     : reference_total_(start.total()), factor_(factor) {
   double magnitudes = 0.0;
@@ -40,7 +40,7 @@ HealthCheck::HealthCheck(const ParticleState& state, const EnergyLedger& start, 
   scale_ = magnitudes + 0.5 * mobile_mass * speed * speed;
 }
 
-std::optional<std::string> HealthCheck::diagnose(const ParticleState& state,
+std::optional<std::string> HealthCheck::diagnose(const state::ParticleState& state,
                                                  const EnergyLedger& now) const {
   if (auto grain = nonfinite_grain(state)) return grain;
   std::optional<std::string> bad;
@@ -59,7 +59,7 @@ std::optional<std::string> HealthCheck::diagnose(const ParticleState& state,
   return std::nullopt;
 }
 
-void HealthCheck::require(const ParticleState& state, const EnergyLedger& now,
+void HealthCheck::require(const state::ParticleState& state, const EnergyLedger& now,
                           std::uint64_t step) const {
   if (auto diagnosis = diagnose(state, now)) {
     throw RunDiverged(fmt::format("the run diverged at step {}, t = {:.9g} s: {}", step, now.time,

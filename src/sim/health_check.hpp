@@ -5,7 +5,7 @@
 #include <string>
 
 #include "sim/energy_ledger.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // A run that goes non-finite or blows up must stop with a diagnosis instead of writing garbage.
 // Drivers ask before every output (and every few hundred steps); a failed check throws
@@ -21,7 +21,7 @@ class RunDiverged : public std::runtime_error {
 
 /// What is wrong with the grains (the first grain whose position, velocity or spin is not
 /// finite, by id), or nothing.
-std::optional<std::string> nonfinite_grain(const ParticleState& state);
+std::optional<std::string> nonfinite_grain(const state::ParticleState& state);
 
 /// Watches a run's energy ledger: every entry must stay finite, and the total (conserved by the
 /// physics, the protocol's own supply booked) must not rise by more than `factor` times the
@@ -31,16 +31,16 @@ std::optional<std::string> nonfinite_grain(const ParticleState& state);
 /// numerical blow-up (a time step far too large, grains created overlapping), not physics.
 class HealthCheck {
  public:
-  HealthCheck(const ParticleState& state, const EnergyLedger& start, double speed,
+  HealthCheck(const state::ParticleState& state, const EnergyLedger& start, double speed,
               double factor = 10.0);
   /// The check of a resumed run, from the start's total and scale it saved.
   HealthCheck(double reference_total, double scale, double factor = 10.0)
       : reference_total_(reference_total), scale_(scale), factor_(factor) {}
 
   /// The diagnosis, or nothing when the run is healthy.
-  std::optional<std::string> diagnose(const ParticleState& state, const EnergyLedger& now) const;
+  std::optional<std::string> diagnose(const state::ParticleState& state, const EnergyLedger& now) const;
   /// Throws RunDiverged("at step S, t = T s: DIAGNOSIS") when diagnose finds something.
-  void require(const ParticleState& state, const EnergyLedger& now, std::uint64_t step) const;
+  void require(const state::ParticleState& state, const EnergyLedger& now, std::uint64_t step) const;
 
   double scale() const { return scale_; }
   double reference_total() const { return reference_total_; }

@@ -30,7 +30,7 @@ namespace regolith::sim {
 
 namespace {
 
-double default_skin(const ParticleState& state) {
+double default_skin(const state::ParticleState& state) {
   double sum = 0.0;
   for (std::size_t i = 0; i < state.owned; ++i) sum += 2.0 * state.radius[i];
   return state.owned > 0 ? 0.1 * sum / static_cast<double>(state.owned) : 1e-3;
@@ -166,7 +166,7 @@ double Simulation::interaction_range() const {
 }
 
 void Simulation::wrap_positions() {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
   const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
   const MoveLimits limits = move_limits(false);
@@ -183,7 +183,7 @@ void Simulation::wrap_positions() {
 }
 
 void Simulation::make_ghosts() {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   s.clear_ghosts();
   const double lo[] = {options_.box_lo.x, options_.box_lo.y, options_.box_lo.z};
   const double hi[] = {options_.box_hi.x, options_.box_hi.y, options_.box_hi.z};
@@ -224,7 +224,7 @@ void Simulation::make_ghosts() {
 }
 
 void Simulation::move_ghost(std::size_t g) {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   const std::size_t k = g - s.owned;
   const std::size_t owner = s.ghost_owner[k];
   s.position[g] = s.position[owner] + s.ghost_shift[k];
@@ -244,7 +244,7 @@ void Simulation::update_ghosts_of(std::size_t begin, std::size_t end) {
 }
 
 void Simulation::index_ghosts() {
-  const ParticleState& s = state_;
+  const state::ParticleState& s = state_;
   ghost_offsets_.assign(s.owned + 1, 0);
   for (std::size_t k = 0; k < s.ghost_owner.size(); ++k) ++ghost_offsets_[s.ghost_owner[k] + 1];
   for (std::size_t i = 0; i < s.owned; ++i) ghost_offsets_[i + 1] += ghost_offsets_[i];
@@ -274,7 +274,7 @@ void Simulation::index_cross_entries() {
   // each gets a slot. A target's slots are consecutive, in entry order: the reduction after the
   // pair loop then reads them in one sweep and adds them in one fixed order, and the pair loop's
   // scattered writes are the cheap side (a store does not wait; a load in a sum does).
-  const ParticleState& s = state_;
+  const state::ParticleState& s = state_;
   const std::size_t entries = neighbors_.entries();
   const std::size_t blocks = block_count();
   cross_slot_.assign(entries, contact::no_slot);
@@ -354,7 +354,7 @@ constexpr std::size_t far_neighbor = ask_ahead / 2;
 
 template <class Law>
 void Simulation::pair_forces(const Law& law, bool closing_kick) {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   const double dt = options_.time_step;
   const bool given_kn = contact_.normal_stiffness > 0.0;
   const std::size_t blocks = block_count();
@@ -554,7 +554,7 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
 // force adds up in the same order (pairs, slots, walls, fields) on any thread count. Its forces
 // are then complete, so a step's closing kick runs here too, while the block is in cache.
 void Simulation::finish_block(std::size_t b, bool closing_kick) {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   const double dt = options_.time_step;
   // A grain's own slots, then each of its ghosts' slots summed apart first, as if the ghost had
   // a force of its own that is then added to its owner.
@@ -596,7 +596,7 @@ void Simulation::finish_block(std::size_t b, bool closing_kick) {
 // the grains that touch (sim/wall_contacts.hpp).
 void Simulation::add_wall_forces(const dynamics::Wall& wall, std::size_t begin, std::size_t end,
                                  contact::ContactTally& tally) {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   const std::size_t rows = end - begin;  // at most block_rows (see block_count)
   // Scratch the wall fills: a byte array, whose Vec3s are created implicitly (C++20), so that
   // 6 KB of normals are not zeroed per block first (Vec3's members have initialisers).
@@ -675,7 +675,7 @@ void Simulation::reorder_grains() {
 }
 
 sim::LeapfrogColumns Simulation::leapfrog_columns() {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   return {s.position.data(),
           s.velocity.data(),
           s.angular_velocity.data(),
@@ -732,7 +732,7 @@ void Simulation::size_team() {
 }
 
 void Simulation::step() {
-  ParticleState& s = state_;
+  state::ParticleState& s = state_;
   const double dt = options_.time_step;
   if (adapting_ && steps_ % 32 == 0) size_team();
   start_phase_clock();
@@ -830,7 +830,7 @@ void Simulation::run(std::size_t steps) {
 EnergyLedger Simulation::energy() const {
   EnergyLedger ledger = dissipated_;
   ledger.time = time_;
-  const ParticleState& s = state_;
+  const state::ParticleState& s = state_;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.fixed[i]) continue;
     ledger.kinetic_translational += 0.5 * s.mass[i] * norm2(s.velocity[i]);
@@ -861,7 +861,7 @@ Snapshot Simulation::snapshot() const {
 
 void Simulation::restore(const Snapshot& snapshot) {
   // The same grains, in any order (a run that re-orders them saves its own order).
-  auto sorted_ids = [](const ParticleState& g) {
+  auto sorted_ids = [](const state::ParticleState& g) {
     std::vector<std::uint64_t> ids(g.id.begin(),
                                    g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));
     std::sort(ids.begin(), ids.end());
@@ -902,10 +902,10 @@ void Simulation::book_supplied(double mechanical_energy_before) {
   dissipated_.supplied += energy().mechanical() - mechanical_energy_before;
 }
 
-ParticleState Simulation::remove_grains(const std::vector<std::uint8_t>& remove) {
+state::ParticleState Simulation::remove_grains(const std::vector<std::uint8_t>& remove) {
   auto histories = neighbors_.stored_histories(state_);
   state_.clear_ghosts();
-  ParticleState removed = state_.extract(remove);
+  state::ParticleState removed = state_.extract(remove);
   std::unordered_set<std::uint64_t> gone(removed.id.begin(), removed.id.end());
   std::erase_if(histories, [&](const auto& h) { return gone.count(h.id_a) || gone.count(h.id_b); });
   for (std::size_t i = 0; i < removed.owned; ++i) {

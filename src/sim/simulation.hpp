@@ -19,7 +19,7 @@
 #include "sim/energy_ledger.hpp"
 #include "sim/free_cores.hpp"
 #include "sim/leapfrog.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // One DEM simulation: it owns the grains, the contact law, the neighbour list, the walls and the
 // external fields, and advances them with velocity Verlet:
@@ -80,10 +80,10 @@ struct PhaseTimes {
 /// Fixed grains are kinematically prescribed: contacts and fields do not move them; they keep
 /// the velocity they were given (zero for a rough floor) and carry no kinetic energy in the ledger.
 struct SimulationSetup {
-  ParticleState grains;
+  state::ParticleState grains;
   contact::ContactParameters contact;
   contact::WallParameters wall;
-  /// Grain materials by index (ParticleState::material). Empty: one material, the contact's
+  /// Grain materials by index (state::ParticleState::material). Empty: one material, the contact's
   /// youngs_modulus and poisson_ratio.
   std::vector<contact::GrainMaterial> materials;
   std::vector<std::unique_ptr<dynamics::Wall>> walls;
@@ -93,7 +93,7 @@ struct SimulationSetup {
 
 /// Everything that evolves in a run: enough to continue it bit for bit (with the same setup).
 struct Snapshot {
-  ParticleState grains;  ///< including the forces and torques of the last step
+  state::ParticleState grains;  ///< including the forces and torques of the last step
   double time = 0.0;
   std::uint64_t steps = 0;
   EnergyLedger dissipated;
@@ -126,8 +126,8 @@ class Simulation {
   /// thread count nor OMP_NUM_THREADS given).
   bool adapts_threads() const { return adapting_; }
   std::size_t team_changes() const { return team_changes_; }
-  const ParticleState& state() const { return state_; }
-  ParticleState& mutable_state() { return state_; }
+  const state::ParticleState& state() const { return state_; }
+  state::ParticleState& mutable_state() { return state_; }
   const contact::ContactTally& last_tally() const { return tally_; }
   EnergyLedger energy() const;
   const neighbor::NeighborList& neighbors() const { return neighbors_; }
@@ -162,7 +162,7 @@ class Simulation {
   /// Removes the owned grains flagged in `remove` (one flag per owned grain) and returns them.
   /// Their kinetic and field energy is booked as carried off. Meant for grains that have left
   /// the bed (no contacts): forces of contacts they had are not undone.
-  ParticleState remove_grains(const std::vector<std::uint8_t>& remove);
+  state::ParticleState remove_grains(const std::vector<std::uint8_t>& remove);
 
  private:
   using LawVariant = std::variant<
@@ -232,7 +232,7 @@ class Simulation {
   /// Block b's slots, walls and fields, then (closing_kick) the step's last half kick.
   void finish_block(std::size_t b, bool closing_kick);
 
-  ParticleState state_;
+  state::ParticleState state_;
   contact::ContactParameters contact_;
   contact::WallParameters wall_;
   std::vector<std::unique_ptr<dynamics::Wall>> walls_;

@@ -27,7 +27,7 @@ std::uint64_t morton_key(std::uint32_t cx, std::uint32_t cy, std::uint32_t cz) {
   return spread(cx) | spread(cy) << 1 | spread(cz) << 2;
 }
 
-std::vector<std::uint32_t> morton_order(const ParticleState& state, double cell) {
+std::vector<std::uint32_t> morton_order(const state::ParticleState& state, double cell) {
   if (!(cell > 0.0)) throw std::invalid_argument("morton_order: the cell must be positive");
   const std::size_t n = state.owned;
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // An order of the grains in which grains close in space are close in memory: the owned grains
 // sorted along a Morton (Z-order) curve through cubic cells of side `cell`, ties (grains of one
@@ -17,6 +17,6 @@ namespace regolith::sim {
 std::uint64_t morton_key(std::uint32_t cx, std::uint32_t cy, std::uint32_t cz);
 
 /// order[k]: the index of the owned grain that goes to place k. `cell` [m] > 0.
-std::vector<std::uint32_t> morton_order(const ParticleState& state, double cell);
+std::vector<std::uint32_t> morton_order(const state::ParticleState& state, double cell);
 
 }  // namespace regolith::sim

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "contact/contact_parameters.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // Automatic time step: a fraction of the shortest contact oscillation the run can meet, from
 //   - the Hertz contact time at the largest expected impact speed v,
@@ -23,7 +23,7 @@ struct TimeStepChoice {
 /// `steps_per_period` points per shortest period (50 keeps Verlet's energy error < 1e-4 of
 /// a collision's).
 /// With `materials`, the stiffest material pair sets the Hertz limits.
-TimeStepChoice choose_time_step(const ParticleState& state, const contact::ContactParameters& p,
+TimeStepChoice choose_time_step(const state::ParticleState& state, const contact::ContactParameters& p,
                                 const contact::WallParameters& wall, double max_impact_speed,
                                 double steps_per_period = 50.0,
                                 const std::vector<contact::GrainMaterial>& materials = {});

@@ -33,7 +33,7 @@ scenario::FrameForces BodySpinField::forces(double m, const Vec3& x, const Vec3&
   return f;
 }
 
-void BodySpinField::add_forces(const sim::ParticleState& s, double time,
+void BodySpinField::add_forces(const state::ParticleState& s, double time,
                                dynamics::GrainRange grains, std::vector<Vec3>& force) const {
   for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (s.fixed[i]) continue;
@@ -42,7 +42,7 @@ void BodySpinField::add_forces(const sim::ParticleState& s, double time,
   }
 }
 
-double BodySpinField::potential_energy(const sim::ParticleState& s, double time) const {
+double BodySpinField::potential_energy(const state::ParticleState& s, double time) const {
   if (!options_.centrifugal) return 0.0;
   const Vec3& a = options_.axis;
   const double omega = spin_.rate(time);
@@ -57,7 +57,7 @@ double BodySpinField::potential_energy(const sim::ParticleState& s, double time)
 
 // d(kinetic + potential)/dt = dU/dt at fixed positions + the Euler force's work (Coriolis does
 // none): what the spin-up gives the grains, booked as supplied.
-double BodySpinField::supplied_power(const sim::ParticleState& s, double time) const {
+double BodySpinField::supplied_power(const state::ParticleState& s, double time) const {
   const double rate = spin_.acceleration(time);
   if (rate == 0.0) return 0.0;
   const Vec3& a = options_.axis;

@@ -34,10 +34,10 @@ class BodySpinField final : public dynamics::ExternalField {
  public:
   /// `changes`: whether the schedule's rate can be other than 0 (the step then books the work).
   BodySpinField(const BodySpinOptions& options, scenario::SpinSchedule spin, bool changes);
-  void add_forces(const sim::ParticleState& state, double time, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& state, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override;
-  double potential_energy(const sim::ParticleState& state, double time) const override;
-  double supplied_power(const sim::ParticleState& state, double time) const override;
+  double potential_energy(const state::ParticleState& state, double time) const override;
+  double supplied_power(const state::ParticleState& state, double time) const override;
   bool dissipates() const override { return changes_; }
   std::string describe() const override;
 

@@ -16,14 +16,14 @@ Vec3 RadialShellGravity::acceleration(const Vec3& x) const {
   return (-scenario::shell_gravity(body_, r) / r) * d;
 }
 
-void RadialShellGravity::add_forces(const sim::ParticleState& s, double /*time*/,
+void RadialShellGravity::add_forces(const state::ParticleState& s, double /*time*/,
                                     dynamics::GrainRange grains, std::vector<Vec3>& force) const {
   for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (!s.fixed[i]) force[i] += s.mass[i] * acceleration(s.position[i]);
   }
 }
 
-double RadialShellGravity::potential_energy(const sim::ParticleState& s, double /*time*/) const {
+double RadialShellGravity::potential_energy(const state::ParticleState& s, double /*time*/) const {
   double u = 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (!s.fixed[i]) u += s.mass[i] * scenario::shell_potential(body_, norm(s.position[i] - centre_));

@@ -16,10 +16,10 @@ namespace regolith::sphere {
 class RadialShellGravity final : public dynamics::ExternalField {
  public:
   RadialShellGravity(const scenario::ShellBody& body, const Vec3& centre);
-  void add_forces(const sim::ParticleState& state, double time, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& state, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override;
   /// m U(r), zero on the core's surface (scenario::shell_potential).
-  double potential_energy(const sim::ParticleState& state, double time) const override;
+  double potential_energy(const state::ParticleState& state, double time) const override;
   std::string describe() const override;
   /// [m/s^2] the acceleration it gives a free grain at x.
   Vec3 acceleration(const Vec3& x) const;

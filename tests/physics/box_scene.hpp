@@ -47,7 +47,7 @@ inline contact::ContactParameters frictional_rolling(double youngs_modulus) {
 /// The automatic time step for these grains (see sim/time_step.hpp).
 inline double auto_time_step(const std::vector<Grain>& grains, const contact::ContactParameters& p,
                              const contact::WallParameters& wall, double max_impact_speed) {
-  sim::ParticleState probe;
+  state::ParticleState probe;
   for (const auto& g : grains)
     probe.add_grain(0, g.position, g.velocity, {}, g.radius, g.density, g.fixed);
   return sim::choose_time_step(probe, p, wall, max_impact_speed).time_step;

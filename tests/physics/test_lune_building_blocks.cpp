@@ -51,7 +51,7 @@ TEST(GrainRemoval, CarriesItsEnergyOffAndKeepsTheRest) {
   const Vec3 w = sim->state().angular_velocity[2];
   const double z = sim->state().position[2].z;
   const double m = sim->state().mass[2];
-  const sim::ParticleState gone = sim->remove_grains({0, 0, 1});
+  const state::ParticleState gone = sim->remove_grains({0, 0, 1});
   ASSERT_EQ(gone.owned, 1u);
   EXPECT_EQ(gone.id[0], 2u);
   EXPECT_EQ(sim->state().owned, 2u);
@@ -212,7 +212,7 @@ TEST(InitialLattice, IsTheConfiguredHcpInsideTheBoxWithoutContacts) {
 }
 
 TEST(LayerTags, FloorIsFixedAndOnlyUncoveredGrainsAreUppermost) {
-  sim::ParticleState g;
+  state::ParticleState g;
   g.add_grain(0, {0, 0, 0.0100}, {}, {}, 0.01, 3200, false);     // on the floor
   g.add_grain(1, {0, 0, 0.0299}, {}, {}, 0.01, 3200, false);     // on top of it
   g.add_grain(2, {0.05, 0, 0.0105}, {}, {}, 0.01, 3200, false);  // alone, near the floor

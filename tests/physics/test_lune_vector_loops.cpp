@@ -14,7 +14,7 @@
 #include "core/flat_columns.hpp"
 #include "scenario/lune_geometry.hpp"
 #include "scenario/rotating_frame.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 namespace regolith::scenario {
 namespace {
@@ -23,10 +23,10 @@ constexpr double radius = 1.58;  // the paper's core [m]
 
 // Grains over the lune's latitudes (about +-85 degrees), every seventh fixed, and one past the
 // sine series' range (|latitude| > 1.75 rad) in each of two groups of eight.
-sim::ParticleState lune_grains(std::size_t n, std::uint64_t seed) {
+state::ParticleState lune_grains(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), height(0.0, 0.12), size(0.01, 0.015);
-  sim::ParticleState state;
+  state::ParticleState state;
   for (std::size_t i = 0; i < n; ++i) {
     double latitude = 1.48 * unit(random);
     if (i == 11) latitude = 1.9;
@@ -55,7 +55,7 @@ TEST(LuneVectorLoops, InterleaveUndoesComponents) {
 
 TEST(LuneVectorLoops, FrameForcesAreThoseOfAGrainAtATime) {
   const std::size_t n = 40;
-  const sim::ParticleState state = lune_grains(n, 5);
+  const state::ParticleState state = lune_grains(n, 5);
   std::mt19937_64 random(6);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<Vec3> start(n);
@@ -91,7 +91,7 @@ TEST(LuneVectorLoops, FrameForcesAreThoseOfAGrainAtATime) {
 
 TEST(LuneVectorLoops, SideWallDistancesAreThoseOfAGrainAtATime) {
   const std::size_t n = 40;
-  sim::ParticleState state = lune_grains(n, 7);
+  state::ParticleState state = lune_grains(n, 7);
   std::mt19937_64 random(8);
   std::uniform_real_distribution<double> across(-0.22, 0.22);
   for (auto& x : state.position) x.y = across(random);  // about half of them near a wall
@@ -136,7 +136,7 @@ TEST(LuneVectorLoops, SideWallDistancesAreThoseOfAGrainAtATime) {
 // distances and normals, bit for bit; its single-grain answers are the nearer face's.
 TEST(LuneVectorLoops, BothSideWallsAreTheTwoSides) {
   const std::size_t n = 40;
-  sim::ParticleState state = lune_grains(n, 9);
+  state::ParticleState state = lune_grains(n, 9);
   std::mt19937_64 random(10);
   std::uniform_real_distribution<double> across(-0.22, 0.22);
   for (auto& x : state.position) x.y = across(random);

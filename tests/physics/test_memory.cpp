@@ -20,7 +20,7 @@ constexpr std::size_t bytes_per_ghost = 4 + 24;
 TEST(Memory, ParticleStateCountsEveryColumn) {
   auto sim = shaken_periodic_bed(1);
   sim->run(20);
-  const sim::ParticleState copy = sim->state();  // a copy's capacities are its sizes
+  const state::ParticleState copy = sim->state();  // a copy's capacities are its sizes
   const std::size_t ghosts = copy.size() - copy.owned;
   ASSERT_GT(ghosts, 0u);
   EXPECT_EQ(copy.heap_bytes(), copy.size() * bytes_per_grain + ghosts * bytes_per_ghost);
@@ -30,7 +30,7 @@ TEST(Memory, SimulationCountsStateListAndStepArrays) {
   auto sim = shaken_periodic_bed(1);
   sim->run(20);
   const auto& list = sim->neighbors();
-  const sim::ParticleState& s = sim->state();
+  const state::ParticleState& s = sim->state();
   // Capacities may exceed sizes, never fall short of them: the list holds at least each entry's
   // neighbour index and history and each grain's position at the build; the engine, besides the
   // state and the list, at least the drift velocity and spin of every grain and ghost and a slot

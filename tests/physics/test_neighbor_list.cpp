@@ -10,7 +10,7 @@
 
 #include "core/random.hpp"
 #include "neighbor/neighbor_list.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 // A contact's history follows its two grains by id through a list rebuild: whatever the grains'
 // new indices, whichever of the two now lists the pair, and whether they now touch directly or
@@ -36,9 +36,9 @@ contact::ContactHistory history_of(std::uint64_t a, std::uint64_t b) {
 // Grains `order` (positions k * pitch along x, grain k with id ids[k]) with the two periodic
 // images that touch across x = 0 and x = length; `wrap_last` moves the last grain across the
 // face first, so its pairs change from direct to image and back.
-sim::ParticleState row_of_grains(const std::vector<std::uint32_t>& order,
+state::ParticleState row_of_grains(const std::vector<std::uint32_t>& order,
                                  const std::vector<std::uint64_t>& ids, bool wrap_last) {
-  sim::ParticleState s;
+  state::ParticleState s;
   std::vector<std::size_t> index_of(grains);
   for (std::size_t n = 0; n < order.size(); ++n) {
     const int k = static_cast<int>(order[n]);
@@ -55,14 +55,14 @@ sim::ParticleState row_of_grains(const std::vector<std::uint32_t>& order,
   return s;
 }
 
-void give_histories(neighbor::NeighborList& list, const sim::ParticleState& s) {
+void give_histories(neighbor::NeighborList& list, const state::ParticleState& s) {
   for (std::size_t i = 0; i < list.grains(); ++i)
     for (std::size_t e = list.begin(i); e < list.end(i); ++e)
       list.history(e) = history_of(s.id[i], s.id[list.neighbor(e)]);
 }
 
 // Every entry holds its pair's history as seen from its row's grain; returns the entries.
-std::size_t expect_histories(const neighbor::NeighborList& list, const sim::ParticleState& s) {
+std::size_t expect_histories(const neighbor::NeighborList& list, const state::ParticleState& s) {
   std::size_t entries = 0;
   for (std::size_t i = 0; i < list.grains(); ++i) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e, ++entries) {
@@ -75,7 +75,7 @@ std::size_t expect_histories(const neighbor::NeighborList& list, const sim::Part
 }
 
 // row_of_grains with grain k at index k and id k.
-sim::ParticleState numbered_row() {
+state::ParticleState numbered_row() {
   std::vector<std::uint32_t> in_order(grains);
   std::vector<std::uint64_t> ids(grains);
   for (int k = 0; k < grains; ++k) {
@@ -136,11 +136,11 @@ TEST(NeighborList, AContactThatEndsLosesItsHistory) {
 
 // A loose cloud of grains of mixed sizes in a box periodic along x, with the images of the
 // grains within reach of the two x faces; `shake` moves every grain by up to that much.
-sim::ParticleState cloud(double shake) {
+state::ParticleState cloud(double shake) {
   constexpr int count = 700;
   constexpr double box = 0.2;  // [m] cube: a loose pack, with some overlaps
   RandomStream random(20261215);
-  sim::ParticleState s;
+  state::ParticleState s;
   for (int k = 0; k < count; ++k) {
     const Vec3 x{random.uniform(0.0, box), random.uniform(0.0, box), random.uniform(0.0, box)};
     const double r = random.uniform(0.005, 0.015);
@@ -160,8 +160,8 @@ sim::ParticleState cloud(double shake) {
 
 // The list built at `before`, each entry given its pair's history, then rebuilt at `after` by a
 // team of `threads`.
-neighbor::NeighborList rebuilt_by_team(const sim::ParticleState& before,
-                                       const sim::ParticleState& after, int threads) {
+neighbor::NeighborList rebuilt_by_team(const state::ParticleState& before,
+                                       const state::ParticleState& after, int threads) {
   neighbor::NeighborList list(skin);
   list.update(before, true);
   give_histories(list, before);
@@ -246,7 +246,7 @@ TEST(NeighborList, LeavesOutThePairsOfTwoFixedGrains) {
 
   // Grains 0, 1, 2 and the last one fixed: the pairs 0-1, 1-2 and (through the images) 11-0
   // go, the pairs 2-3 and 10-11 stay.
-  sim::ParticleState row;
+  state::ParticleState row;
   for (int k = 0; k < grains; ++k) {
     const bool fixed = k <= 2 || k == grains - 1;
     row.add_grain(free_row.id[k], free_row.position[k], {}, {}, radius, 2000.0, fixed);
@@ -269,7 +269,7 @@ TEST(NeighborList, LeavesOutThePairsOfTwoFixedGrains) {
 }
 
 TEST(NeighborList, AStateWithNoGrainsGivesAnEmptyList) {
-  const sim::ParticleState none;
+  const state::ParticleState none;
   neighbor::NeighborList list(skin);
 #pragma omp parallel num_threads(2)
   list.rebuild(none);
@@ -283,7 +283,7 @@ TEST(NeighborList, AStateWithNoGrainsGivesAnEmptyList) {
 // after 40 such builds it holds about what a fresh list built twice for the same grains holds.
 TEST(NeighborList, AListThatGrowsAtEveryBuildHoldsNoMoreThanAFreshOne) {
   auto line_of_grains = [](int n) {
-    sim::ParticleState s;
+    state::ParticleState s;
     for (int k = 0; k < n; ++k)
       s.add_grain(static_cast<std::uint64_t>(k), {k * pitch, 0.0, 0.0}, {}, {}, radius, 2000.0,
                   false);
@@ -291,7 +291,7 @@ TEST(NeighborList, AListThatGrowsAtEveryBuildHoldsNoMoreThanAFreshOne) {
   };
   neighbor::NeighborList growing(skin);
   for (int n = 1000; n <= 1040; ++n) growing.rebuild(line_of_grains(n));
-  const sim::ParticleState last = line_of_grains(1040);
+  const state::ParticleState last = line_of_grains(1040);
   neighbor::NeighborList fresh(skin);
   fresh.rebuild(last);
   fresh.rebuild(last);

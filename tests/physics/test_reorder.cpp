@@ -22,7 +22,7 @@ std::unique_ptr<sim::Simulation> bed(std::size_t reorder_interval, int threads =
   return shaken_periodic_bed(threads, reorder_interval, scramble);
 }
 
-std::map<std::uint64_t, std::size_t> index_by_id(const sim::ParticleState& s) {
+std::map<std::uint64_t, std::size_t> index_by_id(const state::ParticleState& s) {
   std::map<std::uint64_t, std::size_t> out;
   for (std::size_t i = 0; i < s.owned; ++i) out[s.id[i]] = i;
   return out;
@@ -130,7 +130,7 @@ TEST(Reorder, MortonKeysInterleaveTheCellBits) {
 }
 
 TEST(Reorder, PermuteRefusesWhatIsNotAPermutation) {
-  sim::ParticleState s;
+  state::ParticleState s;
   for (std::uint64_t k = 0; k < 3; ++k)
     s.add_grain(k, {double(k), 0, 0}, {}, {}, 0.1, 1000.0, false);
   EXPECT_THROW(s.permute({0, 0, 1}), std::logic_error);

@@ -7,7 +7,7 @@
 #include "core/constants.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "scenario/shell_gravity.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 #include "sphere/body_spin.hpp"
 #include "sphere/radial_shell_gravity.hpp"
 #include "sphere/sphere_wall.hpp"
@@ -73,7 +73,7 @@ TEST(SphereScenario, OnTheCoreSurfaceTheLunesMappedFieldsAgree) {
   const scenario::RotatingFrameField lune_spin(o, scenario::SpinSchedule::constant(omega));
   for (const double degrees : {-60.0, -20.0, 0.0, 35.0, 70.0}) {
     const double d = degrees * pi / 180.0;
-    sim::ParticleState s;
+    state::ParticleState s;
     s.add_grain(0, {R * d, 0.0, 0.0}, {}, {}, 0.01, 3200.0, false);
     std::vector<Vec3> f(1);
     lune_gravity.add_forces(s, 0.0, {0, 1}, f);

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dynamics/external_field.hpp"
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 namespace regolith::dynamics {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 TEST(UniformGravity, AddsEachFreeGrainsWeightAsAGrainAtATimeDoes) {
   std::mt19937_64 random(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), size(0.01, 0.015);
-  sim::ParticleState state;
+  state::ParticleState state;
   const std::size_t n = 40;
   for (std::size_t i = 0; i < n; ++i)
     state.add_grain(i, {unit(random), unit(random), unit(random)}, {}, {}, size(random), 3200.0,

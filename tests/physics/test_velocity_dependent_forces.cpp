@@ -15,12 +15,12 @@ namespace {
 class LinearDrag final : public dynamics::ExternalField {
  public:
   explicit LinearDrag(double rate) : rate_(rate) {}
-  void add_forces(const sim::ParticleState& s, double, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& s, double, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override {
     for (std::size_t i = grains.begin; i < grains.end; ++i)
       force[i] -= rate_ * s.mass[i] * s.velocity[i];
   }
-  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
+  double potential_energy(const state::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "linear drag"; }
 
  private:
@@ -32,12 +32,12 @@ class LinearDrag final : public dynamics::ExternalField {
 class Coriolis final : public dynamics::ExternalField {
  public:
   explicit Coriolis(double omega) : omega_{0.0, 0.0, omega} {}
-  void add_forces(const sim::ParticleState& s, double, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& s, double, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override {
     for (std::size_t i = grains.begin; i < grains.end; ++i)
       force[i] -= 2.0 * s.mass[i] * cross(omega_, s.velocity[i]);
   }
-  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
+  double potential_energy(const state::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "Coriolis"; }
 
  private:

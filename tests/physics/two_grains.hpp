@@ -59,14 +59,14 @@ inline std::unique_ptr<sim::Simulation> make_simulation(
 class RampedGravity final : public dynamics::ExternalField {
  public:
   RampedGravity(const Vec3& g, double ramp) : g_(g), ramp_(ramp) {}
-  void add_forces(const sim::ParticleState& s, double time, dynamics::GrainRange grains,
+  void add_forces(const state::ParticleState& s, double time, dynamics::GrainRange grains,
                   std::vector<Vec3>& force) const override {
     const double scale = std::min(1.0, time / ramp_);
     for (std::size_t i = grains.begin; i < grains.end; ++i) {
       if (!s.fixed[i]) force[i] += s.mass[i] * scale * g_;
     }
   }
-  double potential_energy(const sim::ParticleState&, double) const override { return 0.0; }
+  double potential_energy(const state::ParticleState&, double) const override { return 0.0; }
   std::string describe() const override { return "ramped uniform acceleration"; }
 
  private:

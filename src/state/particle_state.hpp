@@ -11,7 +11,7 @@
 // a future MPI domain decomposition, a neighbouring rank's grain). Ghosts take part in contacts
 // but are never integrated; the neighbour search pairs owned grains with owned and ghost grains.
 
-namespace regolith::sim {
+namespace regolith::state {
 
 struct ParticleState {
   std::vector<std::uint64_t> id;        ///< global id, stable across reordering and ranks
@@ -65,4 +65,4 @@ struct ParticleState {
   std::size_t heap_bytes() const;
 };
 
-}  // namespace regolith::sim
+}  // namespace regolith::state

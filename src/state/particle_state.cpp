@@ -1,11 +1,11 @@
-#include "sim/particle_state.hpp"
+#include "state/particle_state.hpp"
 
 #include <stdexcept>
 
 #include "core/constants.hpp"
 #include "core/heap_bytes.hpp"
 
-namespace regolith::sim {
+namespace regolith::state {
 
 void ParticleState::add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3& v, const Vec3& w,
                               double r, double density, bool is_fixed,
@@ -161,4 +161,4 @@ std::size_t ParticleState::heap_bytes() const {
                               ghost_shift);
 }
 
-}  // namespace regolith::sim
+}  // namespace regolith::state
