@@ -109,19 +109,7 @@ void write_checkpoint(const std::filesystem::path& path, const sim::Snapshot& s,
   w.value(layout());
   const auto& g = s.grains;
   w.value<std::uint64_t>(g.owned);
-  w.array(g.id);
-  w.array(g.position);
-  w.array(g.velocity);
-  w.array(g.angular_velocity);
-  w.array(g.force);
-  w.array(g.torque);
-  w.array(g.radius);
-  w.array(g.mass);
-  w.array(g.inverse_mass);
-  w.array(g.inverse_inertia);
-  w.array(g.fixed);
-  w.array(g.material);
-  w.array(g.tag);
+  g.for_each_column([&w](const auto& column) { w.array(column); });
   w.value(s.time);
   w.value(s.steps);
   w.value(s.dissipated);
@@ -170,19 +158,9 @@ Checkpoint read_checkpoint_file(const std::filesystem::path& path) {
   sim::Snapshot& s = file.snapshot;
   auto& g = s.grains;
   g.owned = r.value<std::uint64_t>();
-  g.id = r.array<std::uint64_t>();
-  g.position = r.array<Vec3>();
-  g.velocity = r.array<Vec3>();
-  g.angular_velocity = r.array<Vec3>();
-  g.force = r.array<Vec3>();
-  g.torque = r.array<Vec3>();
-  g.radius = r.array<double>();
-  g.mass = r.array<double>();
-  g.inverse_mass = r.array<double>();
-  g.inverse_inertia = r.array<double>();
-  g.fixed = r.array<std::uint8_t>();
-  g.material = r.array<std::uint16_t>();
-  g.tag = r.array<std::uint8_t>();
+  g.for_each_column([&r](auto& column) {
+    column = r.array<typename std::decay_t<decltype(column)>::value_type>();
+  });
   s.time = r.value<double>();
   s.steps = r.value<std::uint64_t>();
   s.dissipated = r.value<sim::EnergyLedger>();
@@ -197,11 +175,9 @@ Checkpoint read_checkpoint_file(const std::filesystem::path& path) {
   }
   if (!r.done()) r.fail("unexpected bytes after the last record");
   const std::size_t n = g.id.size();
-  const auto same = [n](const auto& v) { return v.size() == n; };
-  if (!same(g.position) || !same(g.velocity) || !same(g.angular_velocity) || !same(g.force) ||
-      !same(g.torque) || !same(g.radius) || !same(g.mass) || !same(g.inverse_mass) ||
-      !same(g.inverse_inertia) || !same(g.fixed) || !same(g.material) || !same(g.tag) ||
-      g.owned != n) {
+  bool same = g.owned == n;
+  g.for_each_column([n, &same](const auto& column) { same = same && column.size() == n; });
+  if (!same) {
     r.fail("inconsistent grain arrays");
   }
   // A file can pass its checksum and still hold what no run could continue from (written by a

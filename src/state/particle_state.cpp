@@ -1,6 +1,8 @@
 #include "state/particle_state.hpp"
 
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "core/constants.hpp"
 #include "core/heap_bytes.hpp"
@@ -29,19 +31,12 @@ void ParticleState::add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3&
 }
 
 void ParticleState::add_ghost(std::size_t owner, const Vec3& shift) {
-  id.push_back(id[owner]);
-  position.push_back(position[owner] + shift);
-  velocity.push_back(velocity[owner]);
-  angular_velocity.push_back(angular_velocity[owner]);
-  force.push_back({});
-  torque.push_back({});
-  radius.push_back(radius[owner]);
-  mass.push_back(mass[owner]);
-  inverse_mass.push_back(inverse_mass[owner]);
-  inverse_inertia.push_back(inverse_inertia[owner]);
-  fixed.push_back(fixed[owner]);
-  material.push_back(material[owner]);
-  tag.push_back(tag[owner]);
+  // A copy of every column of the owner (push_back copes with its argument in the vector
+  // itself), then the three a ghost holds of its own: its place and no force yet.
+  for_each_column([owner](auto& column) { column.push_back(column[owner]); });
+  position.back() += shift;
+  force.back() = {};
+  torque.back() = {};
   ghost_owner.push_back(static_cast<std::uint32_t>(owner));
   ghost_shift.push_back(shift);
 }
@@ -49,19 +44,7 @@ void ParticleState::add_ghost(std::size_t owner, const Vec3& shift) {
 void ParticleState::clear_ghosts() {
   ghost_owner.clear();
   ghost_shift.clear();
-  id.resize(owned);
-  position.resize(owned);
-  velocity.resize(owned);
-  angular_velocity.resize(owned);
-  force.resize(owned);
-  torque.resize(owned);
-  radius.resize(owned);
-  mass.resize(owned);
-  inverse_mass.resize(owned);
-  inverse_inertia.resize(owned);
-  fixed.resize(owned);
-  material.resize(owned);
-  tag.resize(owned);
+  for_each_column([this](auto& column) { column.resize(owned); });
 }
 
 namespace {
@@ -85,19 +68,11 @@ ParticleState ParticleState::extract(const std::vector<std::uint8_t>& remove) {
   if (owned != size()) throw std::logic_error("extract: clear the ghosts first");
   if (remove.size() != owned) throw std::logic_error("extract: one flag per owned grain");
   ParticleState out;
-  split(id, out.id, remove);
-  split(position, out.position, remove);
-  split(velocity, out.velocity, remove);
-  split(angular_velocity, out.angular_velocity, remove);
-  split(force, out.force, remove);
-  split(torque, out.torque, remove);
-  split(radius, out.radius, remove);
-  split(mass, out.mass, remove);
-  split(inverse_mass, out.inverse_mass, remove);
-  split(inverse_inertia, out.inverse_inertia, remove);
-  split(fixed, out.fixed, remove);
-  split(material, out.material, remove);
-  split(tag, out.tag, remove);
+  auto kept = columns();
+  auto taken = out.columns();
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    (split(std::get<k>(kept), std::get<k>(taken), remove), ...);
+  }(std::make_index_sequence<std::tuple_size_v<decltype(kept)>>{});
   out.owned = out.id.size();
   owned = id.size();
   return out;
@@ -106,17 +81,10 @@ ParticleState ParticleState::extract(const std::vector<std::uint8_t>& remove) {
 namespace {
 
 template <class T>
-void gather(std::vector<T>& column, const std::vector<std::uint32_t>& order,
-            std::vector<T>& scratch) {
-  scratch.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = column[order[k]];
-  column.swap(scratch);
-}
-
-template <class T>
 void gather(std::vector<T>& column, const std::vector<std::uint32_t>& order) {
-  std::vector<T> scratch;
-  gather(column, order, scratch);
+  std::vector<T> moved(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) moved[k] = column[order[k]];
+  column.swap(moved);
 }
 
 }  // namespace
@@ -128,21 +96,7 @@ void ParticleState::permute(const std::vector<std::uint32_t>& order) {
   for (const std::uint32_t k : order) {
     if (k >= owned || seen[k]++) throw std::logic_error("permute: not a permutation");
   }
-  std::vector<Vec3> vectors;  // one scratch for the six vector columns
-  gather(position, order, vectors);
-  gather(velocity, order, vectors);
-  gather(angular_velocity, order, vectors);
-  gather(force, order, vectors);
-  gather(torque, order, vectors);
-  std::vector<double> scalars;
-  gather(radius, order, scalars);
-  gather(mass, order, scalars);
-  gather(inverse_mass, order, scalars);
-  gather(inverse_inertia, order, scalars);
-  gather(id, order);
-  gather(fixed, order);
-  gather(material, order);
-  gather(tag, order);
+  for_each_column([&order](auto& column) { gather(column, order); });
 }
 
 void ParticleState::set_fixed(std::size_t i, bool is_fixed) {
@@ -156,9 +110,9 @@ void ParticleState::set_fixed(std::size_t i, bool is_fixed) {
 }
 
 std::size_t ParticleState::heap_bytes() const {
-  return regolith::heap_bytes(id, position, velocity, angular_velocity, force, torque, radius, mass,
-                              inverse_mass, inverse_inertia, fixed, material, tag, ghost_owner,
-                              ghost_shift);
+  return std::apply([](const auto&... column) { return regolith::heap_bytes(column...); },
+                    columns()) +
+         regolith::heap_bytes(ghost_owner, ghost_shift);
 }
 
 }  // namespace regolith::state

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -36,6 +37,27 @@ struct ParticleState {
   std::vector<Vec3> ghost_shift;
 
   std::size_t size() const { return id.size(); }
+
+  /// The per-grain columns, in one fixed order (the checkpoint's): the one list that resizing,
+  /// ghosts, extraction, permutation, the checkpoint and the memory count walk, so a column
+  /// added to the struct is added here once.
+  auto columns() {
+    return std::tie(id, position, velocity, angular_velocity, force, torque, radius, mass,
+                    inverse_mass, inverse_inertia, fixed, material, tag);
+  }
+  auto columns() const {
+    return std::tie(id, position, velocity, angular_velocity, force, torque, radius, mass,
+                    inverse_mass, inverse_inertia, fixed, material, tag);
+  }
+  /// f(column) for each column of columns(), in its order.
+  template <class F>
+  void for_each_column(F&& f) {
+    std::apply([&f](auto&... column) { (f(column), ...); }, columns());
+  }
+  template <class F>
+  void for_each_column(F&& f) const {
+    std::apply([&f](const auto&... column) { (f(column), ...); }, columns());
+  }
 
   /// Appends an owned grain (before any ghost). Solid sphere: I = 2/5 m r^2.
   void add_grain(std::uint64_t grain_id, const Vec3& x, const Vec3& v, const Vec3& w, double r,
