@@ -18,6 +18,7 @@
 #include "io/checkpoint.hpp"
 #include "io/input_file.hpp"
 #include "io/output_folder.hpp"
+#include "io/progress_line.hpp"
 #include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
@@ -153,7 +154,7 @@ class SceneRun {
     using clock = std::chrono::steady_clock;
     const auto session_start = clock::now();
     const std::size_t first_step = sim_->steps_taken();
-    auto last_report = session_start;
+    io::ProgressLine progress(o_.quiet);
     std::size_t warnings_shown = 0;
     for (std::size_t step = first_step + 1; step <= total_steps; ++step) {
       sim_->step();
@@ -163,30 +164,32 @@ class SceneRun {
         write_checkpoint();
       }
       for (; warnings_shown < sim_->warnings().size(); ++warnings_shown) {
-        fmt::print(stderr, "warning: {}\n", sim_->warnings()[warnings_shown]);
+        progress.notice("warning: " + sim_->warnings()[warnings_shown]);
       }
       if (stop_requested().load() && step < total_steps) {
         write_checkpoint();
         record_->end("stopped");
+        progress.finish();
         fmt::print(stderr,
                    "stopped at t = {:.6g} s after a checkpoint; continue with: regolith run "
                    "--resume {}\n",
                    sim_->time(), folder_.path().string());
         return stopped_exit;
       }
-      const auto now = clock::now();
-      if (!o_.quiet && (now - last_report > std::chrono::seconds(2) || step == total_steps)) {
-        last_report = now;
-        const double elapsed = std::chrono::duration<double>(now - session_start).count();
+      const double elapsed =
+          std::chrono::duration<double>(clock::now() - session_start).count();
+      if (progress.due(elapsed) || (step == total_steps && !o_.quiet)) {
         const double rate = static_cast<double>(step - first_step) / std::max(elapsed, 1e-9);
-        fmt::print(stderr,
-                   "t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s\n",
-                   sim_->time(), settings_.duration,
-                   100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
-                   rate * static_cast<double>(grains),
-                   static_cast<double>(total_steps - step) / rate);
+        progress.line(
+            elapsed,
+            fmt::format("t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s",
+                        sim_->time(), settings_.duration,
+                        100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
+                        rate * static_cast<double>(grains),
+                        io::eta_seconds(static_cast<double>(total_steps - step), rate)));
       }
     }
+    progress.finish();
     record_->end("finished");
     commit();
     return 0;

@@ -47,6 +47,7 @@ add_library(regolith_io
   io/input_file.cpp
   io/folder_lock.cpp
   io/output_folder.cpp
+  io/progress_line.cpp
   io/csv_reader.cpp
   io/lcdb_catalog.cpp
   io/record_format.cpp

@@ -25,6 +25,7 @@
 #include "io/checkpoint.hpp"
 #include "io/input_file.hpp"
 #include "io/output_folder.hpp"
+#include "io/progress_line.hpp"
 #include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
@@ -252,42 +253,11 @@ struct RunLogs {
   }
 };
 
-class Progress {
- public:
-  explicit Progress(const DriverOptions& o)
-      : quiet_(o.quiet), terminal_(::isatty(::fileno(stderr)) != 0) {
-    interval_ = o.progress_interval > 0.0 ? o.progress_interval : (terminal_ ? 2.0 : 30.0);
-  }
-  bool due(double wall) const { return !quiet_ && wall - last_ >= interval_; }
-  void line(double wall, const std::string& text) {
-    last_ = wall;
-    if (terminal_) {
-      fmt::print(stderr, "\r{:<110}", text);
-      pending_newline_ = true;
-    } else {
-      fmt::print(stderr, "{}\n", text);
-    }
-    std::fflush(stderr);
-  }
-  void message(const std::string& text) {
-    if (quiet_) return;
-    if (pending_newline_) fmt::print(stderr, "\n");
-    pending_newline_ = false;
-    fmt::print(stderr, "{}\n", text);
-  }
-
- private:
-  bool quiet_;
-  bool terminal_;
-  double interval_ = 30.0;
-  double last_ = 0.0;
-  bool pending_newline_ = false;
-};
 
 class Driver {
  public:
   Driver(LuneConfig config, fs::path out, DriverOptions options, io::OutputFolder* folder)
-      : c_(std::move(config)), out_(std::move(out)), o_(options), progress_(o_), folder_(folder) {}
+      : c_(std::move(config)), out_(std::move(out)), o_(options), progress_(o_.quiet, o_.progress_interval), folder_(folder) {}
 
   void set_lattice(const Lattice& lattice) {
     d_.lid = lattice.top + c_.grains.diameter_max;
@@ -1013,16 +983,15 @@ class Driver {
     p.spin_over_critical = current_spin() / c_.run.critical_spin;
     p.lost = d_.lost;
     p.steps_per_s = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
-    p.eta_s = p.steps_per_s > 0 ? std::max(0.0, st.max_time - stage_time) / d_.time_step /
-                                      p.steps_per_s
-                                : 0.0;
+    p.eta_s = io::eta_seconds(std::max(0.0, st.max_time - stage_time) / d_.time_step,
+                              p.steps_per_s);
     return p;
   }
 
   void report(const StageSpec& st, double stage_time, std::uint64_t stage_steps, double now) {
     const double rate = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
     const double left_s = std::max(0.0, st.max_time - stage_time);
-    const double eta = rate > 0 ? left_s / d_.time_step / rate : 0.0;
+    const double eta = io::eta_seconds(left_s / d_.time_step, rate);
     progress_.line(
         now,
         fmt::format(
@@ -1042,7 +1011,7 @@ class Driver {
   LuneConfig c_;
   fs::path out_;
   DriverOptions o_;
-  Progress progress_;
+  io::ProgressLine progress_;
   std::vector<StageSpec> plan_;
   DriverState d_;
   std::unique_ptr<sim::Simulation> sim_;
