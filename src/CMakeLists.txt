@@ -87,6 +87,9 @@ add_library(regolith_dem
   sim/health_check.cpp
   sim/leapfrog.cpp
   sim/simulation.cpp
+  sim/periodic_images.cpp
+  sim/pair_loop.cpp
+  sim/simulation_snapshot.cpp
   sim/spatial_order.cpp
   sim/free_cores.cpp
   sim/time_step.cpp
@@ -130,7 +133,11 @@ add_library(regolith_lune
   lune/onset_criterion.cpp
   lune/lune_config.cpp
   lune/lune_packing.cpp
+  lune/lune_folder.cpp
   lune/lune_run.cpp
+  lune/run_state.cpp
+  lune/settled_bed.cpp
+  lune/stage_plan.cpp
   lune/calibration_bed.cpp
   lune/repose_angle.cpp
   lune/shear_strength.cpp

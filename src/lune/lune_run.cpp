@@ -1,7 +1,5 @@
 #include "lune/lune_run.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,7 +28,10 @@
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "lune/failure_watch.hpp"
+#include "lune/lune_folder.hpp"
 #include "lune/lune_packing.hpp"
+#include "lune/run_state.hpp"
+#include "lune/settled_bed.hpp"
 #include "lune/spin_protocol.hpp"
 #include "scenario/dem_bond_number.hpp"
 #include "scenario/rotating_frame.hpp"
@@ -43,215 +44,9 @@ namespace regolith::lune {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-double rest_contact_period(const LuneConfig& c, double gravity) {
-  const auto& p = c.settle.contact;
-  const double d = c.grains.mean_diameter();
-  const double m = c.body.grain_density * c.grains.mean_volume();
-  const double k_n =
-      p.normal_stiffness > 0.0
-          ? p.normal_stiffness
-          : contact::hertz_stiffness(contact::effective_modulus(p.youngs_modulus, p.poisson_ratio,
-                                                                p.youngs_modulus, p.poisson_ratio),
-                                     0.25 * d);
-  const double layers = std::max(1.0, c.body.regolith_thickness / d);
-  return contact::loaded_contact_period(k_n, m * gravity * layers, 0.5 * m);
-}
-
-std::vector<StageSpec> plan_stages(const LuneConfig& c, bool with_run) {
-  std::vector<StageSpec> stages;
-  const double d = c.grains.mean_diameter();
-  const double m = c.body.grain_density * c.grains.mean_volume();
-  const auto free_grains = static_cast<double>(c.grains.count);
-  const auto& s = c.settle;
-  if (c.run.settled.empty()) {
-    const std::size_t uniform = s.gravity_stages.size();
-    for (std::size_t k = 0; k <= uniform; ++k) {
-      StageSpec st;
-      st.kind = StageSpec::Kind::settle;
-      const bool shell = k == uniform;
-      const double g = shell ? c.body.surface_gravity() : s.gravity_stages[k];
-      st.gravity = shell ? 0.0 : g;
-      st.name = shell ? "settle_shell_gravity" : fmt::format("settle_{:.3g}", g);
-      st.close_walls = k == 0;
-      st.randomize = k == 0;
-      st.flatten = k > 0 && k <= s.flatten_stages;
-      st.fix_floor_after = k == 0;
-      st.tag_top_after = shell;
-      st.random_speed = st.randomize || st.flatten ? s.random_speed * std::sqrt(g * d) : 0.0;
-      if (k == 0 || st.flatten) {
-        // Grains fall and rearrange: the time unit is the fall across a grain.
-        const double tau = std::sqrt(d / g);
-        st.drag_time = s.drag_time * tau;
-        st.min_time = s.min_stage_time * tau;
-        st.max_time = s.max_stage_time * tau;
-      } else {
-        // The packing only relaxes its springs: the time unit is a loaded contact's period.
-        const double period = rest_contact_period(c, g);
-        st.drag_time = s.relax_drag_time * period;
-        st.min_time = s.relax_min_time * period;
-        st.max_time = s.relax_max_time * period;
-      }
-      if (k == 0) st.min_time = std::max(st.min_time, s.closing_time);
-      st.kinetic_threshold = s.kinetic_energy_threshold * free_grains * m * g * d;
-      // The fastest impacts: the random speed plus a fall of two largest diameters, or, in the
-      // first stage, the fall from the lattice at the drag's terminal speed g tau_drag.
-      const double fall = std::sqrt(2.0 * g * 2.0 * c.grains.diameter_max);
-      st.max_impact_speed = st.random_speed + (k == 0 ? std::max(fall, g * st.drag_time) : fall);
-      if (k == 0 && s.max_impact_speed_first > 0.0) st.max_impact_speed = s.max_impact_speed_first;
-      stages.push_back(st);
-    }
-  }
-  if (with_run && c.run.enabled) {
-    StageSpec st;
-    st.kind = StageSpec::Kind::run;
-    st.name = "run";
-    st.max_time = c.run.duration;
-    st.min_time = c.run.duration;
-    st.max_impact_speed = c.run.max_impact_speed;
-    stages.push_back(st);
-  }
-  return stages;
-}
-
 namespace {
 
 constexpr std::size_t check_every = 50;  // steps between stage-end and lost-grain checks
-
-std::string stage_kind_name(StageSpec::Kind k) {
-  return k == StageSpec::Kind::run ? "run" : "settle";
-}
-
-// Everything the driver must carry through a checkpoint besides the grains (stored as one JSON
-// attachment; nlohmann writes doubles so that they read back exactly).
-struct DriverState {
-  std::size_t stage = 0;
-  bool started = false;  // false: the stage has not begun (grains are the last end)
-  bool with_run = true;
-  double stage_start_time = 0.0;
-  std::uint64_t stage_start_step = 0;
-  double time_step = 0.0;
-  double lid = 0.0;  // [m] lid height; 0: none
-  double start_half_width = 0.0;
-  double mechanical_before = 0.0;  // the previous stage's energy at its end (for the ledger)
-  double next_snapshot_time = 0.0;
-  double next_checkpoint_time = 0.0;
-  std::size_t snapshot_index = 0;
-  std::size_t lost = 0;
-  double lost_mass_north = 0.0;  // [kg] by the latitude where they left
-  double lost_mass_south = 0.0;
-  // The append-only logs' lengths [bytes] at this checkpoint: a resume cuts them back to these.
-  std::uint64_t energy_bytes = 0;
-  std::uint64_t events_bytes = 0;
-  std::uint64_t lost_bytes = 0;
-  std::uint64_t snapshots_bytes = 0;
-  std::uint64_t profile_bytes = 0;
-  double frozen_at = -1.0;  // run time at which the spin-up stopped raising; < 0: not
-  double next_profile_time = 0.0;
-  std::string watch;  // the failure watch's state (run stage)
-  json stages_done = json::array();
-  json settled;               // the settled bed's measures, once settled
-  double wall_seconds = 0.0;  // of the earlier sessions of this run
-  bool settled_start = false;  // the run began from run.settled's bed
-  // The run's identity: a resume accepts only checkpoints of this run and of this config.
-  std::string run_id;
-  std::string config_hash;
-  std::string bed_hash;
-  // The health check's reference for the current stage (its start's total energy and scale).
-  double health_total = 0.0;
-  double health_scale = 0.0;
-
-  NLOHMANN_DEFINE_TYPE_INTRUSIVE(DriverState, stage, started, with_run, stage_start_time,
-                                 stage_start_step, time_step, lid, start_half_width,
-                                 mechanical_before, next_snapshot_time, next_checkpoint_time,
-                                 snapshot_index, lost, lost_mass_north, lost_mass_south,
-                                 energy_bytes, events_bytes, lost_bytes, snapshots_bytes,
-                                 profile_bytes, frozen_at,
-                                 next_profile_time, watch, stages_done, settled, wall_seconds,
-                                 settled_start, run_id, config_hash, bed_hash, health_total,
-                                 health_scale)
-
-  static DriverState from(const io::Attachments& a, const std::string& where) {
-    try {
-      return json::parse(a.at("driver")).get<DriverState>();
-    } catch (const std::exception& e) {
-      throw InputError(
-          fmt::format("checkpoint {}: its run state is unreadable ({})", where, e.what()));
-    }
-  }
-};
-
-const char* const lost_header =
-    "step,time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m,mass_kg,"
-    "latitude_deg,tag";
-
-sim::Snapshot load_settled_bed(const LuneConfig& c_) {
-  fs::path dir = c_.run.settled;
-  if (dir.is_relative()) dir = c_.base_directory / dir;
-  const fs::path file = dir / "settled.ckpt";
-  io::Checkpoint settled = io::read_checkpoint_file(file);
-  const auto it = settled.attachments.find("config");
-  if (it == settled.attachments.end()) {
-    throw InputError(fmt::format("{}: not a settled bed (no config attached)", file.string()));
-  }
-  const LuneConfig bed = parse_lune_config(it->second, file.string() + " (its config)", dir);
-  auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::abs(b); };
-  if (differs(bed.body.core_radius, c_.body.core_radius) ||
-      differs(bed.body.regolith_thickness, c_.body.regolith_thickness) ||
-      differs(bed.body.grain_density, c_.body.grain_density) ||
-      differs(bed.body.filling_fraction, c_.body.filling_fraction) ||
-      differs(bed.width_angle, c_.width_angle) || bed.grains.count != c_.grains.count) {
-    throw InputError(fmt::format(
-        "run.settled = {}: that bed was settled for another body, lune or grain count "
-        "([body], [grains].count, [lune] must match the settle config)",
-        c_.run.settled));
-  }
-  return settled.snapshot;
-}
-
-// The run's logs, appended row by row (O(1) per row however long the run): energy.csv,
-// events.jsonl, lost_grains.csv, snapshots.csv (the snapshots' times, from which grains.pvd is
-// written) and speed_profile.csv. A checkpoint records their lengths; a resume cuts them back.
-struct RunLogs {
-  std::optional<io::AppendFile> energy, events, lost, snapshots, profile;
-
-  static std::string energy_header() {
-    return fmt::format("step,stage,spin,spin_over_critical,{}\n", io::energy_csv_header);
-  }
-  static constexpr const char* profile_header =
-      "step,time_s,run_time_s,spin,spin_over_critical,latitude_lo_deg,latitude_hi_deg,grains,"
-      "mean_horizontal_speed_m_s\n";
-
-  // A new run: every log starts with its header.
-  void create(const fs::path& out) {
-    energy.emplace(out / "energy.csv");
-    energy->append(energy_header());
-    events.emplace(out / "events.jsonl");
-    lost.emplace(out / "lost_grains.csv");
-    lost->append(std::string(lost_header) + "\n");
-    snapshots.emplace(out / "snapshots.csv");
-    snapshots->append("time_s,file\n");
-    profile.emplace(out / "speed_profile.csv");
-    profile->append(profile_header);
-  }
-  // A resume: every log cut back to the length its checkpoint recorded.
-  void reopen(const fs::path& out, const DriverState& d) {
-    auto at = [](std::uint64_t n) { return static_cast<std::int64_t>(n); };
-    energy.emplace(out / "energy.csv", at(d.energy_bytes));
-    events.emplace(out / "events.jsonl", at(d.events_bytes));
-    lost.emplace(out / "lost_grains.csv", at(d.lost_bytes));
-    snapshots.emplace(out / "snapshots.csv", at(d.snapshots_bytes));
-    profile.emplace(out / "speed_profile.csv", at(d.profile_bytes));
-  }
-  // On the disk before a checkpoint records their lengths.
-  void sync_into(DriverState& d) {
-    for (auto* log : {&energy, &events, &lost, &snapshots, &profile}) (*log)->sync();
-    d.energy_bytes = energy->size();
-    d.events_bytes = events->size();
-    d.lost_bytes = lost->size();
-    d.snapshots_bytes = snapshots->size();
-    d.profile_bytes = profile->size();
-  }
-};
 
 
 class Driver {
@@ -1031,38 +826,7 @@ class Driver {
   std::optional<FailureWatch> watch_;
 };
 
-bool has_checkpoint(const fs::path& out) {
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(out / "checkpoints", error)) {
-    if (entry.path().extension() == ".ckpt") return true;
-  }
-  return false;
-}
-
-// The names a lune run writes (the manifest's list): an --overwrite removes these and nothing else.
-const std::vector<std::string>& lune_output_names() {
-  static const std::vector<std::string> names{
-      "config.resolved.toml", "energy.csv",         "events.jsonl",        "lost_grains.csv",
-      "lofted_grains.csv",    "landed_grains.csv",  "speed_profile.csv",   "grains.pvd",
-      "stages.csv",           "summary.json",       "settled.ckpt",        "*_grains.csv",
-      "snapshots.csv",        "run.json",
-      "snapshots/grains_*.vtp", "checkpoints/checkpoint_*.ckpt"};
-  return names;
-}
-
 }  // namespace
-
-bool restartable_output(const fs::path& out) {
-  std::error_code error;
-  if (!fs::is_directory(out, error)) return false;
-  const json manifest = io::read_manifest(out);
-  return manifest.is_object() && manifest.value("kind", "") == "lune" &&
-         !manifest.value("complete", false) && !has_checkpoint(out);
-}
-
-void check_new_output(const fs::path& out, bool overwrite) {
-  io::OutputFolder::check_new(out, "lune", overwrite || restartable_output(out));
-}
 
 const std::vector<std::string>& resumable_config_changes() {
   static const std::vector<std::string> keys{
