@@ -1,20 +1,22 @@
 #include "io/contact_table.hpp"
 
+#include <array>
+
+#include "contact/law_registry.hpp"
+
 namespace regolith::io {
 
 namespace {
 
-const char* damping_name(contact::NormalDamping d) {
-  return d == contact::NormalDamping::constant_restitution ? "constant_restitution"
-                                                           : "linear_dashpot";
-}
+using contact::damping_names;
+using contact::limit_names;
+using contact::slip_lever_names;
 
-const char* limit_name(contact::LimitForce l) {
-  return l == contact::LimitForce::hertz ? "hertz" : "total";
-}
-
-const char* lever_name(contact::SlipLever l) {
-  return l == contact::SlipLever::radius ? "radius" : "contact_point";
+template <class Value, std::size_t N>
+Value read_choice(TomlReader& t, const char* key, const std::array<contact::NamedValue<Value>, N>& table,
+                  Value fallback) {
+  return contact::value_of(
+      table, t.choice(key, contact::name_of(table, fallback), contact::names_of(table)));
 }
 
 }  // namespace
@@ -23,10 +25,7 @@ contact::ContactParameters read_contact_table(TomlReader& contact, contact::Cont
   p.youngs_modulus = contact.number("youngs_modulus", p.youngs_modulus);
   p.poisson_ratio = contact.number("poisson_ratio", p.poisson_ratio);
   p.normal_stiffness = contact.number("normal_stiffness", p.normal_stiffness);
-  p.damping = contact.choice("damping", damping_name(p.damping),
-                             {"linear_dashpot", "constant_restitution"}) == "constant_restitution"
-                  ? contact::NormalDamping::constant_restitution
-                  : contact::NormalDamping::linear_dashpot;
+  p.damping = read_choice(contact, "damping", damping_names, p.damping);
   p.normal_damping = contact.number("normal_damping", p.normal_damping);
   p.restitution = contact.number("restitution", p.restitution);
   p.tensile_strength = contact.number("tensile_strength", p.tensile_strength);
@@ -36,15 +35,9 @@ contact::ContactParameters read_contact_table(TomlReader& contact, contact::Cont
   p.friction = contact.number("friction", p.friction);
   p.rolling_stiffness = contact.number("rolling_stiffness", p.rolling_stiffness);
   p.rolling_friction = contact.number("rolling_friction", p.rolling_friction);
-  p.limit_force =
-      contact.choice("limit_force", limit_name(p.limit_force), {"total", "hertz"}) == "hertz"
-          ? contact::LimitForce::hertz
-          : contact::LimitForce::total;
+  p.limit_force = read_choice(contact, "limit_force", limit_names, p.limit_force);
   p.no_attraction = contact.boolean("no_attraction", p.no_attraction);
-  p.slip_lever = contact.choice("slip_lever", lever_name(p.slip_lever),
-                                {"contact_point", "radius"}) == "radius"
-                     ? contact::SlipLever::radius
-                     : contact::SlipLever::contact_point;
+  p.slip_lever = read_choice(contact, "slip_lever", slip_lever_names, p.slip_lever);
   return p;
 }
 
@@ -52,7 +45,7 @@ toml::table contact_table(const contact::ContactParameters& p) {
   toml::table t{{"youngs_modulus", p.youngs_modulus},
                 {"poisson_ratio", p.poisson_ratio},
                 {"normal_stiffness", p.normal_stiffness},
-                {"damping", damping_name(p.damping)},
+                {"damping", contact::name_of(damping_names, p.damping)},
                 {"normal_damping", p.normal_damping},
                 {"restitution", p.restitution},
                 {"tensile_strength", p.tensile_strength},
@@ -61,9 +54,9 @@ toml::table contact_table(const contact::ContactParameters& p) {
                 {"friction", p.friction},
                 {"rolling_stiffness", p.rolling_stiffness},
                 {"rolling_friction", p.rolling_friction},
-                {"limit_force", limit_name(p.limit_force)},
+                {"limit_force", contact::name_of(limit_names, p.limit_force)},
                 {"no_attraction", p.no_attraction},
-                {"slip_lever", lever_name(p.slip_lever)}};
+                {"slip_lever", contact::name_of(slip_lever_names, p.slip_lever)}};
   // Written only when used: a config resolved before DMT adhesion existed then reads as this
   // version's own, and a run it started resumes (lune/lune_run.cpp compares the two).
   if (p.surface_energy != 0.0) t.insert("surface_energy", p.surface_energy);

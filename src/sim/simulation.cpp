@@ -31,27 +31,6 @@ double default_skin(const state::ParticleState& state) {
 
 }  // namespace
 
-template <class Damping, contact::LimitForce Limit>
-Simulation::LawVariant Simulation::law_for(const contact::ContactParameters& p, double damping) {
-  if (p.no_attraction) return contact::ContactLaw<Damping, Limit, true>{&p, damping};
-  return contact::ContactLaw<Damping, Limit, false>{&p, damping};
-}
-
-Simulation::LawVariant Simulation::make_law(const contact::ContactParameters& p) {
-  // The one place that maps configuration to a compiled contact law.
-  using contact::ConstantRestitution;
-  using contact::LimitForce;
-  using contact::LinearDashpot;
-  const bool hertz_limit = p.limit_force == LimitForce::hertz;
-  if (p.damping == contact::NormalDamping::constant_restitution) {
-    const double alpha = contact::restitution_damping_alpha(p.restitution, p.no_attraction);
-    return hertz_limit ? law_for<ConstantRestitution, LimitForce::hertz>(p, alpha)
-                       : law_for<ConstantRestitution, LimitForce::total>(p, alpha);
-  }
-  return hertz_limit ? law_for<LinearDashpot, LimitForce::hertz>(p, p.normal_damping)
-                     : law_for<LinearDashpot, LimitForce::total>(p, p.normal_damping);
-}
-
 namespace {
 
 template <class Parameters>
@@ -69,7 +48,7 @@ Simulation::Simulation(SimulationSetup setup)
       walls_(std::move(setup.walls)),
       fields_(std::move(setup.fields)),
       options_(setup.options),
-      law_(make_law(contact_)),
+      law_(contact::make_law(contact_)),
       neighbors_(options_.skin > 0.0 ? options_.skin : default_skin(state_)) {
   require_positive("time_step", options_.time_step, "s");
   for (const auto& wall : walls_) {

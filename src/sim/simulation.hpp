@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "contact/contact_law.hpp"
+#include "contact/law_registry.hpp"
 #include "contact/contact_parameters.hpp"
 #include "contact/contact_tally.hpp"
 #include "dynamics/external_field.hpp"
@@ -165,18 +166,8 @@ class Simulation {
   state::ParticleState remove_grains(const std::vector<std::uint8_t>& remove);
 
  private:
-  using LawVariant = std::variant<
-      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::total, true>,
-      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::total, false>,
-      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::hertz, true>,
-      contact::ContactLaw<contact::LinearDashpot, contact::LimitForce::hertz, false>,
-      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::total, true>,
-      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::total, false>,
-      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::hertz, true>,
-      contact::ContactLaw<contact::ConstantRestitution, contact::LimitForce::hertz, false>>;
-  static LawVariant make_law(const contact::ContactParameters& p);
-  template <class Damping, contact::LimitForce Limit>
-  static LawVariant law_for(const contact::ContactParameters& p, double damping);
+  /// Every compiled combination of the law's options (contact/law_registry.hpp).
+  using LawVariant = contact::CompiledLaw;
 
   void compute_forces();
   /// Serial, before forces_in_team: the slots after a list rebuild.
