@@ -12,9 +12,10 @@ box, no side walls. Two stages, each a scene run by regolith.Simulation:
   spin    friction, rolling resistance and cohesion for Bond number B (the DEM definition,
           B = 3 sigma / (4 r rho g(R2)), as the lune's) on; the spin rises linearly from
           --spin-start to --spin-end times the theory's first-failure spin Omega_c(B, 35 deg).
-A loose grain that has risen one mean diameter above where the spin stage found it is shed;
-DIR gets settle/ and spin/ (the scenes), shed.csv (each shed grain: time, spin, latitude,
-longitude), summary.json, and final_grains.csv. With --check the script exits 1 unless the first
+A loose grain that has risen one mean diameter above where the spin stage found it is shed, one
+that has moved one mean diameter along the surface has slid; DIR gets settle/ and spin/ (the
+scenes), shed.csv and slid.csv (each grain: time, spin, latitude, longitude; where it started,
+for a slid one), summary.json, and final_grains.csv. With --check the script exits 1 unless the first
 grain to shed, and the median of the first 5 % (at least 5), lie within 10 deg of the equator,
 as the theory says for B >= 1 (fission at the equator first).
 
@@ -130,9 +131,13 @@ def main():
         spheres=[((0, 0, 0), R1, "outside")])
     sim = regolith.Simulation(spin_scene)
     loose = ~sim.fixed
-    start_r = np.linalg.norm(sim.positions, axis=1)
+    start_x = sim.positions
+    start_r = np.linalg.norm(start_x, axis=1)
+    start_up = start_x / start_r[:, None]
+    start_lat, start_lon, _ = sphere_coordinates(start_x)
     shed_at = np.full(sim.grain_count, np.nan)
-    rows = []
+    moved_at = np.full(sim.grain_count, np.nan)
+    rows, moved = [], []
     started = time.monotonic()
 
     def watch(s):
@@ -143,22 +148,33 @@ def main():
         for i in np.flatnonzero(new):
             shed_at[i] = s.time
             rows.append((s.time, spin, int(s.ids[i]), np.degrees(lat[i]), np.degrees(lon[i])))
+        # Slid: moved one mean diameter along the surface (a landslide's grains do before any
+        # rises); latitude where it started.
+        d = x - start_x
+        along = d - (d * start_up).sum(axis=1)[:, None] * start_up
+        slid = loose & np.isnan(moved_at) & (np.linalg.norm(along, axis=1) > 2.0 * r)
+        for i in np.flatnonzero(slid):
+            moved_at[i] = s.time
+            moved.append((s.time, spin, int(s.ids[i]), np.degrees(start_lat[i]),
+                          np.degrees(start_lon[i])))
         if s.steps % 20000 < 200:
             progress("spin", s, a.spin_time, started,
-                     f", Omega = {spin:.3f} Omega_c, {len(rows)} shed")
+                     f", Omega = {spin:.3f} Omega_c, {len(moved)} slid, {len(rows)} shed")
         return True
 
     sim.run(callback=watch, every=200)
-    with open(os.path.join(a.out, "shed.csv"), "w", newline="") as f:
-        out = csv.writer(f)
-        out.writerow(["time_s", "spin_over_critical", "id", "latitude_deg", "longitude_deg"])
-        out.writerows(rows)
+    for name, events in (("shed.csv", rows), ("slid.csv", moved)):
+        with open(os.path.join(a.out, name), "w", newline="") as f:
+            out = csv.writer(f)
+            out.writerow(["time_s", "spin_over_critical", "id", "latitude_deg", "longitude_deg"])
+            out.writerows(events)
     regolith_columns = "id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,radius_m,fixed"
     final = np.column_stack((sim.ids, sim.positions, sim.velocities, sim.radii, sim.fixed))
     np.savetxt(os.path.join(a.out, "final_grains.csv"), final, delimiter=",",
                header=regolith_columns, comments="", fmt="%.17g")
 
     first = rows[:max(5, len(rows) // 20)]
+    first_slid = moved[:max(5, len(moved) // 20)]
     summary = {
         "bond": a.bond, "omega_c": omega_c, "spin_unit_rad_s": unit, "grains": sim.grain_count,
         "loose_grains": int(loose.sum()), "settled_kinetic_energy_j": kinetic,
@@ -170,6 +186,13 @@ def main():
         "first_shed_abs_latitude_deg_median":
             None if not rows else float(np.median([abs(q[3]) for q in first])),
         "first_shed_abs_latitude_deg_max": None if not rows else max(abs(q[3]) for q in first),
+        "slid_grains": len(moved),
+        "first_slid": None if not moved else {
+            "time_s": moved[0][0], "spin_over_critical": moved[0][1],
+            "latitude_deg": moved[0][3]},
+        "first_slid_count": len(first_slid),
+        "first_slid_abs_latitude_deg_median":
+            None if not moved else float(np.median([abs(q[3]) for q in first_slid])),
         "theory_first_failure": {k: (v if isinstance(v, str) else float(np.degrees(v)))
                                  for k, v in regolith.first_failure(
                                      a.bond, regolith.PAPER_FRICTION_ANGLE).items()
@@ -184,6 +207,11 @@ def main():
               f" deg; {len(rows)} shed in all", file=sys.stderr)
     else:
         print("nothing shed", file=sys.stderr)
+    if moved:
+        print(f"first slid at Omega = {moved[0][1]:.3f} Omega_c from latitude "
+              f"{moved[0][3]:+.1f} deg; the first {len(first_slid)}: median "
+              f"{summary['first_slid_abs_latitude_deg_median']:.1f} deg from the equator; "
+              f"{len(moved)} slid in all", file=sys.stderr)
     if a.check and not (rows and abs(rows[0][3]) <= 10.0 and
                         summary["first_shed_abs_latitude_deg_median"] <= 10.0):
         print("check failed: the first grains did not shed within 10 deg of the equator",

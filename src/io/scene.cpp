@@ -324,12 +324,8 @@ Scene load_scene(const std::filesystem::path& path) {
     const Vec3 centre = sphere.vector("centre", {});
     const double radius = sphere.required_number("radius");
     require_positive(sphere.where("radius") + sphere.key_path("radius"), radius, "m");
-    const std::string side = sphere.string("side", "outside");
-    if (side != "outside" && side != "inside") {
-      throw InputError(fmt::format("{}{} = \"{}\": must be \"outside\" (a core, the grains "
-                                   "around it) or \"inside\" (a container)",
-                                   sphere.where("side"), sphere.key_path("side"), side));
-    }
+    // "outside": a core, the grains around it; "inside": a container.
+    const std::string side = sphere.choice("side", "outside", {"outside", "inside"});
     sphere.finish();
     setup.walls.push_back(std::make_unique<sphere::SphereWall>(
         centre, radius, side == "outside" ? sphere::SphereSide::outside : sphere::SphereSide::inside));

@@ -42,7 +42,7 @@ def test_a_cohesive_shell_sheds_first_at_the_equator(tmp_path):
     # cohesion off the equator (1 sqrt(g/R2)): cohesion holds the shell there, and it sheds only
     # later in the ramp (measured at 0.93 Omega_c).
     assert summary["first_shed"]["spin_over_critical"] > 0.75
-    for name in ("settle/scene.toml", "spin/scene.toml", "final_grains.csv"):
+    for name in ("settle/scene.toml", "spin/scene.toml", "final_grains.csv", "slid.csv"):
         assert (out / name).is_file()
 
 
