@@ -22,9 +22,9 @@
 #include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "run_record.hpp"
 #include "sim/health_check.hpp"
 #include "sim/simulation.hpp"
-#include "run_record.hpp"
 #include "stop_on_signals.hpp"
 #include "threads_option.hpp"
 
@@ -78,8 +78,8 @@ class SceneRun {
   // A new run: the staging folder starts empty, the first output and checkpoint come at once.
   // From a checkpoint, the run continues that state (time, steps, contact histories) to the
   // scene's duration; its first output is the checkpoint's state.
-  void start(const fs::path& scene_file, const std::string& identity,
-             const io::Checkpoint* from, const fs::path& from_file) {
+  void start(const fs::path& scene_file, const std::string& identity, const io::Checkpoint* from,
+             const fs::path& from_file) {
     std::error_code ignored;
     if (fs::is_directory(fs::symlink_status(staging_, ignored))) {
       for (const auto& entry : fs::directory_iterator(staging_)) {
@@ -176,8 +176,7 @@ class SceneRun {
                    sim_->time(), folder_.path().string());
         return stopped_exit;
       }
-      const double elapsed =
-          std::chrono::duration<double>(clock::now() - session_start).count();
+      const double elapsed = std::chrono::duration<double>(clock::now() - session_start).count();
       if (progress.due(elapsed) || (step == total_steps && !o_.quiet)) {
         const double rate = static_cast<double>(step - first_step) / std::max(elapsed, 1e-9);
         progress.line(
@@ -310,15 +309,17 @@ io::Checkpoint start_checkpoint(const fs::path& file, const fs::path& scene_file
   io::Checkpoint checkpoint = io::read_checkpoint_file(file);
   const auto& a = checkpoint.attachments;
   if (a.count("run")) {
-    throw InputError(fmt::format("--from {}: a regolith run folder's own checkpoint; continue "
-                                 "that run with --resume DIR",
-                                 file.string()));
+    throw InputError(
+        fmt::format("--from {}: a regolith run folder's own checkpoint; continue "
+                    "that run with --resume DIR",
+                    file.string()));
   }
   const auto written = a.find("scene_identity");
   if (written == a.end()) {
-    throw InputError(fmt::format("--from {}: the checkpoint names no scene (it was not written "
-                                 "by regolith.Simulation.save_checkpoint)",
-                                 file.string()));
+    throw InputError(
+        fmt::format("--from {}: the checkpoint names no scene (it was not written "
+                    "by regolith.Simulation.save_checkpoint)",
+                    file.string()));
   }
   if (written->second != identity) {
     const auto named = a.find("scene");

@@ -216,7 +216,6 @@ KernelRatios kernel_ratios(const state::ParticleState& bed, const bench::BedBox&
   return {spread(over_kernel), spread(over_pass), spread(kernels).median, spread(passes).median};
 }
 
-
 // "grain-steps/s median R (min, max); per round / BASE: Q (min-max)" for rounds' rates and their
 // ratios to a base timed in the same round.
 std::string rates_per_round(const std::vector<double>& rates, const std::vector<double>& ratios,
@@ -240,7 +239,8 @@ state::ParticleState in_order(state::ParticleState bed, const std::vector<std::u
 // Three orders a user's file may list a bed in: as settled here (sorted along x), layered by
 // height (layers one mean diameter thick, each along y then x: how a bed poured from a lattice
 // filled layer by layer is numbered, as by LAMMPS' create_atoms), and shuffled (seeded).
-std::vector<std::pair<std::string, state::ParticleState>> bed_orders(const state::ParticleState& bed) {
+std::vector<std::pair<std::string, state::ParticleState>> bed_orders(
+    const state::ParticleState& bed) {
   const std::size_t n = bed.owned;
   std::vector<std::uint32_t> identity(n);
   std::iota(identity.begin(), identity.end(), 0u);
@@ -371,7 +371,8 @@ void time_beside_busy_core(const state::ParticleState& bed, const bench::BedBox&
                                            last_team, last_team > 1 ? "s" : "", changes,
                                            changes == 1 ? "" : "s")
                              : std::string());
-  }}
+  }
+}
 }  // namespace
 
 int run_benchmark(int argc, char** argv) {
@@ -458,8 +459,8 @@ int run_benchmark(int argc, char** argv) {
     const bench::BedBox box{bench::bed_length, width};
     const auto csv = std::filesystem::path(out) / fmt::format("bed_{}.csv", width);
     const state::ParticleState bed = reuse_beds && std::filesystem::exists(csv)
-                                       ? bench::read_bed(csv)
-                                       : bench::settled_bed(grains, box, csv);
+                                         ? bench::read_bed(csv)
+                                         : bench::settled_bed(grains, box, csv);
     if (bed.owned != grains) {
       fmt::print(stderr,
                  "{}: {} grains, not the {} asked for (--grains); remove it or run without "

@@ -72,7 +72,8 @@ state::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned se
   return s;
 }
 
-state::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv) {
+state::ParticleState settled_bed(std::size_t n, const BedBox& box,
+                                 const std::filesystem::path& csv) {
   auto sim = make_bed_simulation(poured_grains(n, box, 12345), box);
   std::fprintf(stderr, "settling %zu grains in a %g x %g m periodic box for 1 s...\n", n,
                box.length, box.width);
@@ -125,8 +126,8 @@ state::ParticleState read_bed(const std::filesystem::path& csv) {
   return s;
 }
 
-std::pair<state::ParticleState, BedBox> repeated_bed(const state::ParticleState& bed, const BedBox& box,
-                                                   std::size_t copies) {
+std::pair<state::ParticleState, BedBox> repeated_bed(const state::ParticleState& bed,
+                                                     const BedBox& box, std::size_t copies) {
   state::ParticleState s;
   for (std::size_t c = 0; c < copies; ++c) {
     const Vec3 shift{0.0, static_cast<double>(c) * box.width, 0.0};

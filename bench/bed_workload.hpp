@@ -40,7 +40,8 @@ state::ParticleState poured_grains(std::size_t n, const BedBox& box, unsigned se
 
 /// Pours and settles `n` grains for 1 s of simulated time, zeroes their velocities and returns
 /// them; the bed is also written to `csv` (a grain CSV, for the LAMMPS run).
-state::ParticleState settled_bed(std::size_t n, const BedBox& box, const std::filesystem::path& csv);
+state::ParticleState settled_bed(std::size_t n, const BedBox& box,
+                                 const std::filesystem::path& csv);
 
 /// The bed settled_bed wrote to `csv`, read back bit for bit (the CSV holds 17 significant
 /// digits). Throws InputError naming the file and line when a column is missing or unreadable.
@@ -48,8 +49,8 @@ state::ParticleState read_bed(const std::filesystem::path& csv);
 
 /// `copies` of a settled bed side by side across it (along y), in a box `copies` times wider:
 /// the bed of issue 4's scaling target, as thick and as dense as the original.
-std::pair<state::ParticleState, BedBox> repeated_bed(const state::ParticleState& bed, const BedBox& box,
-                                                   std::size_t copies);
+std::pair<state::ParticleState, BedBox> repeated_bed(const state::ParticleState& bed,
+                                                     const BedBox& box, std::size_t copies);
 
 /// The settled bed set sliding: grain i given (0.5 + 0.01 (i mod 7), 0.2, 0) m/s, so the
 /// grains shear past each other and cross the periodic faces, and the neighbour list is rebuilt

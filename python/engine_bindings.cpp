@@ -212,66 +212,92 @@ regolith.write_scene() writes a scene from numpy arrays.)")
       .def(py::init<const std::string&>(), py::arg("scene_path"))
       .def("step", &PySimulation::step, py::arg("n") = 1,
            "Advance n steps (the GIL released); RunDiverged if a grain goes non-finite")
-      .def("run", &PySimulation::run, py::arg("until") = py::none(),
-           py::arg("callback") = nullptr, py::arg("every") = 1000,
+      .def("run", &PySimulation::run, py::arg("until") = py::none(), py::arg("callback") = nullptr,
+           py::arg("every") = 1000,
            "Step to `until` [s] (default: the scene's run.duration), as `regolith run` counts the "
            "steps; callback(sim) every `every` steps, False from it stops. Returns steps taken.")
-      .def_property_readonly("time", [](const PySimulation& s) { return s.engine().time(); },
-                             "Simulated time [s]")
-      .def_property_readonly("time_step", [](const PySimulation& s) { return s.engine().time_step(); },
-                             "Time step [s]")
-      .def_property_readonly("time_step_reason",
-                             [](const PySimulation& s) { return s.settings().time_step_reason; },
-                             "How the time step was chosen")
-      .def_property_readonly("duration", [](const PySimulation& s) { return s.settings().duration; },
-                             "The scene's run.duration [s]")
-      .def_property_readonly("steps", [](const PySimulation& s) { return s.engine().steps_taken(); },
-                             "Steps taken")
-      .def_property_readonly("threads", [](const PySimulation& s) { return s.engine().threads(); },
-                             "Threads of the engine's team now")
-      .def_property_readonly("grain_count", [](const PySimulation& s) { return s.engine().state().owned; })
-      .def_property_readonly("ids", [](const PySimulation& s) {
-          return s.scalars<std::uint64_t>(s.engine().state().id);
-        }, "(N,) grain ids, ascending: the order of every array here")
-      .def_property_readonly("positions", [](const PySimulation& s) {
-          return s.vectors(s.engine().state().position); }, "(N, 3) [m]")
-      .def_property("velocities",
+      .def_property_readonly(
+          "time", [](const PySimulation& s) { return s.engine().time(); }, "Simulated time [s]")
+      .def_property_readonly(
+          "time_step", [](const PySimulation& s) { return s.engine().time_step(); },
+          "Time step [s]")
+      .def_property_readonly(
+          "time_step_reason", [](const PySimulation& s) { return s.settings().time_step_reason; },
+          "How the time step was chosen")
+      .def_property_readonly(
+          "duration", [](const PySimulation& s) { return s.settings().duration; },
+          "The scene's run.duration [s]")
+      .def_property_readonly(
+          "steps", [](const PySimulation& s) { return s.engine().steps_taken(); }, "Steps taken")
+      .def_property_readonly(
+          "threads", [](const PySimulation& s) { return s.engine().threads(); },
+          "Threads of the engine's team now")
+      .def_property_readonly("grain_count",
+                             [](const PySimulation& s) { return s.engine().state().owned; })
+      .def_property_readonly(
+          "ids",
+          [](const PySimulation& s) { return s.scalars<std::uint64_t>(s.engine().state().id); },
+          "(N,) grain ids, ascending: the order of every array here")
+      .def_property_readonly(
+          "positions", [](const PySimulation& s) { return s.vectors(s.engine().state().position); },
+          "(N, 3) [m]")
+      .def_property(
+          "velocities",
           [](const PySimulation& s) { return s.vectors(s.engine().state().velocity); },
           [](PySimulation& s, const py::array_t<double>& v) {
             s.set_vectors(s.engine().mutable_state().velocity, v, "velocities");
-          }, "(N, 3) [m/s]; settable (fixed grains keep theirs)")
-      .def_property("angular_velocities",
+          },
+          "(N, 3) [m/s]; settable (fixed grains keep theirs)")
+      .def_property(
+          "angular_velocities",
           [](const PySimulation& s) { return s.vectors(s.engine().state().angular_velocity); },
           [](PySimulation& s, const py::array_t<double>& v) {
             s.set_vectors(s.engine().mutable_state().angular_velocity, v, "angular_velocities");
-          }, "(N, 3) [rad/s]; settable (fixed grains keep theirs)")
-      .def_property_readonly("forces", [](const PySimulation& s) {
-          return s.vectors(s.engine().state().force); }, "(N, 3) of the last step [N]")
-      .def_property_readonly("torques", [](const PySimulation& s) {
-          return s.vectors(s.engine().state().torque); }, "(N, 3) of the last step [N m]")
-      .def_property_readonly("radii", [](const PySimulation& s) {
-          return s.scalars(s.engine().state().radius); }, "(N,) [m]")
-      .def_property_readonly("masses", [](const PySimulation& s) {
-          return s.scalars(s.engine().state().mass); }, "(N,) [kg]")
-      .def_property_readonly("fixed", [](const PySimulation& s) {
-          return s.scalars<std::uint8_t, bool>(s.engine().state().fixed); }, "(N,) held in place")
+          },
+          "(N, 3) [rad/s]; settable (fixed grains keep theirs)")
+      .def_property_readonly(
+          "forces", [](const PySimulation& s) { return s.vectors(s.engine().state().force); },
+          "(N, 3) of the last step [N]")
+      .def_property_readonly(
+          "torques", [](const PySimulation& s) { return s.vectors(s.engine().state().torque); },
+          "(N, 3) of the last step [N m]")
+      .def_property_readonly(
+          "radii", [](const PySimulation& s) { return s.scalars(s.engine().state().radius); },
+          "(N,) [m]")
+      .def_property_readonly(
+          "masses", [](const PySimulation& s) { return s.scalars(s.engine().state().mass); },
+          "(N,) [kg]")
+      .def_property_readonly(
+          "fixed",
+          [](const PySimulation& s) {
+            return s.scalars<std::uint8_t, bool>(s.engine().state().fixed);
+          },
+          "(N,) held in place")
       .def("energy", &PySimulation::energy,
            "The energy ledger [J]: kinetic and stored terms, what each dissipation took, total")
-      .def("snapshot", [](const PySimulation& s) { return s.engine().snapshot(); },
-           "The state to restore() later (the same scene's Simulation)")
-      .def("restore", [](PySimulation& s, const sim::Snapshot& snap) {
-          s.require_no_views("restore");
-          s.engine().restore(snap);
-        }, py::arg("snapshot"), "Continue from a snapshot, bit for bit")
+      .def(
+          "snapshot", [](const PySimulation& s) { return s.engine().snapshot(); },
+          "The state to restore() later (the same scene's Simulation)")
+      .def(
+          "restore",
+          [](PySimulation& s, const sim::Snapshot& snap) {
+            s.require_no_views("restore");
+            s.engine().restore(snap);
+          },
+          py::arg("snapshot"), "Continue from a snapshot, bit for bit")
       .def("save_checkpoint", &PySimulation::save_checkpoint, py::arg("path"),
            "Write the snapshot to a checkpoint file (atomically), naming this scene: "
            "`regolith run SCENE --from PATH --out DIR` continues it to run.duration")
-      .def("load_checkpoint", [](PySimulation& s, const std::string& path) {
-          s.require_no_views("load_checkpoint");
-          s.engine().restore(io::read_checkpoint(path));
-        }, py::arg("path"), "Continue from a checkpoint file save_checkpoint wrote")
-      .def("views", [](py::object self) { return self.cast<PySimulation&>().views(self); },
-           R"(Read-only arrays over the engine's own memory, no copy: ids, positions [m],
+      .def(
+          "load_checkpoint",
+          [](PySimulation& s, const std::string& path) {
+            s.require_no_views("load_checkpoint");
+            s.engine().restore(io::read_checkpoint(path));
+          },
+          py::arg("path"), "Continue from a checkpoint file save_checkpoint wrote")
+      .def(
+          "views", [](py::object self) { return self.cast<PySimulation&>().views(self); },
+          R"(Read-only arrays over the engine's own memory, no copy: ids, positions [m],
 velocities [m/s], angular_velocities [rad/s], forces [N], torques [N m], radii [m], masses [kg],
 in the engine's order (spatial; `ids` says which grain each row is). step(), run(), restore()
 and load_checkpoint() refuse while any of them is alive: del them or copy first.)");

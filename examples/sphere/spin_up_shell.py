@@ -15,9 +15,9 @@ box, no side walls. Two stages, each a scene run by regolith.Simulation:
 A loose grain that has risen one mean diameter above where the spin stage found it is shed, one
 that has moved one mean diameter along the surface has slid; DIR gets settle/ and spin/ (the
 scenes), shed.csv and slid.csv (each grain: time, spin, latitude, longitude; where it started,
-for a slid one), summary.json, and final_grains.csv. With --check the script exits 1 unless the first
-grain to shed, and the median of the first 5 % (at least 5), lie within 10 deg of the equator,
-as the theory says for B >= 1 (fission at the equator first).
+for a slid one), summary.json, and final_grains.csv. With --check the script exits 1 unless the
+first grain to shed, and the median of the first 5 % (at least 5), lie within 10 deg of the
+equator, as the theory says for B >= 1 (fission at the equator first).
 
 The grains are soft (E = 1e5 Pa) so that the time step is long: under the body's gravity
 (1e-7 m/s^2) their overlaps stay below 1e-5 of a radius, rigid for every purpose here.
@@ -85,6 +85,21 @@ def progress(stage, sim, end, started, extra=""):
     eta = (end - sim.time) / sim.time_step / max(rate, 1e-9)
     print(f"{stage}: t = {sim.time:.0f} / {end:.0f} s{extra}, {rate:.0f} steps/s, "
           f"ETA {eta:.0f} s", file=sys.stderr, flush=True)
+
+
+def events_summary(name, events):
+    """How many grains did it, the first, and the first 5 % (at least 5): their latitudes."""
+    first = events[:max(5, len(events) // 20)]
+    latitudes = [abs(q[3]) for q in first]
+    return {
+        f"{name}_grains": len(events),
+        f"first_{name}": None if not events else {
+            "time_s": events[0][0], "spin_over_critical": events[0][1],
+            "latitude_deg": events[0][3]},
+        f"first_{name}_count": len(first),
+        f"first_{name}_abs_latitude_deg_median": float(np.median(latitudes)) if first else None,
+        f"first_{name}_abs_latitude_deg_max": max(latitudes) if first else None,
+    }
 
 
 def main():
@@ -173,26 +188,10 @@ def main():
     np.savetxt(os.path.join(a.out, "final_grains.csv"), final, delimiter=",",
                header=regolith_columns, comments="", fmt="%.17g")
 
-    first = rows[:max(5, len(rows) // 20)]
-    first_slid = moved[:max(5, len(moved) // 20)]
     summary = {
         "bond": a.bond, "omega_c": omega_c, "spin_unit_rad_s": unit, "grains": sim.grain_count,
         "loose_grains": int(loose.sum()), "settled_kinetic_energy_j": kinetic,
-        "shed_grains": len(rows),
-        "first_shed": None if not rows else {
-            "time_s": rows[0][0], "spin_over_critical": rows[0][1],
-            "latitude_deg": rows[0][3]},
-        "first_shed_count": len(first),
-        "first_shed_abs_latitude_deg_median":
-            None if not rows else float(np.median([abs(q[3]) for q in first])),
-        "first_shed_abs_latitude_deg_max": None if not rows else max(abs(q[3]) for q in first),
-        "slid_grains": len(moved),
-        "first_slid": None if not moved else {
-            "time_s": moved[0][0], "spin_over_critical": moved[0][1],
-            "latitude_deg": moved[0][3]},
-        "first_slid_count": len(first_slid),
-        "first_slid_abs_latitude_deg_median":
-            None if not moved else float(np.median([abs(q[3]) for q in first_slid])),
+        **events_summary("shed", rows), **events_summary("slid", moved),
         "theory_first_failure": {k: (v if isinstance(v, str) else float(np.degrees(v)))
                                  for k, v in regolith.first_failure(
                                      a.bond, regolith.PAPER_FRICTION_ANGLE).items()
@@ -202,14 +201,14 @@ def main():
         json.dump(summary, f, indent=2)
     if rows:
         print(f"first shed at Omega = {rows[0][1]:.3f} Omega_c, latitude {rows[0][3]:+.1f} deg; "
-              f"the first {len(first)}: median {summary['first_shed_abs_latitude_deg_median']:.1f}"
+              f"the first {summary['first_shed_count']}: median {summary['first_shed_abs_latitude_deg_median']:.1f}"
               f" deg from the equator, all within {summary['first_shed_abs_latitude_deg_max']:.1f}"
               f" deg; {len(rows)} shed in all", file=sys.stderr)
     else:
         print("nothing shed", file=sys.stderr)
     if moved:
         print(f"first slid at Omega = {moved[0][1]:.3f} Omega_c from latitude "
-              f"{moved[0][3]:+.1f} deg; the first {len(first_slid)}: median "
+              f"{moved[0][3]:+.1f} deg; the first {summary['first_slid_count']}: median "
               f"{summary['first_slid_abs_latitude_deg_median']:.1f} deg from the equator; "
               f"{len(moved)} slid in all", file=sys.stderr)
     if a.check and not (rows and abs(rows[0][3]) <= 10.0 and

@@ -26,8 +26,8 @@ inline double dmt_force(double effective_radius, double surface_energy) {
 }
 
 /// [N] the contact law's cohesive pull: the paper's plus DMT's.
-inline double cohesive_pull(double r1, double r2, double effective_radius,
-                            double tensile_strength, double surface_energy) {
+inline double cohesive_pull(double r1, double r2, double effective_radius, double tensile_strength,
+                            double surface_energy) {
   return cohesive_force(r1, r2, tensile_strength) + dmt_force(effective_radius, surface_energy);
 }
 

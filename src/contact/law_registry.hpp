@@ -2,10 +2,10 @@
 
 #include <array>
 #include <stdexcept>
-#include <type_traits>
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -36,8 +36,9 @@ struct DampingEntry {
   using type = Type;
   static constexpr NormalDamping kind = Kind;
 };
-using DampingEntries = std::tuple<DampingEntry<LinearDashpot, NormalDamping::linear_dashpot>,
-                                  DampingEntry<ConstantRestitution, NormalDamping::constant_restitution>>;
+using DampingEntries =
+    std::tuple<DampingEntry<LinearDashpot, NormalDamping::linear_dashpot>,
+               DampingEntry<ConstantRestitution, NormalDamping::constant_restitution>>;
 
 inline constexpr std::array<NamedValue<NormalDamping>, 2> damping_names{{
     {NormalDamping::linear_dashpot, "linear_dashpot"},
@@ -80,11 +81,10 @@ namespace detail {
 
 template <class Damping, std::size_t... L, std::size_t... A>
 auto laws_of_damping(std::index_sequence<L...>, std::index_sequence<A...>) {
-  return std::tuple_cat(
-      [] <std::size_t l>(std::integral_constant<std::size_t, l>) {
-        return std::tuple<ContactLaw<typename Damping::type, limit_names[l].value,
-                                     attraction_clamps[A]>...>{};
-      }(std::integral_constant<std::size_t, L>{})...);
+  return std::tuple_cat([]<std::size_t l>(std::integral_constant<std::size_t, l>) {
+    return std::tuple<
+        ContactLaw<typename Damping::type, limit_names[l].value, attraction_clamps[A]>...>{};
+  }(std::integral_constant<std::size_t, L>{})...);
 }
 
 template <std::size_t... D>
@@ -113,11 +113,13 @@ struct LawTraits<ContactLaw<Damping, Limit, NoAttraction>> {
 template <class Damping>
 constexpr NormalDamping damping_kind() {
   NormalDamping kind{};
-  std::apply([&kind](auto... entry) {
-    ((std::is_same_v<typename decltype(entry)::type, Damping> ? (kind = decltype(entry)::kind)
-                                                              : kind),
-     ...);
-  }, DampingEntries{});
+  std::apply(
+      [&kind](auto... entry) {
+        ((std::is_same_v<typename decltype(entry)::type, Damping> ? (kind = decltype(entry)::kind)
+                                                                  : kind),
+         ...);
+      },
+      DampingEntries{});
   return kind;
 }
 
@@ -154,7 +156,8 @@ inline CompiledLaw make_law(const ContactParameters& p) {
   };
   [&]<std::size_t... k>(std::index_sequence<k...>) {
     (try_one(std::type_identity<std::variant_alternative_t<k, CompiledLaw>>{}), ...);
-  }(std::make_index_sequence<std::variant_size_v<CompiledLaw>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<CompiledLaw>>{});
   if (!found) throw std::logic_error("make_law: an option value with no compiled law");
   return law;
 }

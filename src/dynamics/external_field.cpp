@@ -32,8 +32,8 @@ REGOLITH_VECTOR_CLONES void add_weights(const double* mass, const std::uint8_t* 
 
 }  // namespace
 
-void UniformGravity::add_forces(const state::ParticleState& state, double /*time*/, GrainRange grains,
-                                std::vector<Vec3>& force) const {
+void UniformGravity::add_forces(const state::ParticleState& state, double /*time*/,
+                                GrainRange grains, std::vector<Vec3>& force) const {
   add_weights(state.mass.data(), state.fixed.data(), g_, force.data(), grains.begin, grains.end);
 }
 

@@ -13,8 +13,8 @@ using contact::limit_names;
 using contact::slip_lever_names;
 
 template <class Value, std::size_t N>
-Value read_choice(TomlReader& t, const char* key, const std::array<contact::NamedValue<Value>, N>& table,
-                  Value fallback) {
+Value read_choice(TomlReader& t, const char* key,
+                  const std::array<contact::NamedValue<Value>, N>& table, Value fallback) {
   return contact::value_of(
       table, t.choice(key, contact::name_of(table, fallback), contact::names_of(table)));
 }

@@ -60,7 +60,8 @@ std::string new_run_id() {
   return fmt::format("{:016x}", id);
 }
 
-std::string scene_identity(const std::filesystem::path& scene_file, const state::ParticleState& bed) {
+std::string scene_identity(const std::filesystem::path& scene_file,
+                           const state::ParticleState& bed) {
   return content_hash(read_input_file(scene_file, "scene")) + "-" + bed_hash(bed);
 }
 

@@ -22,7 +22,8 @@ std::string bed_hash(const state::ParticleState& grains);
 /// A scene's identity: content_hash of the scene file's bytes, then bed_hash of its grains (so an
 /// edited scene or grains file reads as another scene). `regolith run` keeps it in the folder's
 /// manifest; regolith.Simulation writes it into its checkpoints for `regolith run --from`.
-std::string scene_identity(const std::filesystem::path& scene_file, const state::ParticleState& bed);
+std::string scene_identity(const std::filesystem::path& scene_file,
+                           const state::ParticleState& bed);
 
 /// A fresh run id: 16 hex digits from the system's random source.
 std::string new_run_id();

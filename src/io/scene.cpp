@@ -19,10 +19,10 @@
 #include "neighbor/neighbor_list.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "scenario/shell_gravity.hpp"
+#include "sim/time_step.hpp"
 #include "sphere/body_spin.hpp"
 #include "sphere/radial_shell_gravity.hpp"
 #include "sphere/sphere_wall.hpp"
-#include "sim/time_step.hpp"
 
 namespace regolith::io {
 
@@ -160,8 +160,7 @@ std::unique_ptr<dynamics::ExternalField> read_body_spin(TomlReader t) {
   if (rate > 0.0 && !(spin_max > spin)) {
     throw InputError(fmt::format(
         "{}{} = {}: a spin-up (spin_rate > 0) needs spin_max [rad/s] above spin = {}",
-        t.where("spin_max"), t.key_path("spin_max"), format_number(spin_max),
-        format_number(spin)));
+        t.where("spin_max"), t.key_path("spin_max"), format_number(spin_max), format_number(spin)));
   }
   o.centrifugal = t.boolean("centrifugal", true);
   o.coriolis = t.boolean("coriolis", true);
@@ -298,8 +297,7 @@ Scene load_scene(const std::filesystem::path& path) {
   // With [[materials]] there is no contact.youngs_modulus for the walls to take: a wall left at
   // the default would be far softer than the grains against it, silently.
   if (!setup.materials.empty() && (walls.has("plane") || walls.has("sphere")) &&
-      !walls.has("youngs_modulus") &&
-      !walls.has("normal_stiffness")) {
+      !walls.has("youngs_modulus") && !walls.has("normal_stiffness")) {
     throw InputError(fmt::format(
         "{}walls.youngs_modulus: with [[materials]], give the walls' own elastic constants "
         "(walls.youngs_modulus [Pa], walls.poisson_ratio) or walls.normal_stiffness [N/m]",
@@ -328,7 +326,8 @@ Scene load_scene(const std::filesystem::path& path) {
     const std::string side = sphere.choice("side", "outside", {"outside", "inside"});
     sphere.finish();
     setup.walls.push_back(std::make_unique<sphere::SphereWall>(
-        centre, radius, side == "outside" ? sphere::SphereSide::outside : sphere::SphereSide::inside));
+        centre, radius,
+        side == "outside" ? sphere::SphereSide::outside : sphere::SphereSide::inside));
   }
   walls.finish();
   w.validate(fmt::format("{}walls.", walls.where()));

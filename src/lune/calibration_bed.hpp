@@ -8,8 +8,8 @@
 #include "core/random.hpp"
 #include "dynamics/external_field.hpp"
 #include "lune/lune_config.hpp"
-#include "state/particle_state.hpp"
 #include "sim/simulation.hpp"
+#include "state/particle_state.hpp"
 
 // The pieces the calibration tests (repose_angle, tensile_strength) build their beds from: a
 // rough floor of fixed grains and a loose lattice of the config's grains above it, in a box that

@@ -20,12 +20,22 @@ bool has_checkpoint(const fs::path& out) {
 
 // The names a lune run writes (the manifest's list): an --overwrite removes these and nothing else.
 const std::vector<std::string>& lune_output_names() {
-  static const std::vector<std::string> names{
-      "config.resolved.toml", "energy.csv",         "events.jsonl",        "lost_grains.csv",
-      "lofted_grains.csv",    "landed_grains.csv",  "speed_profile.csv",   "grains.pvd",
-      "stages.csv",           "summary.json",       "settled.ckpt",        "*_grains.csv",
-      "snapshots.csv",        "run.json",
-      "snapshots/grains_*.vtp", "checkpoints/checkpoint_*.ckpt"};
+  static const std::vector<std::string> names{"config.resolved.toml",
+                                              "energy.csv",
+                                              "events.jsonl",
+                                              "lost_grains.csv",
+                                              "lofted_grains.csv",
+                                              "landed_grains.csv",
+                                              "speed_profile.csv",
+                                              "grains.pvd",
+                                              "stages.csv",
+                                              "summary.json",
+                                              "settled.ckpt",
+                                              "*_grains.csv",
+                                              "snapshots.csv",
+                                              "run.json",
+                                              "snapshots/grains_*.vtp",
+                                              "checkpoints/checkpoint_*.ckpt"};
   return names;
 }
 

@@ -48,11 +48,14 @@ namespace {
 
 constexpr std::size_t check_every = 50;  // steps between stage-end and lost-grain checks
 
-
 class Driver {
  public:
   Driver(LuneConfig config, fs::path out, DriverOptions options, io::OutputFolder* folder)
-      : c_(std::move(config)), out_(std::move(out)), o_(options), progress_(o_.quiet, o_.progress_interval), folder_(folder) {}
+      : c_(std::move(config)),
+        out_(std::move(out)),
+        o_(options),
+        progress_(o_.quiet, o_.progress_interval),
+        folder_(folder) {}
 
   void set_lattice(const Lattice& lattice) {
     d_.lid = lattice.top + c_.grains.diameter_max;
@@ -778,8 +781,8 @@ class Driver {
     p.spin_over_critical = current_spin() / c_.run.critical_spin;
     p.lost = d_.lost;
     p.steps_per_s = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
-    p.eta_s = io::eta_seconds(std::max(0.0, st.max_time - stage_time) / d_.time_step,
-                              p.steps_per_s);
+    p.eta_s =
+        io::eta_seconds(std::max(0.0, st.max_time - stage_time) / d_.time_step, p.steps_per_s);
     return p;
   }
 

@@ -43,8 +43,8 @@ struct DriverState {
   double next_profile_time = 0.0;
   std::string watch;  // the failure watch's state (run stage)
   nlohmann::json stages_done = nlohmann::json::array();
-  nlohmann::json settled;               // the settled bed's measures, once settled
-  double wall_seconds = 0.0;  // of the earlier sessions of this run
+  nlohmann::json settled;      // the settled bed's measures, once settled
+  double wall_seconds = 0.0;   // of the earlier sessions of this run
   bool settled_start = false;  // the run began from run.settled's bed
   // The run's identity: a resume accepts only checkpoints of this run and of this config.
   std::string run_id;
@@ -59,10 +59,9 @@ struct DriverState {
                                  mechanical_before, next_snapshot_time, next_checkpoint_time,
                                  snapshot_index, lost, lost_mass_north, lost_mass_south,
                                  energy_bytes, events_bytes, lost_bytes, snapshots_bytes,
-                                 profile_bytes, frozen_at,
-                                 next_profile_time, watch, stages_done, settled, wall_seconds,
-                                 settled_start, run_id, config_hash, bed_hash, health_total,
-                                 health_scale)
+                                 profile_bytes, frozen_at, next_profile_time, watch, stages_done,
+                                 settled, wall_seconds, settled_start, run_id, config_hash,
+                                 bed_hash, health_total, health_scale)
 
   /// The state a checkpoint attached ("driver"); InputError naming `where` if unreadable.
   static DriverState from(const io::Attachments& a, const std::string& where);

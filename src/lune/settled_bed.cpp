@@ -28,10 +28,10 @@ sim::Snapshot load_settled_bed(const LuneConfig& c) {
       differs(bed.body.grain_density, c.body.grain_density) ||
       differs(bed.body.filling_fraction, c.body.filling_fraction) ||
       differs(bed.width_angle, c.width_angle) || bed.grains.count != c.grains.count) {
-    throw InputError(fmt::format(
-        "run.settled = {}: that bed was settled for another body, lune or grain count "
-        "([body], [grains].count, [lune] must match the settle config)",
-        c.run.settled));
+    throw InputError(
+        fmt::format("run.settled = {}: that bed was settled for another body, lune or grain count "
+                    "([body], [grains].count, [lune] must match the settle config)",
+                    c.run.settled));
   }
   return settled.snapshot;
 }

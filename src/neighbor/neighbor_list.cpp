@@ -256,8 +256,8 @@ void NeighborList::bin_grains(const state::ParticleState& state) {
 
 // Rows [begin, end): each row's entries appended to `found` in increasing order, and the row's
 // count written to offsets_[i + 1].
-void NeighborList::search_rows(const state::ParticleState& state, std::size_t begin, std::size_t end,
-                               std::vector<std::uint32_t>& found) {
+void NeighborList::search_rows(const state::ParticleState& state, std::size_t begin,
+                               std::size_t end, std::vector<std::uint32_t>& found) {
   const std::size_t owned = state.owned;
   const auto& d = cells_;
   std::size_t size = 0;  // of found's entries so far; found itself may be longer

@@ -86,7 +86,8 @@ class NeighborList {
   /// grains that are now both fixed is not on the list: its history is dropped. Throws
   /// std::invalid_argument if another stored pair is not on the list (it would have to be in
   /// contact).
-  void restore_histories(const state::ParticleState& state, const std::vector<StoredHistory>& stored);
+  void restore_histories(const state::ParticleState& state,
+                         const std::vector<StoredHistory>& stored);
 
  private:
   struct LastBuild {

@@ -38,9 +38,11 @@ class HealthCheck {
       : reference_total_(reference_total), scale_(scale), factor_(factor) {}
 
   /// The diagnosis, or nothing when the run is healthy.
-  std::optional<std::string> diagnose(const state::ParticleState& state, const EnergyLedger& now) const;
+  std::optional<std::string> diagnose(const state::ParticleState& state,
+                                      const EnergyLedger& now) const;
   /// Throws RunDiverged("at step S, t = T s: DIAGNOSIS") when diagnose finds something.
-  void require(const state::ParticleState& state, const EnergyLedger& now, std::uint64_t step) const;
+  void require(const state::ParticleState& state, const EnergyLedger& now,
+               std::uint64_t step) const;
 
   double scale() const { return scale_; }
   double reference_total() const { return reference_total_; }

@@ -1,10 +1,10 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <fmt/format.h>

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "contact/contact_law.hpp"
-#include "contact/law_registry.hpp"
 #include "contact/contact_parameters.hpp"
 #include "contact/contact_tally.hpp"
+#include "contact/law_registry.hpp"
 #include "dynamics/external_field.hpp"
 #include "dynamics/wall.hpp"
 #include "neighbor/neighbor_list.hpp"

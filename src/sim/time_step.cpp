@@ -13,7 +13,8 @@
 
 namespace regolith::sim {
 
-TimeStepChoice choose_time_step(const state::ParticleState& state, const contact::ContactParameters& p,
+TimeStepChoice choose_time_step(const state::ParticleState& state,
+                                const contact::ContactParameters& p,
                                 const contact::WallParameters& wall, double max_impact_speed,
                                 double steps_per_period,
                                 const std::vector<contact::GrainMaterial>& given_materials) {

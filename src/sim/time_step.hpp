@@ -23,7 +23,8 @@ struct TimeStepChoice {
 /// `steps_per_period` points per shortest period (50 keeps Verlet's energy error < 1e-4 of
 /// a collision's).
 /// With `materials`, the stiffest material pair sets the Hertz limits.
-TimeStepChoice choose_time_step(const state::ParticleState& state, const contact::ContactParameters& p,
+TimeStepChoice choose_time_step(const state::ParticleState& state,
+                                const contact::ContactParameters& p,
                                 const contact::WallParameters& wall, double max_impact_speed,
                                 double steps_per_period = 50.0,
                                 const std::vector<contact::GrainMaterial>& materials = {});

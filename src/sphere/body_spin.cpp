@@ -21,13 +21,18 @@ BodySpinField::BodySpinField(const BodySpinOptions& options, scenario::SpinSched
   options_.axis = (1.0 / length) * options_.axis;
 }
 
+Vec3 BodySpinField::from_axis(const Vec3& x) const {
+  const Vec3 d = x - options_.centre;
+  return d - dot(options_.axis, d) * options_.axis;
+}
+
 scenario::FrameForces BodySpinField::forces(double m, const Vec3& x, const Vec3& v,
                                             double time) const {
   const Vec3& a = options_.axis;
   const double omega = spin_.rate(time);
   const Vec3 d = x - options_.centre;
   scenario::FrameForces f{};
-  if (options_.centrifugal) f.centrifugal = (m * omega * omega) * (d - dot(a, d) * a);
+  if (options_.centrifugal) f.centrifugal = (m * omega * omega) * from_axis(x);
   if (options_.coriolis) f.coriolis = (-2.0 * m * omega) * cross(a, v);
   if (options_.euler) f.euler = (-m * spin_.acceleration(time)) * cross(a, d);
   return f;
@@ -44,13 +49,10 @@ void BodySpinField::add_forces(const state::ParticleState& s, double time,
 
 double BodySpinField::potential_energy(const state::ParticleState& s, double time) const {
   if (!options_.centrifugal) return 0.0;
-  const Vec3& a = options_.axis;
   const double omega = spin_.rate(time);
   double u = 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
-    if (s.fixed[i]) continue;
-    const Vec3 d = s.position[i] - options_.centre;
-    u -= 0.5 * s.mass[i] * omega * omega * norm2(d - dot(a, d) * a);
+    if (!s.fixed[i]) u -= 0.5 * s.mass[i] * omega * omega * norm2(from_axis(s.position[i]));
   }
   return u;
 }
@@ -65,9 +67,10 @@ double BodySpinField::supplied_power(const state::ParticleState& s, double time)
   double p = 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
     if (s.fixed[i]) continue;
-    const Vec3 d = s.position[i] - options_.centre;
-    if (options_.centrifugal) p -= s.mass[i] * omega * rate * norm2(d - dot(a, d) * a);
-    if (options_.euler) p += dot(-s.mass[i] * rate * cross(a, d), s.velocity[i]);
+    if (options_.centrifugal) p -= s.mass[i] * omega * rate * norm2(from_axis(s.position[i]));
+    if (options_.euler) {
+      p += dot(-s.mass[i] * rate * cross(a, s.position[i] - options_.centre), s.velocity[i]);
+    }
   }
   return p;
 }

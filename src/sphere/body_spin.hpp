@@ -46,6 +46,9 @@ class BodySpinField final : public dynamics::ExternalField {
   double spin(double time) const { return spin_.rate(time); }
 
  private:
+  /// x's offset from the spin axis [m]: d - (a . d) a, d = x - centre.
+  Vec3 from_axis(const Vec3& x) const;
+
   BodySpinOptions options_;
   scenario::SpinSchedule spin_;
   bool changes_;

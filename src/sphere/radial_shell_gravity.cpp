@@ -26,7 +26,8 @@ void RadialShellGravity::add_forces(const state::ParticleState& s, double /*time
 double RadialShellGravity::potential_energy(const state::ParticleState& s, double /*time*/) const {
   double u = 0.0;
   for (std::size_t i = 0; i < s.owned; ++i) {
-    if (!s.fixed[i]) u += s.mass[i] * scenario::shell_potential(body_, norm(s.position[i] - centre_));
+    if (!s.fixed[i])
+      u += s.mass[i] * scenario::shell_potential(body_, norm(s.position[i] - centre_));
   }
   return u;
 }
@@ -34,8 +35,8 @@ double RadialShellGravity::potential_energy(const state::ParticleState& s, doubl
 std::string RadialShellGravity::describe() const {
   return fmt::format(
       "radial shell gravity about ({}, {}, {}) m: core {} m, surface {} m, rho1 {} kg/m^3, phi {}",
-      centre_.x, centre_.y, centre_.z, body_.core_radius, body_.surface_radius,
-      body_.grain_density, body_.filling_fraction);
+      centre_.x, centre_.y, centre_.z, body_.core_radius, body_.surface_radius, body_.grain_density,
+      body_.filling_fraction);
 }
 
 }  // namespace regolith::sphere

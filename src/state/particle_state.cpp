@@ -72,7 +72,8 @@ ParticleState ParticleState::extract(const std::vector<std::uint8_t>& remove) {
   auto taken = out.columns();
   [&]<std::size_t... k>(std::index_sequence<k...>) {
     (split(std::get<k>(kept), std::get<k>(taken), remove), ...);
-  }(std::make_index_sequence<std::tuple_size_v<decltype(kept)>>{});
+  }
+  (std::make_index_sequence<std::tuple_size_v<decltype(kept)>>{});
   out.owned = out.id.size();
   owned = id.size();
   return out;

@@ -121,9 +121,9 @@ TEST(CohesivePair, ThePullIsTheSumOfBothCohesionsAndAZeroOneAddsNothing) {
   EXPECT_EQ(contact::cohesive_pull(radius, small_radius, r_eff, tensile_strength, 0.0), paper);
   EXPECT_EQ(contact::cohesive_pull(radius, small_radius, r_eff, 0.0, surface_energy),
             contact::dmt_force(r_eff, surface_energy));
-  EXPECT_DOUBLE_EQ(contact::cohesive_pull(radius, small_radius, r_eff, tensile_strength,
-                                          surface_energy),
-                   paper + contact::dmt_force(r_eff, surface_energy));
+  EXPECT_DOUBLE_EQ(
+      contact::cohesive_pull(radius, small_radius, r_eff, tensile_strength, surface_energy),
+      paper + contact::dmt_force(r_eff, surface_energy));
 }
 
 }  // namespace

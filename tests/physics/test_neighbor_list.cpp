@@ -37,7 +37,7 @@ contact::ContactHistory history_of(std::uint64_t a, std::uint64_t b) {
 // images that touch across x = 0 and x = length; `wrap_last` moves the last grain across the
 // face first, so its pairs change from direct to image and back.
 state::ParticleState row_of_grains(const std::vector<std::uint32_t>& order,
-                                 const std::vector<std::uint64_t>& ids, bool wrap_last) {
+                                   const std::vector<std::uint64_t>& ids, bool wrap_last) {
   state::ParticleState s;
   std::vector<std::size_t> index_of(grains);
   for (std::size_t n = 0; n < order.size(); ++n) {

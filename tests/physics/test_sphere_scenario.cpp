@@ -1,16 +1,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <memory>
 #include <cstdio>
+#include <memory>
 
 #include "core/constants.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "scenario/shell_gravity.hpp"
-#include "state/particle_state.hpp"
 #include "sphere/body_spin.hpp"
 #include "sphere/radial_shell_gravity.hpp"
 #include "sphere/sphere_wall.hpp"
+#include "state/particle_state.hpp"
 #include "two_grains.hpp"
 
 namespace regolith::testing {
@@ -44,8 +44,8 @@ TEST(SphereScenario, AFreeGrainFeelsTheTheorysAccelerationAtEveryLatitude) {
         const Vec3 a = gravity.acceleration(x) + spin.forces(1.0, x, {}, 0.0).centrifugal;
         const double scale = scenario::shell_gravity(body, r);
         // Rounding of a few operations on numbers of order g: 1e-14 of g.
-        EXPECT_NEAR(dot(a, turn(up)),
-                    -scale + omega * omega * r * std::cos(d) * std::cos(d), 1e-14 * scale)
+        EXPECT_NEAR(dot(a, turn(up)), -scale + omega * omega * r * std::cos(d) * std::cos(d),
+                    1e-14 * scale)
             << degrees << " deg, r " << r;
         EXPECT_NEAR(dot(a, turn(north)), -omega * omega * r * std::cos(d) * std::sin(d),
                     1e-14 * scale)
@@ -129,16 +129,16 @@ std::unique_ptr<sim::Simulation> grain_on_the_core(scenario::SpinSchedule spin, 
                                                    double dt) {
   std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
   fields.push_back(std::make_unique<sphere::RadialShellGravity>(body, Vec3{}));
-  fields.push_back(std::make_unique<sphere::BodySpinField>(sphere::BodySpinOptions{},
-                                                           std::move(spin), changes));
+  fields.push_back(
+      std::make_unique<sphere::BodySpinField>(sphere::BodySpinOptions{}, std::move(spin), changes));
   std::vector<std::unique_ptr<dynamics::Wall>> walls;
-  walls.push_back(std::make_unique<sphere::SphereWall>(Vec3{}, body.core_radius,
-                                                       sphere::SphereSide::outside));
+  walls.push_back(
+      std::make_unique<sphere::SphereWall>(Vec3{}, body.core_radius, sphere::SphereSide::outside));
   const double d = 40.0 * pi / 180.0, r = body.core_radius + 0.0101;
   contact::WallParameters wall;
   wall.youngs_modulus = 1e4;
-  return make_simulation({{r * Vec3{std::cos(d), 0.0, std::sin(d)}, {}, {}, 0.01}},
-                         elastic_hertz(), dt, std::move(fields), std::move(walls), wall);
+  return make_simulation({{r * Vec3{std::cos(d), 0.0, std::sin(d)}, {}, {}, 0.01}}, elastic_hertz(),
+                         dt, std::move(fields), std::move(walls), wall);
 }
 
 struct Drift {
@@ -177,8 +177,7 @@ TEST(SphereScenario, AGrainOnTheSpinningCoreKeepsItsJacobiEnergy) {
 // equator. Unbooked, the frame's work would be the whole supply (twice the starting scale); the
 // booked total drifts by its second-order remainder only, a quarter as much at half the step.
 TEST(SphereScenario, ASpinUpIsBookedAsSuppliedAndTheTotalStaysConserved) {
-  const double unit =
-      std::sqrt(scenario::shell_gravity(body, body.core_radius) / body.core_radius);
+  const double unit = std::sqrt(scenario::shell_gravity(body, body.core_radius) / body.core_radius);
   const auto ramp = [&] { return sphere::spin_ramp(0.2 * unit, 0.8 * unit / 800.0, unit); };
   const Drift coarse = drift_over(grain_on_the_core(ramp(), true, 0.05), 2000.0);
   const Drift fine = drift_over(grain_on_the_core(ramp(), true, 0.025), 2000.0);
