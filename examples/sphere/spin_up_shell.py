@@ -15,7 +15,8 @@ box, no side walls. Two stages, each a scene run by regolith.Simulation:
 A loose grain that has risen one mean diameter above where the spin stage found it is shed, one
 that has moved one mean diameter along the surface has slid; DIR gets settle/ and spin/ (the
 scenes), shed.csv and slid.csv (each grain: time, spin, latitude, longitude; where it started,
-for a slid one), summary.json, and final_grains.csv. With --check the script exits 1 unless the
+for a slid one), speed_profile.csv (the loose grains' mean horizontal speed in 3 deg latitude
+bins every --profile-interval, as the lune's), summary.json, and final_grains.csv. With --check the script exits 1 unless the
 first grain to shed, and the median of the first 5 % (at least 5), lie within 10 deg of the
 equator, as the theory says for B >= 1 (fission at the equator first).
 
@@ -33,7 +34,7 @@ import time
 import numpy as np
 
 import regolith
-from regolith.sphere import shell_packing, sphere_coordinates
+from regolith.sphere import latitude_speed_profile, shell_packing, sphere_coordinates
 
 G = 6.674e-11
 DENSITY = 3200.0
@@ -58,6 +59,8 @@ def parse():
     p.add_argument("--spin-time", type=float, default=3000.0, help="[s] simulated, the ramp")
     p.add_argument("--spin-start", type=float, default=0.5, help="[Omega_c]")
     p.add_argument("--spin-end", type=float, default=1.3, help="[Omega_c]")
+    p.add_argument("--profile-interval", type=float, default=50.0,
+                   help="[s] simulated between speed profiles (speed_profile.csv)")
     p.add_argument("--euler", action="store_true",
                    help="include the Euler force of the ramp (off: a real spin-up, by YORP, is "
                         "some 1e10 times slower, and its Euler force nil)")
@@ -66,7 +69,8 @@ def parse():
     a = p.parse_args()
     if a.bond < 0 or not np.isfinite(a.bond):
         p.error("--bond must be a finite number >= 0")
-    for name in ("core_radius", "grain_radius", "settle_time", "spin_time", "spin_start"):
+    for name in ("core_radius", "grain_radius", "settle_time", "spin_time", "spin_start",
+                 "profile_interval"):
         if not getattr(a, name) > 0:
             p.error(f"--{name.replace('_', '-')} must be > 0")
     if not a.spin_end > a.spin_start:
@@ -152,7 +156,8 @@ def main():
     start_lat, start_lon, _ = sphere_coordinates(start_x)
     shed_at = np.full(sim.grain_count, np.nan)
     moved_at = np.full(sim.grain_count, np.nan)
-    rows, moved = [], []
+    rows, moved, profile = [], [], []
+    next_profile = [0.0]
     started = time.monotonic()
 
     def watch(s):
@@ -172,6 +177,10 @@ def main():
             moved_at[i] = s.time
             moved.append((s.time, spin, int(s.ids[i]), np.degrees(start_lat[i]),
                           np.degrees(start_lon[i])))
+        if s.time >= next_profile[0]:
+            next_profile[0] += a.profile_interval
+            lo, grains, mean = latitude_speed_profile(x, s.velocities, select=loose)
+            profile.extend((s.time, spin, b, b + 3.0, n, m) for b, n, m in zip(lo, grains, mean))
         if s.steps % 20000 < 200:
             progress("spin", s, a.spin_time, started,
                      f", Omega = {spin:.3f} Omega_c, {len(moved)} slid, {len(rows)} shed")
@@ -183,6 +192,11 @@ def main():
             out = csv.writer(f)
             out.writerow(["time_s", "spin_over_critical", "id", "latitude_deg", "longitude_deg"])
             out.writerows(events)
+    with open(os.path.join(a.out, "speed_profile.csv"), "w", newline="") as f:
+        out = csv.writer(f)
+        out.writerow(["time_s", "spin_over_critical", "latitude_lo_deg", "latitude_hi_deg",
+                      "grains", "mean_horizontal_speed_m_s"])
+        out.writerows(profile)
     regolith_columns = "id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,radius_m,fixed"
     final = np.column_stack((sim.ids, sim.positions, sim.velocities, sim.radii, sim.fixed))
     np.savetxt(os.path.join(a.out, "final_grains.csv"), final, delimiter=",",

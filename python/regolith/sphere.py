@@ -92,3 +92,32 @@ def sphere_coordinates(positions, centre=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0)):
     latitude = np.arcsin(np.clip((x @ a) / np.where(r > 0, r, 1.0), -1.0, 1.0))
     longitude = np.arctan2(x @ e2, x @ e1)
     return latitude, longitude, r
+
+
+def latitude_speed_profile(positions, velocities, centre=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0),
+                           bin_deg=3.0, select=None):
+    """Mean horizontal speed [m/s] of the grains in latitude bins, as the lune's speed profile.
+
+    Horizontal: the velocity less its component along the grain's own radial direction (from
+    `centre`). Bins of `bin_deg` from -90 deg. `select`, a boolean (N,) mask, picks the grains
+    (e.g. the loose ones). Returns (latitude_lo_deg, grains, mean_speed), one entry per bin; a
+    bin without grains has mean speed 0.
+    """
+    x = np.asarray(positions, dtype=float)
+    v = np.asarray(velocities, dtype=float)
+    if x.shape != v.shape or x.ndim != 2 or x.shape[1] != 3:
+        raise ValueError(f"positions and velocities must both have shape (N, 3) "
+                         f"(got {x.shape} and {v.shape})")
+    if not (0.0 < bin_deg <= 180.0) or abs(180.0 / bin_deg - round(180.0 / bin_deg)) > 1e-9:
+        raise ValueError("bin_deg must divide 180")
+    keep = np.ones(len(x), dtype=bool) if select is None else np.asarray(select, dtype=bool)
+    latitude, _, r = sphere_coordinates(x, centre, axis)
+    up = (x - np.asarray(centre, dtype=float)) / np.where(r > 0, r, 1.0)[:, None]
+    horizontal = v - (v * up).sum(axis=1)[:, None] * up
+    speed = np.linalg.norm(horizontal, axis=1)
+    bins = int(round(180.0 / bin_deg))
+    index = np.clip(((np.degrees(latitude) + 90.0) // bin_deg).astype(int), 0, bins - 1)
+    grains = np.bincount(index[keep], minlength=bins)
+    total = np.bincount(index[keep], weights=speed[keep], minlength=bins)
+    mean = np.divide(total, grains, out=np.zeros(bins), where=grains > 0)
+    return -90.0 + bin_deg * np.arange(bins), grains, mean
