@@ -141,12 +141,15 @@ class PySimulation {
     };
     auto vectors = [&](const char* name, const std::vector<Vec3>& c) {
       static_assert(sizeof(Vec3) == 3 * sizeof(double));
-      keep(name, py::array_t<double>({n, std::size_t{3}}, {sizeof(Vec3), sizeof(double)},
-                                     &c.data()->x, self));
+      // (An empty column may have no storage at all: an empty array then, owning nothing.)
+      keep(name, n == 0 ? py::array_t<double>({std::size_t{0}, std::size_t{3}})
+                        : py::array_t<double>({n, std::size_t{3}}, {sizeof(Vec3), sizeof(double)},
+                                              &c.data()->x, self));
     };
     auto scalars = [&](const char* name, const auto& c) {
       using T = typename std::decay_t<decltype(c)>::value_type;
-      keep(name, py::array_t<T>({n}, {sizeof(T)}, c.data(), self));
+      keep(name, n == 0 ? py::array_t<T>(std::size_t{0})
+                        : py::array_t<T>({n}, {sizeof(T)}, c.data(), self));
     };
     scalars("ids", s.id);
     vectors("positions", s.position);
