@@ -142,7 +142,7 @@ class PySimulation {
     auto vectors = [&](const char* name, const std::vector<Vec3>& c) {
       static_assert(sizeof(Vec3) == 3 * sizeof(double));
       // (An empty column may have no storage at all: an empty array then, owning nothing.)
-      keep(name, n == 0 ? py::array_t<double>({std::size_t{0}, std::size_t{3}})
+      keep(name, n == 0 ? py::array_t<double>(std::vector<py::ssize_t>{0, 3})
                         : py::array_t<double>({n, std::size_t{3}}, {sizeof(Vec3), sizeof(double)},
                                               &c.data()->x, self));
     };
