@@ -63,7 +63,7 @@ def parse():
                    help="[s] simulated between speed profiles (speed_profile.csv)")
     p.add_argument("--euler", action="store_true",
                    help="include the Euler force of the ramp (off: a real spin-up, by YORP, is "
-                        "some 1e10 times slower, and its Euler force nil)")
+                        "many orders of magnitude slower, and its Euler force nil)")
     p.add_argument("--check", action="store_true",
                    help="exit 1 unless the first grains shed within 10 deg of the equator")
     a = p.parse_args()
