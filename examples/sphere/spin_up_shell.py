@@ -86,7 +86,7 @@ def claim(folder):
 
 def progress(stage, sim, end, started, extra=""):
     rate = sim.steps / max(time.monotonic() - started, 1e-9)
-    eta = (end - sim.time) / sim.time_step / max(rate, 1e-9)
+    eta = max(0.0, end - sim.time) / sim.time_step / max(rate, 1e-9)
     print(f"{stage}: t = {sim.time:.0f} / {end:.0f} s{extra}, {rate:.0f} steps/s, "
           f"ETA {eta:.0f} s", file=sys.stderr, flush=True)
 

@@ -115,6 +115,7 @@ def test_a_grain_rests_on_the_sphere_wall_at_the_hertz_overlap(tmp_path):
 @pytest.mark.parametrize("fields, needle", [
     ({"radial_gravity": {**BODY, "core_radius": -1.0}}, "core_radius"),
     ({"body_spin": {"spin": 1e-3, "spin_rate": 1e-6}}, "spin_max"),
+    ({"body_spin": {"spin": 1e-3, "spin_max": 5e-4}}, "only a spin-up"),
     ({"body_spin": {"spin": 1e-3, "axis": [0.0, 0.0, 0.0]}}, "axis"),
     ({"body_spin": {"spin": -1e-3}}, "spin"),
     ({"body_spin": {"spin": 1e-3, "coriolos": False}}, "coriolos"),

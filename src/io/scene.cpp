@@ -156,7 +156,13 @@ std::unique_ptr<dynamics::ExternalField> read_body_spin(TomlReader t) {
   require_non_negative(t.where("spin") + t.key_path("spin"), spin, "rad/s");
   const double rate = t.number("spin_rate", 0.0);
   require_non_negative(t.where("spin_rate") + t.key_path("spin_rate"), rate, "rad/s^2");
+  // Without a spin-up a spin_max would cap the spin below `spin` silently: refused.
+  if (rate == 0.0 && t.has("spin_max")) {
+    throw InputError(fmt::format("{}{}: only a spin-up (spin_rate > 0) has a spin_max",
+                                 t.where("spin_max"), t.key_path("spin_max")));
+  }
   const double spin_max = t.number("spin_max", rate > 0.0 ? 0.0 : spin);
+  require_non_negative(t.where("spin_max") + t.key_path("spin_max"), spin_max, "rad/s");
   if (rate > 0.0 && !(spin_max > spin)) {
     throw InputError(fmt::format(
         "{}{} = {}: a spin-up (spin_rate > 0) needs spin_max [rad/s] above spin = {}",

@@ -26,23 +26,28 @@ Vec3 BodySpinField::from_axis(const Vec3& x) const {
   return d - dot(options_.axis, d) * options_.axis;
 }
 
-scenario::FrameForces BodySpinField::forces(double m, const Vec3& x, const Vec3& v,
-                                            double time) const {
+scenario::FrameForces BodySpinField::forces_at(double m, const Vec3& x, const Vec3& v,
+                                               double omega, double rate) const {
   const Vec3& a = options_.axis;
-  const double omega = spin_.rate(time);
-  const Vec3 d = x - options_.centre;
   scenario::FrameForces f{};
   if (options_.centrifugal) f.centrifugal = (m * omega * omega) * from_axis(x);
   if (options_.coriolis) f.coriolis = (-2.0 * m * omega) * cross(a, v);
-  if (options_.euler) f.euler = (-m * spin_.acceleration(time)) * cross(a, d);
+  if (options_.euler) f.euler = (-m * rate) * cross(a, x - options_.centre);
   return f;
+}
+
+scenario::FrameForces BodySpinField::forces(double m, const Vec3& x, const Vec3& v,
+                                            double time) const {
+  return forces_at(m, x, v, spin_.rate(time), spin_.acceleration(time));
 }
 
 void BodySpinField::add_forces(const state::ParticleState& s, double time,
                                dynamics::GrainRange grains, std::vector<Vec3>& force) const {
+  const double omega = spin_.rate(time);
+  const double rate = spin_.acceleration(time);
   for (std::size_t i = grains.begin; i < grains.end; ++i) {
     if (s.fixed[i]) continue;
-    const auto f = forces(s.mass[i], s.position[i], s.velocity[i], time);
+    const auto f = forces_at(s.mass[i], s.position[i], s.velocity[i], omega, rate);
     force[i] += f.centrifugal + f.coriolis + f.euler;
   }
 }

@@ -48,6 +48,10 @@ class BodySpinField final : public dynamics::ExternalField {
  private:
   /// x's offset from the spin axis [m]: d - (a . d) a, d = x - centre.
   Vec3 from_axis(const Vec3& x) const;
+  /// The three forces at spin `omega` [rad/s] changing at `rate` [rad/s^2] (read once per
+  /// range of grains: the schedule is two calls through std::function).
+  scenario::FrameForces forces_at(double mass, const Vec3& x, const Vec3& v, double omega,
+                                  double rate) const;
 
   BodySpinOptions options_;
   scenario::SpinSchedule spin_;

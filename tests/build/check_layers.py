@@ -18,11 +18,9 @@ import sys
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
-# Header-only headers of a folder that more than one library shares.
-HEADER_HOMES = {
-    "io/contact_table.hpp": "regolith_dem_io",
-    "io/toml_reader.hpp": "regolith_dem_io",
-}
+# Header-only headers of a folder that more than one library shares (none today: every io/ and
+# lune/ header has its .cpp), as "folder/name.hpp": "library".
+HEADER_HOMES = {}
 
 
 def commands(cmake_text, name):
@@ -57,14 +55,13 @@ def reachable(library, links):
     return seen
 
 
-def home(header, owned, src):
+def home(header, owned):
     """The library a header belongs to."""
     if header in HEADER_HOMES:
         return HEADER_HOMES[header]
-    for ext in (".cpp",):
-        own = str(pathlib.PurePosixPath(header).with_suffix(ext))
-        if own in owned:
-            return owned[own]
+    own = str(pathlib.PurePosixPath(header).with_suffix(".cpp"))
+    if own in owned:
+        return owned[own]
     folder = pathlib.PurePosixPath(header).parent
     homes = {lib for f, lib in owned.items() if pathlib.PurePosixPath(f).parent == folder}
     if len(homes) == 1:
@@ -80,7 +77,7 @@ def main(source_dir):
         if path.suffix not in (".cpp", ".hpp", ".inc") or path.name.startswith("."):
             continue
         rel = str(path.relative_to(src).as_posix())
-        library = owned.get(rel) or home(rel, owned, src)
+        library = owned.get(rel) or home(rel, owned)
         if library is None:
             problems.append(f"{rel}: belongs to no library of src/CMakeLists.txt")
             continue
@@ -88,7 +85,7 @@ def main(source_dir):
         for header in INCLUDE.findall(path.read_text()):
             if not (src / header).exists():
                 continue  # generated or outside src/
-            target = home(header, owned, src)
+            target = home(header, owned)
             if target is None:
                 problems.append(f"{rel}: includes {header}, which belongs to no one library")
             elif target not in allowed:

@@ -95,7 +95,9 @@ TEST(CohesivePair, DmtHoldsJustBelowItsPullOffForceAndSeparatesJustAbove) {
   const double k = contact::hertz_stiffness(
       p.youngs_modulus / (2.0 * (1.0 - p.poisson_ratio * p.poisson_ratio)), r_eff);
   const double rest = std::pow(f_po / k, 2.0 / 3.0);
-  // At rest, unloaded: k xi^(3/2) = f_po.
+  // At rest, unloaded: k xi^(3/2) = f_po. The bounds are those of the paper's pair above (the
+  // same damping, about critical, and run length): 0.3 s is some 30 contact periods, after which
+  // the residual oscillation is far below them.
   auto resting = pulled_dmt_pair(0.0, 1e-9);
   const double e0 = resting->energy().total();
   resting->run(300000);
