@@ -50,7 +50,7 @@ def _column(name, value, n, width=None):
 
 def write_scene(folder, positions, radii, density=3200.0, velocities=None,
                 angular_velocities=None, fixed=None, *, run=None, contact=None, walls=None,
-                planes=(), spheres=(), gravity=None, fields=None):
+                planes=(), spheres=(), gravity=None, fields=None, overwrite=False):
     """Write FOLDER/scene.toml and FOLDER/grains.csv; return the scene's path.
 
     positions (N, 3) [m]; radii (N,) [m]; density [kg/m^3], one value or (N,); velocities and
@@ -61,7 +61,9 @@ def write_scene(folder, positions, radii, density=3200.0, velocities=None,
     "outside": a core, "inside": a container); gravity: (3,) [m/s^2]; fields: {name: keys} of [fields.NAME] tables
     (shell_gravity, rotating_frame, radial_gravity, body_spin, drag: docs/dem.md). Grain ids are 0..N-1 in the rows' order.
     ValueError names a wrong shape or a non-finite number; the engine checks the rest when the
-    scene is loaded (unknown keys, ranges), naming the key.
+    scene is loaded (unknown keys, ranges), naming the key. FileExistsError, nothing written, if
+    FOLDER already holds a scene.toml or grains.csv, unless overwrite=True (which replaces those
+    two, each whole or not at all).
     """
     x = np.asarray(positions, dtype=float)
     if x.ndim != 2 or x.shape[1] != 3:
@@ -76,14 +78,10 @@ def write_scene(folder, positions, radii, density=3200.0, velocities=None,
     held = np.zeros(n, dtype=bool) if fixed is None else np.asarray(fixed, dtype=bool)
     if held.shape != (n,):
         raise ValueError(f"fixed must have shape ({n},) (got {held.shape})")
-    os.makedirs(folder, exist_ok=True)
     rows = [GRAIN_COLUMNS]
     for k in range(n):
         numbers = [*x[k], *v[k], *w[k], r[k], rho[k]]
         rows.append(f"{k}," + ",".join(repr(float(q)) for q in numbers) + f",{int(held[k])}")
-    grains = os.path.join(folder, "grains.csv")
-    with open(grains, "w") as f:
-        f.write("\n".join(rows) + "\n")
     parts = [_table("run", run or {})]
     if gravity is not None:
         parts.append(_table("gravity", {"acceleration": list(_column("gravity", gravity, 1, 3)[0])}))
@@ -100,7 +98,28 @@ def write_scene(folder, positions, radii, density=3200.0, velocities=None,
         parts.append("[[walls.sphere]]\n" f"centre = {_toml_value(list(map(float, centre)))}\n"
                      f"radius = {_toml_value(float(radius))}\nside = {_toml_value(str(side))}\n")
     parts.append(_table("grains", {"file": "grains.csv"}))
+    # Everything is formed before the folder is touched; files already there are the user's
+    # unless they ask for them to be replaced.
     scene = os.path.join(folder, "scene.toml")
-    with open(scene, "w") as f:
-        f.write("\n".join(parts))
+    grains = os.path.join(folder, "grains.csv")
+    if not overwrite:
+        for path in (scene, grains):
+            if os.path.lexists(path):
+                raise FileExistsError(f"{path} exists; nothing written (overwrite=True replaces "
+                                      "scene.toml and grains.csv)")
+    os.makedirs(folder, exist_ok=True)
+    _write_atomically(grains, "\n".join(rows) + "\n")
+    _write_atomically(scene, "\n".join(parts))
     return scene
+
+
+def _write_atomically(path, text):
+    """The whole file or, if anything fails, the old one (a temporary file, then a rename)."""
+    temporary = f"{path}.tmp-{os.getpid()}"
+    try:
+        with open(temporary, "w") as f:
+            f.write(text)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)

@@ -213,3 +213,16 @@ def test_views_read_the_engine_memory_and_keep_it_from_moving(tmp_path):
     del v
     sim.step()  # no view left: the engine may move again
     assert sim.steps == 51 and x.shape == (3, 3)
+
+
+def test_write_scene_replaces_no_file_unless_asked(tmp_path):
+    mine = tmp_path / "scene.toml"
+    mine.write_text("# the user's own scene\n")
+    with pytest.raises(FileExistsError, match="nothing written"):
+        regolith.write_scene(tmp_path, positions=[[0.0, 0.0, 0.0]], radii=[0.01])
+    assert mine.read_text() == "# the user's own scene\n"
+    assert not (tmp_path / "grains.csv").exists()
+    scene = regolith.write_scene(tmp_path, positions=[[0.0, 0.0, 0.0]], radii=[0.01],
+                                 run={"duration": 0.01}, overwrite=True)
+    assert regolith.Simulation(scene).grain_count == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["grains.csv", "scene.toml"]
