@@ -69,10 +69,12 @@ struct Progress {
 
 class SceneRun {
  public:
-  SceneRun(io::OutputFolder folder, io::Scene scene, const RunOptions& o)
-      : folder_(std::move(folder)), settings_(scene.run), o_(o) {
+  /// `sim` is built from the scene before the folder is claimed: what only the engine can check
+  /// (a skin too short for JKR's reach, a periodic box too small) then touches no folder.
+  SceneRun(io::OutputFolder folder, std::unique_ptr<sim::Simulation> sim,
+           const io::RunSettings& settings, const RunOptions& o)
+      : folder_(std::move(folder)), settings_(settings), o_(o), sim_(std::move(sim)) {
     staging_ = folder_.path() / staging_name;
-    sim_ = std::make_unique<sim::Simulation>(std::move(scene.setup));
   }
 
   // A new run: the staging folder starts empty, the first output and checkpoint come at once.
@@ -353,8 +355,9 @@ int start_run(const RunOptions& o) {
   }
   io::OutputFolder::check_new(o.out, "run", o.overwrite);
   announce(scene, scene.setup.grains.owned, o);
+  auto sim = std::make_unique<sim::Simulation>(std::move(scene.setup));
   io::OutputFolder folder = io::OutputFolder::claim(o.out, "run", o.overwrite);
-  SceneRun run(std::move(folder), std::move(scene), o);
+  SceneRun run(std::move(folder), std::move(sim), scene.run, o);
   run.start(o.scene, identity, from ? &*from : nullptr, o.from);
   return run.loop();
 }
@@ -386,7 +389,8 @@ int resume_run(const RunOptions& o) {
   announce(scene, scene.setup.grains.owned, o);
   scene.setup.grains = checkpoint.snapshot.grains;
   scene.setup.grains.clear_ghosts();
-  SceneRun run(std::move(folder), std::move(scene), o);
+  auto sim = std::make_unique<sim::Simulation>(std::move(scene.setup));
+  SceneRun run(std::move(folder), std::move(sim), scene.run, o);
   run.resume(checkpoint, file.string());
   return run.loop();
 }

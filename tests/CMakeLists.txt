@@ -33,6 +33,7 @@ add_executable(regolith_physics_tests
   physics/test_cohesive_pair.cpp
   physics/test_contact_batch.cpp
   physics/test_damped_pile.cpp
+  physics/test_jkr_adhesion.cpp
   physics/test_lune_building_blocks.cpp
   physics/test_lune_scenario.cpp
   physics/test_lune_vector_loops.cpp

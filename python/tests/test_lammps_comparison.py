@@ -17,6 +17,11 @@ Parameter mapping (LAMMPS 'units si'):
                                   DMT cases of unequal radii below); or, for equal radii,
                                   tensile_strength sigma with pi r^2 sigma = 4 pi gamma R*, i.e.
                                   sigma = 2 gamma / r (the paper's law, the other cohesive cases).
+  jkr E eta nu gamma           -> adhesion = "jkr", surface_energy = gamma, and
+                                  jkr_rupture = "pull_off": this LAMMPS breaks a JKR contact at
+                                  its greatest tension, where ours by default holds on to the end
+                                  of its equilibrium branch (the loss of a collision then differs
+                                  by a factor of about 2).
 LAMMPS puts spins into the slip velocity with the full radius: slip_lever = "radius" here.
 Facts of this LAMMPS build (29 Sep 2021 / 2022 Debian) that shape the comparison: it evaluates
 the dashpot with half-step velocities, so its dissipative results converge at first order in dt
@@ -68,6 +73,18 @@ CASES = {
                                   gamma=5.0, radius2=0.005, duration=0.006),
     "dmt_unequal_sticks": dict(speed=0.02, angle=0.0, spin=0.0, friction=False, sigma=0.0,
                                gamma=5.0, radius2=0.005, duration=0.02),
+    # JKR adhesion: the contact holds into tension, down to -delta_c = -4.2e-5 m here, and its
+    # forming and breaking cost 5.4e-6 J, which captures an impact below about 0.04 m/s.
+    "jkr_separates": dict(speed=0.1, angle=0.0, spin=0.0, friction=False, sigma=0.0,
+                          gamma=5.0, adhesion="jkr", duration=0.01),
+    "jkr_sticks": dict(speed=0.02, angle=0.0, spin=0.0, friction=False, sigma=0.0, gamma=5.0,
+                       adhesion="jkr", duration=0.02),
+    "jkr_unequal_separates": dict(speed=0.1, angle=0.0, spin=0.0, friction=False, sigma=0.0,
+                                  gamma=5.0, adhesion="jkr", radius2=0.005, duration=0.01),
+    # Without the dashpot (whose half-step evaluation in LAMMPS differs at first order) the two
+    # codes integrate the same force with the same leapfrog: the rebound agrees to round-off.
+    "jkr_undamped_separates": dict(speed=0.1, angle=0.0, spin=0.0, friction=False, sigma=0.0,
+                                   gamma=5.0, adhesion="jkr", eta=0.0, duration=0.01),
 }
 ETA = 0.3      # [kg/s] normal dashpot
 K_T = 2e4      # [N/m]
@@ -81,7 +98,7 @@ def lammps(case, dt, workdir):
     (x1, y1, z1), (x2, y2, z2) = geometry(case["angle"], radius2)
     v = case["speed"]
     if case.get("gamma"):
-        normal = f"dmt {E} {ETA} {NU} {case['gamma']}"
+        normal = f"{case.get('adhesion', 'dmt')} {E} {case.get('eta', ETA)} {NU} {case['gamma']}"
     elif case["sigma"] > 0.0:
         gamma = case["sigma"] * RADIUS / 2.0
         normal = f"dmt {E} {ETA} {NU} {gamma}"
@@ -89,6 +106,11 @@ def lammps(case, dt, workdir):
         normal = f"hertz/material {E} {ETA} {NU}"
     if case["friction"]:
         tangential = f"tangential linear_history {K_T} 0.0 {MU} rolling sds {K_ROLL} 0.0 {MU_ROLL}"
+    elif case.get("adhesion") == "jkr":
+        # This LAMMPS sizes the history JKR keeps to know a persistent contact from the tangential
+        # model's and overflows with a model that keeps none (fixed upstream in 2023, LAMMPS
+        # pull request 3728): a history model with no stiffness and no friction is the same force.
+        tangential = "tangential linear_history 0.0 0.0 0.0"
     else:
         tangential = "tangential linear_nohistory 0.0 0.0"
     steps = round(case["duration"] / dt)
@@ -137,11 +159,13 @@ time_step = {dt!r}
 [contact]
 youngs_modulus = {E}
 poisson_ratio = {NU}
-normal_damping = {ETA}
+normal_damping = {case.get('eta', ETA)}
 no_attraction = false
 slip_lever = "radius"
 tensile_strength = {case['sigma']}
 surface_energy = {case.get('gamma', 0.0)}
+adhesion = "{case.get('adhesion', 'dmt')}"
+jkr_rupture = "{'pull_off' if case.get('adhesion') == 'jkr' else 'turning_point'}"
 tangential_stiffness = {K_T if friction else 0.0}
 friction = {MU if friction else 0.0}
 rolling_stiffness = {K_ROLL * R_EFF ** 2 if friction else 0.0}
@@ -200,6 +224,8 @@ def test_same_outcome_as_lammps_and_converging_with_the_step(cli, tmp_path, name
         assert not separated(mine, case.get("radius2", RADIUS))
         return  # a stuck pair rings on; its phase at the end is not an outcome to compare
     assert diffs[0] < 1e-3, f"{name}: difference {diffs[0]:.2e} at dt = 1e-6 s"
+    if case.get("eta") == 0.0:
+        assert max(diffs) < 1e-10, f"{name}: {diffs}"
     # LAMMPS' half-step dashpot makes it first order: the gap must close as dt halves (unless
     # it is already at round-off).
     assert diffs[1] < diffs[0] or diffs[0] < 1e-7, f"{name}: {diffs}"

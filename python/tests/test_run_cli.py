@@ -69,6 +69,16 @@ radius = 0.01
      "run.reorder_interval = -5: must be a whole number of steps"),
     (("duration = 0.001", "duration = 0.001\nreorder_interval = 2.5"),
      "run.reorder_interval = 2.5: must be a whole number of steps"),
+    (("friction = 0.5", "adhesion = \"jrk\""), "contact.adhesion = \"jrk\": must be one of"),
+    (("friction = 0.5", "adhesion = \"jkr\""),
+     "contact.adhesion = \"jkr\" needs surface_energy > 0"),
+    (("friction = 0.5", "adhesion = \"jkr\"\nsurface_energy = 1.0\ntensile_strength = 5.0"),
+     "replaces the constant cohesion: tensile_strength must be 0"),
+    (("friction = 0.5", "adhesion = \"jkr\"\nsurface_energy = 1.0\njkr_rupture = \"late\""),
+     "contact.jkr_rupture = \"late\": must be one of"),
+    (("duration = 0.001\n[contact]\nfriction = 0.5",
+      "duration = 0.001\nskin = 1e-7\n[contact]\nadhesion = \"jkr\"\nsurface_energy = 1.0"),
+     "set run.skin above"),
 ])
 def test_bad_scene_is_refused_naming_key_value_and_range(cli, tmp_path, change, needle):
     scene = write_scene(tmp_path, GOOD.replace(*change))

@@ -15,8 +15,9 @@ using Double2 = double __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-static_assert(sizeof(ContactHistory) == 8 * sizeof(double),
-              "ContactHistory must be eight packed doubles");
+static_assert(sizeof(ContactHistory) == 9 * sizeof(double),
+              "ContactHistory must be nine packed doubles: eight moved four pairs at a time, then "
+              "JKR's contact radius");
 static_assert(ContactBatch::capacity % 4 == 0, "the batch is filled four pairs at a time");
 
 [[gnu::always_inline]] inline Double2 load2(const void* p) {
@@ -139,6 +140,10 @@ template <bool Geometry>
     store(b.rolling_z, c, second[1]);
     store(b.normal_damping_power, c, second[2]);
     store(b.tangential_damping_power, c, second[3]);
+    if (b.keeps_contact_radius) {
+      for (int l = 0; l < 4; ++l)
+        b.contact_radius[c + l] = g.history[b.entry[c + l]].contact_radius;
+    }
   }
 }
 
@@ -169,6 +174,9 @@ REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHist
       auto* h = reinterpret_cast<char*>(history + b.entry[c + l]);
       std::memcpy(h, &low[l], sizeof low[l]);
       std::memcpy(h + 4 * sizeof(double), &high[l], sizeof high[l]);
+    }
+    if (b.keeps_contact_radius) {
+      for (int l = 0; l < 4; ++l) history[b.entry[c + l]].contact_radius = b.contact_radius[c + l];
     }
   }
   // Not the padded lanes: they hold the last pair's history as it was gathered.
@@ -212,7 +220,7 @@ void scatter_forces(const ContactBatch& b, Vec3* force, Vec3* torque,
 REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tally) {
   const double* const column[] = {b.hertz_energy,   b.cohesion_energy, b.tangential_energy,
                                   b.rolling_energy, b.normal_damping,  b.tangential_damping,
-                                  b.sliding,        b.rolling_slip};
+                                  b.sliding,        b.rolling_slip,    b.adhesion_hysteresis};
   constexpr int quantities = sizeof column / sizeof column[0];
   Double4 sum[quantities] = {};
   Double4 max_ratio = {};
@@ -226,15 +234,20 @@ REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tal
     for (int q = 0; q < quantities; ++q) sum[q][c - full] += column[q][c];
     max_ratio[c - full] = std::max(max_ratio[c - full], b.overlap_ratio[c]);
   }
-  double* const total[quantities] = {&tally.hertz_energy,      &tally.cohesion_energy,
-                                     &tally.tangential_energy, &tally.rolling_energy,
-                                     &tally.normal_damping,    &tally.tangential_damping,
-                                     &tally.sliding,           &tally.rolling_slip};
+  double* const total[quantities] = {
+      &tally.hertz_energy,   &tally.cohesion_energy, &tally.tangential_energy,
+      &tally.rolling_energy, &tally.normal_damping,  &tally.tangential_damping,
+      &tally.sliding,        &tally.rolling_slip,    &tally.adhesion_hysteresis};
   for (int q = 0; q < quantities; ++q)
     *total[q] += (sum[q][0] + sum[q][1]) + (sum[q][2] + sum[q][3]);
   tally.max_overlap_ratio =
       std::max({tally.max_overlap_ratio, max_ratio[0], max_ratio[1], max_ratio[2], max_ratio[3]});
-  tally.contacts += static_cast<std::size_t>(b.size);
+  if (!b.keeps_contact_radius) {
+    tally.contacts += static_cast<std::size_t>(b.size);
+    return;
+  }
+  // JKR: the batch also holds pairs within its reach that are not in contact.
+  for (int c = 0; c < b.size; ++c) tally.contacts += b.contact_radius[c] > 0.0 ? 1 : 0;
 }
 
 }  // namespace regolith::contact

@@ -58,6 +58,10 @@ struct ContactBatch {
   alignas(64) double tangential_x[capacity], tangential_y[capacity], tangential_z[capacity];
   alignas(64) double rolling_x[capacity], rolling_y[capacity], rolling_z[capacity];
   alignas(64) double normal_damping_power[capacity], tangential_damping_power[capacity];
+  /// JKR's contact radius: gathered and scattered only where the law is JKR (keeps_contact_radius);
+  /// zero otherwise, and no other law changes it.
+  alignas(64) double contact_radius[capacity] = {};
+  bool keeps_contact_radius = false;
   // Outputs: the forces and this pair's part of the tally.
   alignas(64) double force_x[capacity], force_y[capacity], force_z[capacity];  ///< on i
   alignas(64) double torque_i_x[capacity], torque_i_y[capacity], torque_i_z[capacity];
@@ -66,6 +70,7 @@ struct ContactBatch {
   alignas(64) double tangential_energy[capacity], rolling_energy[capacity];
   alignas(64) double normal_damping[capacity], tangential_damping[capacity];
   alignas(64) double sliding[capacity], rolling_slip[capacity], overlap_ratio[capacity];
+  alignas(64) double adhesion_hysteresis[capacity];
   // Where each pair came from: its neighbour-list entry and grains, for the scatter.
   std::uint32_t entry[capacity + overshoot], grain_i[capacity + overshoot],
       grain_j[capacity + overshoot];
@@ -145,13 +150,15 @@ struct ContactBatch {
     return {{tangential_x[c], tangential_y[c], tangential_z[c]},
             {rolling_x[c], rolling_y[c], rolling_z[c]},
             normal_damping_power[c],
-            tangential_damping_power[c]};
+            tangential_damping_power[c],
+            contact_radius[c]};
   }
   [[gnu::always_inline]] void set_history(int c, const ContactHistory& h) {
     set(tangential_x, tangential_y, tangential_z, c, h.tangential);
     set(rolling_x, rolling_y, rolling_z, c, h.rolling);
     normal_damping_power[c] = h.normal_damping_power;
     tangential_damping_power[c] = h.tangential_damping_power;
+    contact_radius[c] = h.contact_radius;
   }
 
   /// Stores what the law gave for pair c: its forces and its own part of the tally (a tally
@@ -168,6 +175,7 @@ struct ContactBatch {
     tangential_damping[c] = t.tangential_damping;
     sliding[c] = t.sliding;
     rolling_slip[c] = t.rolling_slip;
+    adhesion_hysteresis[c] = t.adhesion_hysteresis;
     overlap_ratio[c] = t.max_overlap_ratio;
   }
 
@@ -183,9 +191,9 @@ struct ContactBatch {
   }
 };
 
-// The loop of evaluate_batch, with or without the cohesive pull. (Each its own function: with
-// both loops in one, GCC 12 left the cohesive one scalar, "control flow in loop".)
-template <bool Cohesive, class Law>
+// The loop of evaluate_batch for one cohesion kernel. (Each its own function: with two loops in
+// one, GCC 12 left the cohesive one scalar, "control flow in loop".)
+template <CohesionKernel Cohesion, class Law>
 REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b, double dt) {
   // The law's parameters copied into this frame: the compiler then knows that the loop's stores
   // leave them alone, and computes what depends on them only (the springs' compliances, two
@@ -200,7 +208,7 @@ REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b
     const PairKinematics k = b.kinematics(c);
     ContactHistory h = b.history(c);
     ContactTally t;
-    const PairForces f = law.template evaluate<Cohesive>(k, h, dt, t);
+    const PairForces f = law.template evaluate<Cohesion>(k, h, dt, t);
     b.set_history(c, h);
     b.set_result(c, f, t);
   }
@@ -211,11 +219,14 @@ REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b
 /// alone (the same operations in the same order), so the vector width changes no bit.
 template <class Law>
 void evaluate_batch(const Law& law, ContactBatch& b, double dt) {
-  // Two loops rather than a select per pair: without cohesion the pull's division is dropped.
-  if (law.parameters->cohesive())
-    evaluate_pairs<true>(law, b, dt);
+  // A loop each rather than a select per pair: without cohesion the pull's division is dropped,
+  // and only JKR solves for a contact radius.
+  if (law.parameters->jkr())
+    evaluate_pairs<CohesionKernel::jkr>(law, b, dt);
+  else if (law.parameters->cohesive())
+    evaluate_pairs<CohesionKernel::pull>(law, b, dt);
   else
-    evaluate_pairs<false>(law, b, dt);
+    evaluate_pairs<CohesionKernel::none>(law, b, dt);
 }
 
 }  // namespace regolith::contact

@@ -8,12 +8,15 @@
 #include "contact/contact_parameters.hpp"
 #include "contact/contact_tally.hpp"
 #include "contact/hertz.hpp"
+#include "contact/jkr_adhesion.hpp"
 #include "contact/normal_damping.hpp"
 #include "contact/tangential_spring.hpp"
 #include "core/vec3.hpp"
 
 // The paper's contact law, composed at compile time from its sub-models:
 //   normal      f_n = [k_n xi^(3/2) + gamma d(xi)/dt]_(>= 0 if NoAttraction) - f_c
+//               or, with JKR adhesion, [(4/3) E* a^3 / R* + gamma d(xi)/dt]_(>= 0) - 4 E* c a^(3/2)
+//               (contact/jkr_adhesion.hpp: a from xi; the contact holds into tension)
 //   tangential  spring k_t on the accumulated slip, viscous gamma_t, |f_t| <= mu F_lim
 //   rolling     spring k_r on the accumulated relative rotation, |M_r| <= mu_r R_r F_lim
 // with F_lim = |f_n| (LimitForce::total) or k_n xi^(3/2) (LimitForce::hertz). The options are
@@ -22,10 +25,19 @@
 
 namespace regolith::contact {
 
+/// Which cohesion a batch of pairs is evaluated with (ContactParameters::cohesion_kernel): a
+/// compile-time choice of the loop, so a law without cohesion computes no pull, and the paper's
+/// law no contact radius.
+enum class CohesionKernel {
+  none,  ///< no pull: exactly the results of `pull` with zero strength and surface energy
+  pull,  ///< the constant pulls: the paper's and DMT's (cohesion.hpp)
+  jkr,   ///< JKR adhesion (jkr_adhesion.hpp) in place of the Hertz force and the pull
+};
+
 /// One touching pair as seen from grain i; n points from i to j.
 struct PairKinematics {
   Vec3 normal;     ///< unit vector from i to j
-  double overlap;  ///< xi = r_i + r_j - distance > 0 [m]
+  double overlap;  ///< xi = r_i + r_j - distance [m]: > 0, or > -delta_c in a JKR contact
   double radius_i, radius_j;
   double effective_radius;                ///< R* = r_i r_j / (r_i + r_j) [m]
   double inverse_mass_i, inverse_mass_j;  ///< 0 for a fixed grain
@@ -55,12 +67,12 @@ struct ContactLaw {
 
   // Always inlined: the batch loop's clones for wider instruction sets (contact_batch.hpp) may
   // not otherwise inline a function compiled for the baseline, and a call stops vectorisation.
-  // Cohesive = false: the caller knows there is no cohesion (ContactParameters::cohesive), and
-  // the pull (a division per pair) is left out; the results are those of Cohesive = true, to
-  // the bit.
-  template <bool Cohesive = true>
+  // Cohesion = none: the caller knows there is no cohesion (ContactParameters::cohesive), and
+  // the pull (a division per pair) is left out; the results are those of `pull`, to the bit.
+  template <CohesionKernel Cohesion = CohesionKernel::pull>
   [[gnu::always_inline]] PairForces evaluate(const PairKinematics& k, ContactHistory& history,
                                              double dt, ContactTally& tally) const {
+    constexpr bool jkr = Cohesion == CohesionKernel::jkr;
     const ContactParameters& p = *parameters;
     const Vec3& n = k.normal;
     const double xi = k.overlap;
@@ -84,14 +96,43 @@ struct ContactLaw {
               n);
     const Vec3 slip = drift_rel - dot(drift_rel, n) * n;
 
-    const double f_hertz = hertz_force(xi, k.normal_stiffness);
-    const double gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
+    // The normal force: its repulsive elastic part f_hertz, the pull f_c, and what each stores.
+    double f_hertz, f_c, gamma, hertz_stored, cohesion_stored;
+    // JKR only: whether the pair is in contact now (it may be in tension), its contact radius
+    // then, and the loss of the contact's forming or breaking at this step.
+    bool engaged = true;
+    double contact_radius = 0.0, hysteresis = 0.0;
+    if constexpr (jkr) {
+      const double e_star = 0.75 * k.normal_stiffness / std::sqrt(r_eff);  // k_n = (4/3) E* R*^0.5
+      const double c = jkr_length(p.surface_energy, e_star);
+      const double a_before = history.contact_radius;
+      const double rupture = p.jkr_rupture == JkrRupture::pull_off
+                                 ? jkr_pull_off_separation(r_eff, c)
+                                 : jkr_separation(r_eff, c);
+      engaged = xi >= 0.0 || (a_before > 0.0 && xi > -rupture);
+      contact_radius = engaged ? jkr_contact_radius(xi, r_eff, c) : 0.0;
+      const double a = engaged ? contact_radius : a_before;  // (finite either way)
+      f_hertz = jkr_hertz_force(a, r_eff, e_star);
+      f_c = jkr_pull(a, e_star, c);
+      // The dashpot sees the Hertz overlap of the contact radius, a^2 / R* (> 0 in tension).
+      gamma = Damping::coefficient(damping_parameter, a * a / r_eff, k.normal_stiffness, m_eff);
+      hertz_stored = jkr_hertz_energy(a, r_eff, e_star);
+      cohesion_stored = jkr_adhesion_energy(a, r_eff, e_star, c);
+      // Forming: the stored energy drops from 0 to U(a); breaking: from the last step's U to 0.
+      const double u = hertz_stored + cohesion_stored;
+      hysteresis = engaged ? (a_before > 0.0 ? 0.0 : -u) : (a_before > 0.0 ? u : 0.0);
+    } else {
+      f_hertz = hertz_force(xi, k.normal_stiffness);
+      gamma = Damping::coefficient(damping_parameter, xi, k.normal_stiffness, m_eff);
+      // No cohesion gives a pull of exactly +0 either way (radii are positive).
+      f_c = Cohesion == CohesionKernel::pull
+                ? cohesive_pull(k.radius_i, k.radius_j, r_eff, p.tensile_strength, p.surface_energy)
+                : 0.0;
+      hertz_stored = 0.4 * f_hertz * xi;  // (2/5) k_n xi^(5/2), its square root reused
+      cohesion_stored = -f_c * xi;
+    }
     double f_elastic_damped = f_hertz + gamma * overlap_rate;
     if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
-    // No cohesion gives a pull of exactly +0 either way (radii are positive).
-    const double f_c = Cohesive ? cohesive_pull(k.radius_i, k.radius_j, r_eff, p.tensile_strength,
-                                                p.surface_energy)
-                                : 0.0;
     const double f_n = f_elastic_damped - f_c;
     const double f_limit = Limit == LimitForce::total ? std::abs(f_n) : f_hertz;
 
@@ -117,20 +158,36 @@ struct ContactLaw {
       return -dot(force, rate) * dt - (after - before);
     };
 
-    tally.hertz_energy += 0.4 * f_hertz * xi;  // (2/5) k_n xi^(5/2), its square root reused
-    tally.cohesion_energy -= f_c * xi;
+    const double normal_power = (f_elastic_damped - f_hertz) * overlap_rate;
+    const double tangential_power = sliding ? 0.0 : p.tangential_damping * norm2(v_t);
+    const double sliding_loss =
+        sliding ? slip_loss(f_t, slip, tangential_before, tangential_after) : 0.0;
+    const double rolling_loss =
+        rolling_slips ? slip_loss(m_r, w_roll, rolling_before, rolling_after) : 0.0;
+    if constexpr (jkr) {
+      if (!engaged) {
+        // Apart (or just broken): no force, and the springs' energy is lost, as when any
+        // contact ends (sim/pair_loop.cpp, end_contact).
+        tally.adhesion_hysteresis += hysteresis;
+        tally.sliding += tangential_before;
+        tally.rolling_slip += rolling_before;
+        h = {};
+        return {};
+      }
+      h.contact_radius = contact_radius;
+      tally.adhesion_hysteresis += hysteresis;
+    }
+    tally.hertz_energy += hertz_stored;
+    tally.cohesion_energy += cohesion_stored;
     tally.tangential_energy += tangential_after;
     tally.rolling_energy += rolling_after;
-    const double normal_power = (f_elastic_damped - f_hertz) * overlap_rate;
     tally.normal_damping += 0.5 * (h.normal_damping_power + normal_power) * dt;
     h.normal_damping_power = normal_power;
-    const double tangential_power = sliding ? 0.0 : p.tangential_damping * norm2(v_t);
-    tally.sliding += sliding ? slip_loss(f_t, slip, tangential_before, tangential_after) : 0.0;
+    tally.sliding += sliding_loss;
     tally.tangential_damping +=
         sliding ? 0.0 : 0.5 * (h.tangential_damping_power + tangential_power) * dt;
     h.tangential_damping_power = tangential_power;
-    tally.rolling_slip +=
-        rolling_slips ? slip_loss(m_r, w_roll, rolling_before, rolling_after) : 0.0;
+    tally.rolling_slip += rolling_loss;
     tally.max_overlap_ratio =
         std::max(tally.max_overlap_ratio, xi / std::min(k.radius_i, k.radius_j));
     ++tally.contacts;

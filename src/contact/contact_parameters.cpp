@@ -26,6 +26,16 @@ void ContactParameters::validate(std::string_view prefix) const {
   require_closed_interval(key(prefix, "restitution"), restitution, 1e-6, 1.0);
   require_non_negative(key(prefix, "tensile_strength"), tensile_strength, "Pa");
   require_non_negative(key(prefix, "surface_energy"), surface_energy, "J/m^2");
+  if (adhesion == Adhesion::jkr) {
+    if (!(surface_energy > 0.0))
+      throw InputError(key(prefix, "adhesion") + " = \"jkr\" needs surface_energy > 0 [J/m^2]");
+    // JKR's pull replaces the constant one while the contact holds, in tension too; the
+    // paper's pull acts only while the grains overlap, and the two do not add up to a model.
+    if (tensile_strength != 0.0)
+      throw InputError(key(prefix, "adhesion") +
+                       " = \"jkr\" replaces the constant cohesion: tensile_strength must be 0 "
+                       "with it");
+  }
   require_non_negative(key(prefix, "tangential_stiffness"), tangential_stiffness, "N/m");
   require_non_negative(key(prefix, "tangential_damping"), tangential_damping, "kg/s");
   require_non_negative(key(prefix, "friction"), friction);

@@ -26,6 +26,19 @@ enum class SlipLever {
   radius,         ///< r, as LAMMPS' pair granular does (it still applies torques at r - xi/2)
 };
 
+/// What a surface energy does (ContactParameters::surface_energy).
+enum class Adhesion {
+  dmt,  ///< a constant pull 4 pi gamma R* while the grains overlap, added to Hertz (default)
+  jkr,  ///< JKR: the normal force of the contact radius, holding into tension
+};
+
+/// Where a JKR contact in tension breaks.
+enum class JkrRupture {
+  turning_point,  ///< at -delta_c, where its equilibrium branch ends (a = a0 / 6^(2/3); Thornton
+                  ///< & Ning 1998) (default)
+  pull_off,       ///< at the greatest tension, 3 pi gamma R*, as LAMMPS' pair granular jkr does
+};
+
 /// Elastic constants of one grain material; a grain names its material by index.
 struct GrainMaterial {
   double youngs_modulus = 1e7;  ///< E [Pa]
@@ -40,7 +53,9 @@ struct ContactParameters {
   double normal_damping = 0.0;        ///< gamma_n [kg/s] for the linear dashpot
   double restitution = 1.0;           ///< e in (0, 1] for constant_restitution
   double tensile_strength = 0.0;      ///< sigma_yy [Pa], contact tensile strength (cohesion)
-  double surface_energy = 0.0;        ///< gamma [J/m^2], DMT adhesion 4 pi gamma R* (cohesion.hpp)
+  double surface_energy = 0.0;        ///< gamma [J/m^2], adhesion (cohesion.hpp, jkr_adhesion.hpp)
+  Adhesion adhesion = Adhesion::dmt;  ///< what surface_energy does
+  JkrRupture jkr_rupture = JkrRupture::turning_point;
   double tangential_stiffness = 0.0;  ///< k_t [N/m]
   double tangential_damping = 0.0;    ///< gamma_t [kg/s]
   double friction = 0.0;              ///< mu >= 0
@@ -51,6 +66,8 @@ struct ContactParameters {
   SlipLever slip_lever = SlipLever::contact_point;
 
   bool cohesive() const { return tensile_strength != 0.0 || surface_energy != 0.0; }
+  /// JKR adhesion: contacts that hold into tension (the pair loop extends its touch test).
+  bool jkr() const { return adhesion == Adhesion::jkr && surface_energy > 0.0; }
   /// Throws InputError naming `prefix` + the field for a value outside its range.
   void validate(std::string_view prefix = "contact.") const;
 };

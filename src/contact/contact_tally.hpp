@@ -17,10 +17,12 @@ struct ContactTally {
   double tangential_damping = 0.0;
   double sliding = 0.0;            ///< Coulomb sliding (energy the friction limit removed)
   double rolling_slip = 0.0;       ///< rolling limit
+  /// JKR adhesion: the stored energy lost where contacts formed or broke this step
+  double adhesion_hysteresis = 0.0;
   double wall_energy = 0.0;        ///< Hertz energy of grain-wall contacts
   double wall_damping = 0.0;       ///< dissipated by the wall dashpots this step
   double max_overlap_ratio = 0.0;  ///< max xi / min(r_i, r_j)
-  std::size_t contacts = 0;        ///< grain-grain contacts with xi > 0
+  std::size_t contacts = 0;        ///< grain-grain contacts (xi > 0, or a JKR one in tension)
   std::size_t wall_contacts = 0;
 
   ContactTally& operator+=(const ContactTally& o) {
@@ -32,6 +34,7 @@ struct ContactTally {
     tangential_damping += o.tangential_damping;
     sliding += o.sliding;
     rolling_slip += o.rolling_slip;
+    adhesion_hysteresis += o.adhesion_hysteresis;
     wall_energy += o.wall_energy;
     wall_damping += o.wall_damping;
     max_overlap_ratio = std::max(max_overlap_ratio, o.max_overlap_ratio);

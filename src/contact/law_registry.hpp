@@ -17,8 +17,9 @@
 // The one table of the contact law's options: for each, the values it takes and the names a
 // scene or config gives them. The options that are template arguments of ContactLaw (the
 // damping sub-model, the force of the Coulomb limits, the dashpot clamp) generate every compiled
-// combination from it (CompiledLaw, make_law); the run-time ones (slip_lever) are read and
-// written by the same names. A new value of an option is one line here (and, for a damping, its
+// combination from it (CompiledLaw, make_law); the run-time ones (slip_lever, jkr_rupture, and
+// adhesion, which picks the batch's cohesion loop, contact_batch.hpp) are read and written by
+// the same names. A new value of an option is one line here (and, for a damping, its
 // type in normal_damping.hpp).
 
 namespace regolith::contact {
@@ -51,6 +52,14 @@ inline constexpr std::array<NamedValue<LimitForce>, 2> limit_names{{
 inline constexpr std::array<NamedValue<SlipLever>, 2> slip_lever_names{{
     {SlipLever::contact_point, "contact_point"},
     {SlipLever::radius, "radius"},
+}};
+inline constexpr std::array<NamedValue<Adhesion>, 2> adhesion_names{{
+    {Adhesion::dmt, "dmt"},
+    {Adhesion::jkr, "jkr"},
+}};
+inline constexpr std::array<NamedValue<JkrRupture>, 2> jkr_rupture_names{{
+    {JkrRupture::turning_point, "turning_point"},
+    {JkrRupture::pull_off, "pull_off"},
 }};
 inline constexpr std::array<bool, 2> attraction_clamps{true, false};
 

@@ -8,7 +8,9 @@ namespace regolith::io {
 
 namespace {
 
+using contact::adhesion_names;
 using contact::damping_names;
+using contact::jkr_rupture_names;
 using contact::limit_names;
 using contact::slip_lever_names;
 
@@ -30,6 +32,8 @@ contact::ContactParameters read_contact_table(TomlReader& contact, contact::Cont
   p.restitution = contact.number("restitution", p.restitution);
   p.tensile_strength = contact.number("tensile_strength", p.tensile_strength);
   p.surface_energy = contact.number("surface_energy", p.surface_energy);
+  p.adhesion = read_choice(contact, "adhesion", adhesion_names, p.adhesion);
+  p.jkr_rupture = read_choice(contact, "jkr_rupture", jkr_rupture_names, p.jkr_rupture);
   p.tangential_stiffness = contact.number("tangential_stiffness", p.tangential_stiffness);
   p.tangential_damping = contact.number("tangential_damping", p.tangential_damping);
   p.friction = contact.number("friction", p.friction);
@@ -57,9 +61,13 @@ toml::table contact_table(const contact::ContactParameters& p) {
                 {"limit_force", contact::name_of(limit_names, p.limit_force)},
                 {"no_attraction", p.no_attraction},
                 {"slip_lever", contact::name_of(slip_lever_names, p.slip_lever)}};
-  // Written only when used: a config resolved before DMT adhesion existed then reads as this
-  // version's own, and a run it started resumes (lune/lune_run.cpp compares the two).
+  // Written only when used: a config resolved before DMT and JKR adhesion existed then reads as
+  // this version's own, and a run it started resumes (lune/lune_run.cpp compares the two).
   if (p.surface_energy != 0.0) t.insert("surface_energy", p.surface_energy);
+  if (p.adhesion != contact::Adhesion::dmt)
+    t.insert("adhesion", contact::name_of(adhesion_names, p.adhesion));
+  if (p.jkr_rupture != contact::JkrRupture::turning_point)
+    t.insert("jkr_rupture", contact::name_of(jkr_rupture_names, p.jkr_rupture));
   return t;
 }
 

@@ -139,18 +139,18 @@ const char* const energy_csv_header =
     "time_s,kinetic_translational_j,kinetic_rotational_j,hertz_j,cohesion_j,"
     "tangential_spring_j,rolling_spring_j,wall_elastic_j,field_potential_j,"
     "dissipated_normal_damping_j,dissipated_tangential_damping_j,dissipated_sliding_j,"
-    "dissipated_rolling_j,dissipated_wall_damping_j,dissipated_field_j,carried_off_j,supplied_j,"
-    "total_j";
+    "dissipated_rolling_j,dissipated_wall_damping_j,dissipated_field_j,dissipated_adhesion_j,"
+    "carried_off_j,supplied_j,total_j";
 
 std::string energy_csv_row(const sim::EnergyLedger& e) {
   return fmt::format(
       "{:.9g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
-      "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}",
+      "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}",
       e.time, e.kinetic_translational, e.kinetic_rotational, e.hertz, e.cohesion,
       e.tangential_spring, e.rolling_spring, e.wall_elastic, e.field_potential,
       e.dissipated_normal_damping, e.dissipated_tangential_damping, e.dissipated_sliding,
-      e.dissipated_rolling, e.dissipated_wall_damping, e.dissipated_field, e.carried_off,
-      e.supplied, e.total());
+      e.dissipated_rolling, e.dissipated_wall_damping, e.dissipated_field, e.dissipated_adhesion,
+      e.carried_off, e.supplied, e.total());
 }
 
 void EnergyCsv::append(const sim::EnergyLedger& e) { out_.append(energy_csv_row(e) + "\n"); }

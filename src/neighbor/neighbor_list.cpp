@@ -52,15 +52,16 @@ constexpr std::uint32_t no_row = std::numeric_limits<std::uint32_t>::max();
 
 bool is_zero(const contact::ContactHistory& h) {
   return h.tangential == Vec3{} && h.rolling == Vec3{} && h.normal_damping_power == 0.0 &&
-         h.tangential_damping_power == 0.0;
+         h.tangential_damping_power == 0.0 && h.contact_radius == 0.0;
 }
 
 // Histories are stored as seen from the grain listed first (i). Keyed by ordered ids they must
 // be flipped when the order of the pair changes: both springs are odd under exchange, the
-// powers even.
+// powers and the contact radius even.
 contact::ContactHistory oriented(const contact::ContactHistory& h, bool flip) {
   if (!flip) return h;
-  return {-h.tangential, -h.rolling, h.normal_damping_power, h.tangential_damping_power};
+  return {-h.tangential, -h.rolling, h.normal_damping_power, h.tangential_damping_power,
+          h.contact_radius};
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ struct EnergyLedger {
   double dissipated_rolling = 0.0;
   double dissipated_wall_damping = 0.0;
   double dissipated_field = 0.0;  ///< drag
+  double dissipated_adhesion = 0.0;  ///< JKR: the stored energy lost as contacts form and break
   /// Mechanical energy that left with grains removed from the run (lost through the top).
   double carried_off = 0.0;
   /// Energy the run's protocol put in at its changes (a gravity cut, re-randomised velocities,
@@ -35,7 +36,7 @@ struct EnergyLedger {
   }
   double dissipated() const {
     return dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding +
-           dissipated_rolling + dissipated_wall_damping + dissipated_field;
+           dissipated_rolling + dissipated_wall_damping + dissipated_field + dissipated_adhesion;
   }
   /// Kinetic + stored + dissipated + carried off - supplied: conserved by the physics.
   double total() const { return mechanical() + dissipated() + carried_off - supplied; }
@@ -59,6 +60,7 @@ void for_each_ledger_entry(const EnergyLedger& e, F&& f) {
   f("dissipated_rolling", e.dissipated_rolling);
   f("dissipated_wall_damping", e.dissipated_wall_damping);
   f("dissipated_field", e.dissipated_field);
+  f("dissipated_adhesion", e.dissipated_adhesion);
   f("carried_off", e.carried_off);
   f("supplied", e.supplied);
 }

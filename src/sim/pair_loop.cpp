@@ -138,6 +138,7 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
   // A law that never reads the masses (the constant dashpot) gets none gathered; its batch's
   // mass columns hold zeros, which it reads into an effective mass that it drops.
   if constexpr (!Law::uses_mass) batch.zero_masses();
+  batch.keeps_contact_radius = contact_.jkr();
   const contact::GrainColumns grains{s.position.data(),
                                      s.velocity.data(),
                                      s.angular_velocity.data(),
@@ -192,9 +193,9 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
     prefetch_for_read(neighbors_.offsets() + std::min(k + ask_ahead, s.owned));
   };
   // (Two fixed grains are never listed together: NeighborList leaves such pairs out.)
-  const sim::TouchColumns touch_columns{s.size(),          s.position.data(),
-                                        s.radius.data(),   neighbors_.neighbors(),
-                                        neighbors_.rows(), neighbors_.history_flags()};
+  const sim::TouchColumns touch_columns{
+      s.size(),          s.position.data(),          s.radius.data(), neighbors_.neighbors(),
+      neighbors_.rows(), neighbors_.history_flags(), jkr_reach_};
   sim::EndedCandidate ended[sim::touch_search_span];
   static_assert(contact::ContactBatch::overshoot >= sim::touch_search_overshoot);
   // A pair found apart whose flag was set: the contact, if there was one, has ended, and what
@@ -203,6 +204,7 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
   auto end_contact = [&](std::uint32_t entry, contact::ContactTally& tally) {
     contact::ContactHistory& history = neighbors_.history(entry);
     if (history == contact::ContactHistory{}) return;
+    if (history.contact_radius > 0.0) tally.adhesion_hysteresis += jkr_stored_energy(entry);
     tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
     tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
     history = {};

@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include "contact/hertz.hpp"
+#include "contact/jkr_adhesion.hpp"
 #include "core/heap_bytes.hpp"
 #include "core/input_error.hpp"
 #include "sim/spatial_order.hpp"
@@ -102,6 +103,7 @@ Simulation::Simulation(SimulationSetup setup)
     e_star_wall_.push_back(contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
                                                       wall_.youngs_modulus, wall_.poisson_ratio));
   }
+  set_jkr_reach();
   // Ghosts (none yet) would carry their owner's mid-step velocities; until then they drift with
   // their current ones.
   periodic_ = options_.periodic[0] || options_.periodic[1] || options_.periodic[2];
@@ -135,6 +137,48 @@ double Simulation::interaction_range() const {
   double r_max = 0.0;
   for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
   return 2.0 * r_max + neighbors_.skin();
+}
+
+void Simulation::set_jkr_reach() {
+  if (!contact_.jkr()) return;
+  // The rupture distance grows with R* and falls with E*: the largest R* and the softest pair
+  // bound every pair's (E* from a given k_n falls with R*, so the bound holds for it too).
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < state_.owned; ++i) r_max = std::max(r_max, state_.radius[i]);
+  const double r_eff = 0.5 * r_max;
+  const double e_min = contact_.normal_stiffness > 0.0
+                           ? 0.75 * contact_.normal_stiffness / std::sqrt(r_eff)
+                           : *std::min_element(e_star_.begin(), e_star_.end());
+  const double rupture =
+      contact::jkr_separation(r_eff, contact::jkr_length(contact_.surface_energy, e_min));
+  // The margin covers rounding: the law makes the exact test for each pair.
+  jkr_reach_ = 1.01 * rupture;
+  // A contact in tension must stay on the list across its rebuilds, which keep pairs within
+  // r_i + r_j + skin.
+  if (!(jkr_reach_ < neighbors_.skin())) {
+    throw InputError(fmt::format(
+        "JKR adhesion: contacts hold in tension up to {} m past touching, more than the "
+        "neighbour skin ({} m): set run.skin above {} m",
+        format_number(rupture), format_number(neighbors_.skin()), format_number(jkr_reach_)));
+  }
+}
+
+double Simulation::jkr_stored_energy(std::size_t entry) const {
+  const std::size_t i = neighbors_.rows()[entry];
+  const std::size_t j = neighbors_.neighbor(entry);
+  const double r_eff = state_.radius[i] * state_.radius[j] / (state_.radius[i] + state_.radius[j]);
+  // E* as the law finds it, from k_n (contact/contact_law.hpp), so the energy is the one it
+  // counted, to the bit.
+  const double kn =
+      contact_.normal_stiffness > 0.0
+          ? contact_.normal_stiffness
+          : contact::hertz_stiffness(
+                e_star_[state_.material[i] * material_count_ + state_.material[j]], r_eff);
+  const double e_star = 0.75 * kn / std::sqrt(r_eff);
+  const double c = contact::jkr_length(contact_.surface_energy, e_star);
+  const double a = neighbors_.history(entry).contact_radius;
+  return contact::jkr_hertz_energy(a, r_eff, e_star) +
+         contact::jkr_adhesion_energy(a, r_eff, e_star, c);
 }
 
 void Simulation::start_phase_clock() {
@@ -297,6 +341,7 @@ void Simulation::step() {
   dissipated_.dissipated_tangential_damping += tally_.tangential_damping;
   dissipated_.dissipated_sliding += tally_.sliding;
   dissipated_.dissipated_rolling += tally_.rolling_slip;
+  dissipated_.dissipated_adhesion += tally_.adhesion_hysteresis;
   dissipated_.dissipated_wall_damping += tally_.wall_damping;
   dissipated_.dissipated_field += 0.5 * field_power * dt;
   dissipated_.supplied += 0.5 * supplied_power * dt;

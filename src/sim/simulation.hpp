@@ -185,6 +185,11 @@ class Simulation {
   bool is_periodic() const { return periodic_; }
   /// [m] the largest pair's contact range plus the skin: the neighbour cell and ghost margin.
   double interaction_range() const;
+  /// JKR adhesion: how far past touching the touch search looks for contacts in tension (the
+  /// largest pair's rupture distance, with a margin), checked against the skin.
+  void set_jkr_reach();
+  /// JKR adhesion: [J] what the contact of list entry `entry` stored at its last step.
+  double jkr_stored_energy(std::size_t entry) const;
   /// Wraps owned grains that left the periodic box back into it.
   void wrap_positions();
   /// The box's periodic faces and, with check_moves, the list's limit on a grain's move: what
@@ -234,6 +239,7 @@ class Simulation {
   std::size_t material_count_;
   std::vector<double> e_star_;       ///< grain-grain effective modulus [Pa] by material pair
   std::vector<double> e_star_wall_;  ///< grain-wall effective modulus [Pa] by grain material
+  double jkr_reach_ = 0.0;           ///< [m] (set_jkr_reach); 0 without JKR adhesion
   double time_ = 0.0;
   std::size_t steps_ = 0;
   contact::ContactTally tally_;

@@ -8,6 +8,7 @@
 
 #include "contact/cohesion.hpp"
 #include "contact/hertz.hpp"
+#include "contact/jkr_adhesion.hpp"
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
 
@@ -55,7 +56,19 @@ TimeStepChoice choose_time_step(const state::ParticleState& state,
   limits.push_back(
       {2.87 * std::pow(m_eff * m_eff / (r_eff * e_from_kn * e_from_kn * max_impact_speed), 0.2),
        fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
-  const double f_c = contact::cohesive_pull(r, r, 0.5 * r, p.tensile_strength, p.surface_energy);
+  if (p.jkr()) {
+    // At rest a JKR contact has the contact radius a0 of zero load, where its tangent stiffness
+    // is (6/5) E* a0, below Hertz's 2 E* a0 at the same radius: the Hertz period at the overlap
+    // a0^2 / R* is the shorter one. (Near rupture the stiffness grows without bound, as the
+    // contact snaps apart.)
+    const double a0 =
+        contact::jkr_rest_contact_radius(r_eff, contact::jkr_length(p.surface_energy, e_from_kn));
+    const double xi0 = a0 * a0 / r_eff;
+    limits.push_back({contact::loaded_contact_period(kn, contact::hertz_force(xi0, kn), m_eff),
+                      fmt::format("JKR contact at rest (contact radius {:.3g} m)", a0)});
+  }
+  const double f_c =
+      p.jkr() ? 0.0 : contact::cohesive_pull(r, r, 0.5 * r, p.tensile_strength, p.surface_energy);
   if (f_c > 0.0) {
     limits.push_back({contact::loaded_contact_period(kn, f_c, m_eff),
                       fmt::format("cohesive contact at rest (overlap {:.3g} m)",

@@ -16,10 +16,10 @@ namespace {
 // only between groups: both searches stop at the same entry.
 constexpr std::size_t group = 8;
 
-}  // namespace
-
-TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t begin,
-                                             std::size_t end, int room, const TouchOutput& out) {
+// Reach: the touched_reach test (a compile-time choice: the plain test pays nothing for it).
+template <bool Reach>
+TouchSearchResult search_one_by_one(const TouchColumns& c, std::size_t begin, std::size_t end,
+                                    int room, const TouchOutput& out) {
   const std::size_t last = std::min(end, begin + touch_search_span);
   int touching = 0;
   int candidates = 0;
@@ -32,7 +32,9 @@ TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t 
       const Vec3 d = c.position[j] - c.position[i];
       const double dist2 = norm2(d);
       const double range = c.radius[i] + c.radius[j];
-      if (dist2 >= range * range) {
+      double reach = range;
+      if constexpr (Reach) reach += c.history_flag[e] != 0 ? c.touched_reach : 0.0;
+      if (dist2 >= reach * reach) {
         if (c.history_flag[e] != 0)
           out.candidates[candidates++] = {static_cast<std::uint32_t>(e),
                                           static_cast<std::uint32_t>(touching)};
@@ -53,6 +55,14 @@ TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t 
     }
   }
   return {e, touching, candidates};
+}
+
+}  // namespace
+
+TouchSearchResult search_touching_one_by_one(const TouchColumns& c, std::size_t begin,
+                                             std::size_t end, int room, const TouchOutput& out) {
+  return c.touched_reach > 0.0 ? search_one_by_one<true>(c, begin, end, room, out)
+                               : search_one_by_one<false>(c, begin, end, room, out);
 }
 
 #ifdef REGOLITH_TOUCH_AVX512
@@ -208,8 +218,9 @@ TouchSearchResult search_touching(const TouchColumns& c, std::size_t begin, std:
   // row_side's gathers index the columns by 3 k in a signed 32-bit lane: beyond 2^31 / 3 grains
   // (some 700 GB of them) one entry at a time.
   constexpr std::size_t gatherable = (std::size_t{1} << 31) / 3;
-  return use_avx512 && c.grains < gatherable ? search_avx512(c, begin, end, room, out)
-                                             : search_touching_one_by_one(c, begin, end, room, out);
+  return use_avx512 && c.grains < gatherable && c.touched_reach == 0.0
+             ? search_avx512(c, begin, end, room, out)
+             : search_touching_one_by_one(c, begin, end, room, out);
 }
 
 bool touch_search_is_vectorised() { return use_avx512; }

@@ -27,6 +27,10 @@ struct TouchColumns {
   const std::uint32_t* neighbor;  ///< by entry: grain j
   const std::uint32_t* row;       ///< by entry: grain i
   std::uint8_t* history_flag;     ///< by entry
+  /// [m] JKR adhesion: an entry whose flag is set counts as touching out to this much past
+  /// r_i + r_j (a contact that may hold in tension; the law decides). 0: no such reach, and the
+  /// test is the plain one.
+  double touched_reach = 0.0;
 };
 
 /// An entry found apart whose flag was set: its contact may have just ended, and its history is
@@ -67,7 +71,8 @@ struct TouchSearchResult {
 /// Looks at entries from `begin` on, in order, up to `end` or touch_search_span of them, and
 /// stops early once `room` or more touching pairs have been written (after the group of entries
 /// that reached it: up to room + 7). Writes the touching pairs and the candidates in entry
-/// order, and sets each looked-at entry's flag. The AVX-512 search where the processor has it.
+/// order, and sets each looked-at entry's flag. The AVX-512 search where the processor has it
+/// (and no touched_reach is asked for).
 TouchSearchResult search_touching(const TouchColumns& columns, std::size_t begin, std::size_t end,
                                   int room, const TouchOutput& out);
 
