@@ -1,6 +1,5 @@
 #include "run_command.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -19,6 +18,7 @@
 #include "io/input_file.hpp"
 #include "io/output_folder.hpp"
 #include "io/progress_line.hpp"
+#include "sim/run_loop.hpp"
 #include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
@@ -153,42 +153,47 @@ class SceneRun {
         1, static_cast<std::size_t>(std::llround(settings_.output_interval / dt)));
     const std::size_t grains = sim_->state().owned;
     StopOnSignals signals;
-    using clock = std::chrono::steady_clock;
-    const auto session_start = clock::now();
-    const std::size_t first_step = sim_->steps_taken();
     io::ProgressLine progress(o_.quiet);
     std::size_t warnings_shown = 0;
-    for (std::size_t step = first_step + 1; step <= total_steps; ++step) {
-      sim_->step();
-      if (step % health_every == 0) health_->require(sim_->state(), sim_->energy(), step);
-      if (step % output_every == 0 || step == total_steps) {
-        write_output();
-        write_checkpoint();
-      }
-      for (; warnings_shown < sim_->warnings().size(); ++warnings_shown) {
-        progress.notice("warning: " + sim_->warnings()[warnings_shown]);
-      }
-      if (stop_requested().load() && step < total_steps) {
-        write_checkpoint();
-        record_->end("stopped");
-        progress.finish();
-        fmt::print(stderr,
-                   "stopped at t = {:.6g} s after a checkpoint; continue with: regolith run "
-                   "--resume {}\n",
-                   sim_->time(), folder_.path().string());
-        return stopped_exit;
-      }
-      const double elapsed = std::chrono::duration<double>(clock::now() - session_start).count();
-      if (progress.due(elapsed) || (step == total_steps && !o_.quiet)) {
-        const double rate = static_cast<double>(step - first_step) / std::max(elapsed, 1e-9);
-        progress.line(
-            elapsed,
-            fmt::format("t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s",
-                        sim_->time(), settings_.duration,
-                        100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
-                        rate * static_cast<double>(grains),
-                        io::eta_seconds(static_cast<double>(total_steps - step), rate)));
-      }
+    sim::RunLoop loop(*sim_);
+    loop.every_steps(health_every,
+                     [&] { health_->require(sim_->state(), sim_->energy(), sim_->steps_taken()); })
+        .each_step([&] {
+          const std::size_t step = sim_->steps_taken();
+          if (step % output_every == 0 || step == total_steps) {
+            write_output();
+            write_checkpoint();
+          }
+          for (; warnings_shown < sim_->warnings().size(); ++warnings_shown)
+            progress.notice("warning: " + sim_->warnings()[warnings_shown]);
+        })
+        .check([&] {
+          if (!stop_requested().load() || sim_->steps_taken() >= total_steps)
+            return sim::LoopEnd::running;
+          write_checkpoint();
+          record_->end("stopped");
+          return sim::LoopEnd::stopped;
+        })
+        .each_step([&] {
+          const std::size_t step = sim_->steps_taken();
+          const double elapsed = loop.wall();
+          if (!progress.due(elapsed) && !(step == total_steps && !o_.quiet)) return;
+          const double rate = static_cast<double>(loop.steps()) / std::max(elapsed, 1e-9);
+          progress.line(
+              elapsed,
+              fmt::format("t = {:.6g} / {:.6g} s ({:.0f} %), {:.3g} grain-steps/s, ETA {:.0f} s",
+                          sim_->time(), settings_.duration,
+                          100.0 * static_cast<double>(step) / static_cast<double>(total_steps),
+                          rate * static_cast<double>(grains),
+                          io::eta_seconds(static_cast<double>(total_steps - step), rate)));
+        });
+    if (loop.run(total_steps) == sim::LoopEnd::stopped) {
+      progress.finish();
+      fmt::print(stderr,
+                 "stopped at t = {:.6g} s after a checkpoint; continue with: regolith run "
+                 "--resume {}\n",
+                 sim_->time(), folder_.path().string());
+      return stopped_exit;
     }
     progress.finish();
     record_->end("finished");

@@ -89,6 +89,7 @@ add_library(regolith_dem
   sim/simulation.cpp
   sim/periodic_images.cpp
   sim/pair_loop.cpp
+  sim/run_loop.cpp
   sim/simulation_snapshot.cpp
   sim/spatial_order.cpp
   sim/free_cores.cpp

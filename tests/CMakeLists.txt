@@ -46,6 +46,7 @@ add_executable(regolith_physics_tests
   physics/test_rolling_resistance.cpp
   physics/test_sphere_scenario.cpp
   physics/test_reorder.cpp
+  physics/test_run_loop.cpp
   physics/test_threads.cpp
   physics/test_touch_search.cpp
   physics/test_uniform_gravity.cpp

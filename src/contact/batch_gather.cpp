@@ -220,7 +220,7 @@ void scatter_forces(const ContactBatch& b, Vec3* force, Vec3* torque,
 REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tally) {
   const double* const column[] = {b.hertz_energy,   b.cohesion_energy, b.tangential_energy,
                                   b.rolling_energy, b.normal_damping,  b.tangential_damping,
-                                  b.sliding,        b.rolling_slip,    b.adhesion_hysteresis};
+                                  b.sliding,        b.rolling_slip};
   constexpr int quantities = sizeof column / sizeof column[0];
   Double4 sum[quantities] = {};
   Double4 max_ratio = {};
@@ -237,7 +237,7 @@ REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tal
   double* const total[quantities] = {
       &tally.hertz_energy,   &tally.cohesion_energy, &tally.tangential_energy,
       &tally.rolling_energy, &tally.normal_damping,  &tally.tangential_damping,
-      &tally.sliding,        &tally.rolling_slip,    &tally.adhesion_hysteresis};
+      &tally.sliding,        &tally.rolling_slip};
   for (int q = 0; q < quantities; ++q)
     *total[q] += (sum[q][0] + sum[q][1]) + (sum[q][2] + sum[q][3]);
   tally.max_overlap_ratio =
@@ -246,8 +246,10 @@ REGOLITH_VECTOR_CLONES void add_tallies(const ContactBatch& b, ContactTally& tal
     tally.contacts += static_cast<std::size_t>(b.size);
     return;
   }
-  // JKR: the batch also holds pairs within its reach that are not in contact.
+  // JKR: the batch also holds pairs within its reach that are not in contact; and the losses
+  // of those that formed or broke, which its loop summed.
   for (int c = 0; c < b.size; ++c) tally.contacts += b.contact_radius[c] > 0.0 ? 1 : 0;
+  tally.adhesion_hysteresis += b.adhesion_hysteresis;
 }
 
 }  // namespace regolith::contact

@@ -70,7 +70,8 @@ struct ContactBatch {
   alignas(64) double tangential_energy[capacity], rolling_energy[capacity];
   alignas(64) double normal_damping[capacity], tangential_damping[capacity];
   alignas(64) double sliding[capacity], rolling_slip[capacity], overlap_ratio[capacity];
-  alignas(64) double adhesion_hysteresis[capacity];
+  /// JKR's hysteresis losses of the batch, summed pair by pair in order (its loop writes it).
+  double adhesion_hysteresis = 0.0;
   // Where each pair came from: its neighbour-list entry and grains, for the scatter.
   std::uint32_t entry[capacity + overshoot], grain_i[capacity + overshoot],
       grain_j[capacity + overshoot];
@@ -162,7 +163,7 @@ struct ContactBatch {
   }
 
   /// Stores what the law gave for pair c: its forces and its own part of the tally (a tally
-  /// that began at zero).
+  /// that began at zero), but for JKR's hysteresis (the JKR loop stores that itself).
   [[gnu::always_inline]] void set_result(int c, const PairForces& f, const ContactTally& t) {
     set(force_x, force_y, force_z, c, f.force_on_i);
     set(torque_i_x, torque_i_y, torque_i_z, c, f.torque_on_i);
@@ -175,7 +176,6 @@ struct ContactBatch {
     tangential_damping[c] = t.tangential_damping;
     sliding[c] = t.sliding;
     rolling_slip[c] = t.rolling_slip;
-    adhesion_hysteresis[c] = t.adhesion_hysteresis;
     overlap_ratio[c] = t.max_overlap_ratio;
   }
 
@@ -211,6 +211,7 @@ REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b
     const PairForces f = law.template evaluate<Cohesion>(k, h, dt, t);
     b.set_history(c, h);
     b.set_result(c, f, t);
+    if constexpr (Cohesion == CohesionKernel::jkr) b.adhesion_hysteresis += t.adhesion_hysteresis;
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/run_loop.hpp"
+
 namespace regolith::lune {
 
 void add_rough_floor(state::ParticleState& grains, const LuneConfig& c, double length, double width,
@@ -65,15 +67,18 @@ sim::SimulationSetup calibration_setup(const state::ParticleState& grains,
 void run_until_still(sim::Simulation& sim, double threshold, double min_time, double max_time,
                      const char* what, const std::function<void(const std::string&)>& progress) {
   const double start = sim.time();
-  while (true) {
-    sim.run(50);
-    const double t = sim.time() - start;
-    if (t >= min_time && sim.energy().kinetic() < threshold) break;
-    if (t >= max_time) {
-      if (progress) progress(fmt::format("  {}: time cap {} s reached", what, max_time));
-      break;
-    }
-  }
+  sim::RunLoop loop(sim);
+  loop.check_every(
+      50,
+      [&] {
+        const double t = sim.time() - start;
+        if (t >= min_time && sim.energy().kinetic() < threshold) return sim::LoopEnd::finished;
+        if (t < max_time) return sim::LoopEnd::running;
+        if (progress) progress(fmt::format("  {}: time cap {} s reached", what, max_time));
+        return sim::LoopEnd::finished;
+      },
+      sim::RunLoop::Count::since_start);
+  loop.run();
   if (progress) progress(fmt::format("  {}: {:.3g} s simulated", what, sim.time() - start));
 }
 

@@ -36,6 +36,7 @@
 #include "scenario/dem_bond_number.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "sim/health_check.hpp"
+#include "sim/run_loop.hpp"
 #include "sim/simulation.hpp"
 #include "sim/time_step.hpp"
 
@@ -224,63 +225,65 @@ class Driver {
     flush_logs();
   }
 
+  // The stage's loop (sim/run_loop.hpp), its order: the energy row, warnings; in the run, the
+  // lost and lofted grains, the speed profile, the snapshots and the stage's length; in a
+  // settling stage, whether the bed is still; then a checkpoint (and a stop) when due, and the
+  // progress.
   DriverResult run_stage(const StageSpec& st) {
     const bool is_run = st.kind == StageSpec::Kind::run;
     const auto run_steps = static_cast<std::uint64_t>(std::ceil(st.max_time / d_.time_step - 1e-9));
     std::size_t warnings_seen = sim_->warnings().size();
     stage_wall_start_ = wall();
     const std::uint64_t steps_at_stage_start = sim_->steps_taken();
-    for (;;) {
-      sim_->step();
-      const std::uint64_t step = sim_->steps_taken();
-      const double t = sim_->time();
-      const double stage_time = t - d_.stage_start_time;
-      if (step % c_.output.energy_every == 0) write_energy_row();
+    auto stage_time = [this] { return sim_->time() - d_.stage_start_time; };
+    sim::RunLoop loop(*sim_);
+    loop.every_steps(c_.output.energy_every, [this] { write_energy_row(); });
+    loop.each_step([&] {
       for (; warnings_seen < sim_->warnings().size(); ++warnings_seen) {
-        event(step, t, "warning", {{"message", sim_->warnings()[warnings_seen]}});
+        event(sim_->steps_taken(), sim_->time(), "warning",
+              {{"message", sim_->warnings()[warnings_seen]}});
         progress_.message("warning: " + sim_->warnings()[warnings_seen]);
       }
-      bool done = false;
-      std::string reason;
-      if (is_run) {
-        if (step % check_every == 0) {
-          remove_lost_grains();
-          check_rise();
-          const double spin = current_spin();
-          const std::size_t lofted = watch_->check_lofting(*sim_, t - d_.stage_start_time,
-                                                           spin * c_.body.spin_unit(), spin);
-          if (lofted > 0) event(step, t, "grains_lofted", {{"count", lofted}});
-        }
-        if (t >= d_.next_profile_time) {
-          speed_profile();
-          d_.next_profile_time += c_.output.profile_interval;
-        }
-        if (t >= d_.next_snapshot_time) {
-          snapshot_output();
-          d_.next_snapshot_time += c_.output.snapshot_interval;
-        }
-        done = step - d_.stage_start_step >= run_steps;
-        reason = "duration reached";
-      } else if (step % check_every == 0 && stage_time >= st.min_time) {
+    });
+    if (is_run) {
+      loop.every_steps(check_every, [&] {
+        remove_lost_grains();
+        check_rise();
+        const double spin = current_spin();
+        const std::size_t lofted =
+            watch_->check_lofting(*sim_, stage_time(), spin * c_.body.spin_unit(), spin);
+        if (lofted > 0)
+          event(sim_->steps_taken(), sim_->time(), "grains_lofted", {{"count", lofted}});
+      });
+      loop.at_times(d_.next_profile_time, c_.output.profile_interval, [this] { speed_profile(); });
+      loop.at_times(d_.next_snapshot_time, c_.output.snapshot_interval,
+                    [this] { snapshot_output(); });
+      loop.check([&] {
+        if (sim_->steps_taken() - d_.stage_start_step < run_steps) return sim::LoopEnd::running;
+        end_reason_ = "duration reached";
+        return sim::LoopEnd::finished;
+      });
+    } else {
+      loop.check_every(check_every, [&] {
+        if (stage_time() < st.min_time) return sim::LoopEnd::running;
         const double ke = sim_->energy().kinetic();
         if (ke < st.kinetic_threshold) {
-          done = true;
-          reason = "kinetic energy below the threshold";
-        } else if (stage_time >= st.max_time) {
-          done = true;
-          reason = "time cap reached";
-          const std::string text = fmt::format(
-              "stage {} ended at its time cap {:.4g} s with kinetic energy {:.3g} J, above the "
-              "threshold {:.3g} J (raise settle.max_stage_time for a quieter bed)",
-              st.name, st.max_time, ke, st.kinetic_threshold);
-          event(step, t, "warning", {{"message", text}});
-          progress_.message("warning: " + text);
+          end_reason_ = "kinetic energy below the threshold";
+          return sim::LoopEnd::finished;
         }
-      }
-      if (done) {
-        end_reason_ = reason;
-        return DriverResult::finished;
-      }
+        if (stage_time() < st.max_time) return sim::LoopEnd::running;
+        end_reason_ = "time cap reached";
+        const std::string text = fmt::format(
+            "stage {} ended at its time cap {:.4g} s with kinetic energy {:.3g} J, above the "
+            "threshold {:.3g} J (raise settle.max_stage_time for a quieter bed)",
+            st.name, st.max_time, ke, st.kinetic_threshold);
+        event(sim_->steps_taken(), sim_->time(), "warning", {{"message", text}});
+        progress_.message("warning: " + text);
+        return sim::LoopEnd::finished;
+      });
+    }
+    loop.check([&] {
+      const double t = sim_->time();
       const double now = wall();
       const bool stop = t >= o_.stop_at_time ||
                         (o_.stop_requested && o_.stop_requested->load()) || stop_asked_;
@@ -294,15 +297,18 @@ class Driver {
           progress_.message(fmt::format(
               "stopped at t = {:.6g} s after a checkpoint; continue with: regolith {} --resume {}",
               t, d_.with_run ? "simulate" : "settle", out_.string()));
-          return DriverResult::stopped;
+          return sim::LoopEnd::stopped;
         }
       }
-      if (progress_.due(now)) report(st, stage_time, step - steps_at_stage_start, now);
+      const std::uint64_t stage_steps = sim_->steps_taken() - steps_at_stage_start;
+      if (progress_.due(now)) report(st, stage_time(), stage_steps, now);
       if (o_.on_progress && now - last_callback_wall_ >= callback_interval()) {
         last_callback_wall_ = now;
-        stop_asked_ = !o_.on_progress(progress_of(st, stage_time, step - steps_at_stage_start, now));
+        stop_asked_ = !o_.on_progress(progress_of(st, stage_time(), stage_steps, now));
       }
-    }
+      return sim::LoopEnd::running;
+    });
+    return loop.run() == sim::LoopEnd::stopped ? DriverResult::stopped : DriverResult::finished;
   }
 
   sim::Snapshot end_stage(const StageSpec& st) {

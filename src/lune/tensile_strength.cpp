@@ -14,6 +14,7 @@
 #include "dynamics/stokes_drag.hpp"
 #include "lune/calibration_bed.hpp"
 #include "lune/repose_angle.hpp"
+#include "sim/run_loop.hpp"
 #include "sim/time_step.hpp"
 #include "theory/bond_number.hpp"
 
@@ -139,21 +140,24 @@ Pull pull_apart(const LuneConfig& c, const contact::ContactParameters& packing_c
   // The pull: the plate moves up at `speed`; the bed's pull on it is the sum of the z forces on
   // its grains, downward.
   double peak = 0.0, at_peak = 0.0, moved = 0.0;
-  while (true) {
-    pulling->run(20);
-    moved += 20.0 * speed * dt;
-    double f = 0.0;
-    const auto& g = pulling->state();
-    for (std::size_t i = 0; i < g.owned; ++i) {
-      if (g.fixed[i] && g.position[i].z > 2.0 * d_max) f -= g.force[i].z;
-    }
-    if (f > peak) peak = f, at_peak = moved;
-    if (peak > 0.0 && moved > 2.0 * at_peak && f < 0.2 * peak) break;
-    if (moved > 500.0 * overlap) {
-      if (progress) progress("  pull: stopped at 500 cohesive overlaps without a break");
-      break;
-    }
-  }
+  sim::RunLoop loop(*pulling);
+  loop.check_every(
+      20,
+      [&] {
+        moved += 20.0 * speed * dt;
+        double f = 0.0;
+        const auto& g = pulling->state();
+        for (std::size_t i = 0; i < g.owned; ++i) {
+          if (g.fixed[i] && g.position[i].z > 2.0 * d_max) f -= g.force[i].z;
+        }
+        if (f > peak) peak = f, at_peak = moved;
+        if (peak > 0.0 && moved > 2.0 * at_peak && f < 0.2 * peak) return sim::LoopEnd::finished;
+        if (moved <= 500.0 * overlap) return sim::LoopEnd::running;
+        if (progress) progress("  pull: stopped at 500 cohesive overlaps without a break");
+        return sim::LoopEnd::finished;
+      },
+      sim::RunLoop::Count::since_start);
+  loop.run();
   if (progress) {
     progress(fmt::format(
         "  pulled {:.3g} m ({:.1f} cohesive overlaps; peak at {:.1f}): peak {:.4g} N on {:.4g} "

@@ -156,6 +156,7 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
     contact::scatter_forces(batch, s.force.data(), s.torque.data(), cross_slot_.data(),
                             cross_force_.data(), cross_torque_.data());
     batch.size = 0;
+    batch.adhesion_hysteresis = 0.0;
   };
   // A bed larger than the caches has its rows' columns and histories come from memory, in a
   // dozen streams the hardware's prefetcher does not keep ahead of: they are asked for

@@ -66,6 +66,7 @@ void expect_batch_matches_scalar_law(const contact::ContactParameters& p, double
   const contact::ContactBatch before = batch;
   contact::evaluate_batch(law, batch, dt);
   int sliding = 0, rolling_slip = 0, engaged = 0, formed_or_broken = 0;
+  double hysteresis = 0.0;  // summed in pair order, as the batch sums it
   for (int c = 0; c < batch.size; ++c) {
     contact::ContactHistory h = before.history(c);
     contact::ContactTally t;
@@ -88,12 +89,13 @@ void expect_batch_matches_scalar_law(const contact::ContactParameters& p, double
     EXPECT_TRUE(same_bits(batch.rolling_slip[c], t.rolling_slip)) << c;
     EXPECT_TRUE(same_bits(batch.overlap_ratio[c], t.max_overlap_ratio)) << c;
     EXPECT_TRUE(same_bits(after.contact_radius, h.contact_radius)) << c;
-    EXPECT_TRUE(same_bits(batch.adhesion_hysteresis[c], t.adhesion_hysteresis)) << c;
+    hysteresis += t.adhesion_hysteresis;
     sliding += t.sliding != 0.0;
     rolling_slip += t.rolling_slip != 0.0;
     engaged += t.contacts != 0;
     formed_or_broken += t.adhesion_hysteresis != 0.0;
   }
+  EXPECT_TRUE(same_bits(batch.adhesion_hysteresis, hysteresis));
   if constexpr (Cohesion == contact::CohesionKernel::jkr) {
     // Pairs apart, in tension, formed and broken at this step were all among them.
     EXPECT_GT(engaged, 5);
