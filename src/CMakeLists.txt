@@ -136,6 +136,7 @@ add_library(regolith_lune
   lune/lune_packing.cpp
   lune/lune_folder.cpp
   lune/lune_run.cpp
+  lune/run_report.cpp
   lune/run_state.cpp
   lune/settled_bed.cpp
   lune/stage_plan.cpp

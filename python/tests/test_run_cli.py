@@ -2,6 +2,7 @@
 and leave nothing behind."""
 
 import csv
+import math
 import os
 import pathlib
 import subprocess
@@ -219,3 +220,30 @@ def test_the_order_a_scene_lists_its_grains_in_does_not_change_the_run(cli, tmp_
     moved = max(abs(float(runs["given"][k]["z_m"]) - float(rows[k].split(",")[3]))
                 for k in range(len(rows)))
     assert moved > 1e-4
+
+
+def test_the_jkr_example_catches_its_grains_at_the_zero_load_overlap(cli, tmp_path):
+    out = tmp_path / "jkr"
+    proc = run(cli, "run", str(EXAMPLES / "jkr_capture.toml"), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    # JKR (Johnson, Kendall & Roberts 1971) for two 1 cm grains: R* = 5 mm, E* = E / (2 (1 -
+    # nu^2)), c = sqrt(pi gamma / E*); at zero load a0^3 = 9 c^2 R*^2 and the overlap is
+    # a0^2 / R* - 2 c sqrt(a0); forming the contact loses (6/5) E* c^2 a_s^2, a_s^(3/2) = 2 c R*.
+    r_eff, gamma = 0.005, 0.5
+    e_star = 1e8 / (2.0 * (1.0 - 0.25 ** 2))
+    c = math.sqrt(math.pi * gamma / e_star)
+    a0 = (9.0 * c * c * r_eff * r_eff) ** (1.0 / 3.0)
+    rest = a0 * a0 / r_eff - 2.0 * c * math.sqrt(a0)
+    a_s = (2.0 * c * r_eff) ** (2.0 / 3.0)
+    forming = 1.2 * e_star * c * c * a_s * a_s
+    last = sorted(out.glob("grains_*.csv"))[-1]
+    grains = list(csv.DictReader(open(last)))
+    overlap = 0.02 - (float(grains[1]["x_m"]) - float(grains[0]["x_m"]))
+    # 0.5 s is eleven decay times of the dashpot (2 m* / eta): at rest to well under 1 %.
+    assert overlap == pytest.approx(rest, rel=1e-2)
+    rows = list(csv.DictReader(open(out / "energy.csv")))
+    # The contact forms at the first step past touching, up to v dt = 9e-8 m in, where it pulls
+    # with (8/3) pi gamma R* = 21 mN: up to 2e-9 J, 5 % of the loss, off in either entry.
+    assert float(rows[-1]["dissipated_adhesion_j"]) == pytest.approx(forming, rel=5e-2)
+    total = [float(r["total_j"]) for r in rows]
+    assert max(total) - min(total) < 5e-2 * forming

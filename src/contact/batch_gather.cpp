@@ -15,9 +15,8 @@ using Double2 = double __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-static_assert(sizeof(ContactHistory) == 9 * sizeof(double),
-              "ContactHistory must be nine packed doubles: eight moved four pairs at a time, then "
-              "JKR's contact radius");
+static_assert(sizeof(ContactHistory) == 8 * sizeof(double),
+              "ContactHistory must be eight packed doubles");
 static_assert(ContactBatch::capacity % 4 == 0, "the batch is filled four pairs at a time");
 
 [[gnu::always_inline]] inline Double2 load2(const void* p) {
@@ -140,9 +139,8 @@ template <bool Geometry>
     store(b.rolling_z, c, second[1]);
     store(b.normal_damping_power, c, second[2]);
     store(b.tangential_damping_power, c, second[3]);
-    if (b.keeps_contact_radius) {
-      for (int l = 0; l < 4; ++l)
-        b.contact_radius[c + l] = g.history[b.entry[c + l]].contact_radius;
+    if (g.contact_radius != nullptr) {
+      for (int l = 0; l < 4; ++l) b.contact_radius[c + l] = g.contact_radius[b.entry[c + l]];
     }
   }
 }
@@ -157,7 +155,8 @@ REGOLITH_VECTOR_CLONES void gather_kinematics(ContactBatch& b, const GrainColumn
   gather<false>(b, g);
 }
 
-REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHistory* history) {
+REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHistory* history,
+                                              double* contact_radius) {
   const int full = b.size / 4 * 4;
   for (int c = 0; c < full; c += 4) {
     // The eight columns of four pairs, transposed back into their four histories: a 4 x 4
@@ -175,12 +174,12 @@ REGOLITH_VECTOR_CLONES void scatter_histories(const ContactBatch& b, ContactHist
       std::memcpy(h, &low[l], sizeof low[l]);
       std::memcpy(h + 4 * sizeof(double), &high[l], sizeof high[l]);
     }
-    if (b.keeps_contact_radius) {
-      for (int l = 0; l < 4; ++l) history[b.entry[c + l]].contact_radius = b.contact_radius[c + l];
-    }
   }
   // Not the padded lanes: they hold the last pair's history as it was gathered.
   for (int c = full; c < b.size; ++c) history[b.entry[c]] = b.history(c);
+  if (contact_radius != nullptr) {
+    for (int c = 0; c < b.size; ++c) contact_radius[b.entry[c]] = b.contact_radius[c];
+  }
 }
 
 void scatter_forces(const ContactBatch& b, Vec3* force, Vec3* torque,

@@ -30,6 +30,8 @@ struct GrainColumns {
   /// inverse-mass columns are then left as they are.
   const double* inverse_mass;
   const ContactHistory* history;
+  /// JKR's contact radii by list entry (NeighborList::contact_radii); null for any other law.
+  const double* contact_radius = nullptr;
 };
 
 /// Fills every input column of the batch's pairs but effective_modulus from their entry, grain_i
@@ -42,8 +44,10 @@ void gather_columns(ContactBatch& batch, const GrainColumns& grains);
 void gather_kinematics(ContactBatch& batch, const GrainColumns& grains);
 
 /// Writes the batch's histories (updated by evaluate_batch) back to their list entries, four
-/// pairs at a time: the same values as one pair at a time, in fewer instructions.
-void scatter_histories(const ContactBatch& batch, ContactHistory* history);
+/// pairs at a time: the same values as one pair at a time, in fewer instructions; and, unless
+/// null, JKR's contact radii.
+void scatter_histories(const ContactBatch& batch, ContactHistory* history,
+                       double* contact_radius = nullptr);
 
 /// A list entry whose pair adds its force to grain j directly (see scatter_forces).
 inline constexpr std::uint32_t no_slot = 0xFFFFFFFFu;

@@ -58,9 +58,9 @@ struct ContactBatch {
   alignas(64) double tangential_x[capacity], tangential_y[capacity], tangential_z[capacity];
   alignas(64) double rolling_x[capacity], rolling_y[capacity], rolling_z[capacity];
   alignas(64) double normal_damping_power[capacity], tangential_damping_power[capacity];
-  /// JKR's contact radius: gathered and scattered only where the law is JKR (keeps_contact_radius);
-  /// zero otherwise, and no other law changes it.
-  alignas(64) double contact_radius[capacity] = {};
+  /// JKR's slice of the history, its contact radius: gathered, evaluated and scattered only
+  /// where the law is JKR (keeps_contact_radius).
+  alignas(64) double contact_radius[capacity];
   bool keeps_contact_radius = false;
   // Outputs: the forces and this pair's part of the tally.
   alignas(64) double force_x[capacity], force_y[capacity], force_z[capacity];  ///< on i
@@ -151,15 +151,13 @@ struct ContactBatch {
     return {{tangential_x[c], tangential_y[c], tangential_z[c]},
             {rolling_x[c], rolling_y[c], rolling_z[c]},
             normal_damping_power[c],
-            tangential_damping_power[c],
-            contact_radius[c]};
+            tangential_damping_power[c]};
   }
   [[gnu::always_inline]] void set_history(int c, const ContactHistory& h) {
     set(tangential_x, tangential_y, tangential_z, c, h.tangential);
     set(rolling_x, rolling_y, rolling_z, c, h.rolling);
     normal_damping_power[c] = h.normal_damping_power;
     tangential_damping_power[c] = h.tangential_damping_power;
-    contact_radius[c] = h.contact_radius;
   }
 
   /// Stores what the law gave for pair c: its forces and its own part of the tally (a tally
@@ -208,10 +206,15 @@ REGOLITH_VECTOR_CLONES void evaluate_pairs(const Law& law_given, ContactBatch& b
     const PairKinematics k = b.kinematics(c);
     ContactHistory h = b.history(c);
     ContactTally t;
-    const PairForces f = law.template evaluate<Cohesion>(k, h, dt, t);
+    double contact_radius = 0.0;
+    if constexpr (Cohesion == CohesionKernel::jkr) contact_radius = b.contact_radius[c];
+    const PairForces f = law.template evaluate<Cohesion>(k, h, contact_radius, dt, t);
     b.set_history(c, h);
     b.set_result(c, f, t);
-    if constexpr (Cohesion == CohesionKernel::jkr) b.adhesion_hysteresis += t.adhesion_hysteresis;
+    if constexpr (Cohesion == CohesionKernel::jkr) {
+      b.contact_radius[c] = contact_radius;
+      b.adhesion_hysteresis += t.adhesion_hysteresis;
+    }
   }
 }
 

@@ -19,15 +19,15 @@
 //               (contact/jkr_adhesion.hpp: a from xi; the contact holds into tension)
 //   tangential  spring k_t on the accumulated slip, viscous gamma_t, |f_t| <= mu F_lim
 //   rolling     spring k_r on the accumulated relative rotation, |M_r| <= mu_r R_r F_lim
-// with F_lim = |f_n| (LimitForce::total) or k_n xi^(3/2) (LimitForce::hertz). The options are
+// with F_lim = |f_n| (LimitForce::total) or the Hertz part (LimitForce::hertz). The options are
 // template arguments so the pair loop carries no option branches, and the law itself has none
 // either (selects only): contact/contact_batch.hpp runs it on several contacts per instruction.
 
 namespace regolith::contact {
 
-/// Which cohesion a batch of pairs is evaluated with (ContactParameters::cohesion_kernel): a
-/// compile-time choice of the loop, so a law without cohesion computes no pull, and the paper's
-/// law no contact radius.
+/// Which cohesion a batch of pairs is evaluated with (evaluate_batch picks it from
+/// ContactParameters::jkr and ::cohesive): a compile-time choice of the loop, so a law without
+/// cohesion computes no pull, and the paper's law no contact radius.
 enum class CohesionKernel {
   none,  ///< no pull: exactly the results of `pull` with zero strength and surface energy
   pull,  ///< the constant pulls: the paper's and DMT's (cohesion.hpp)
@@ -69,9 +69,12 @@ struct ContactLaw {
   // not otherwise inline a function compiled for the baseline, and a call stops vectorisation.
   // Cohesion = none: the caller knows there is no cohesion (ContactParameters::cohesive), and
   // the pull (a division per pair) is left out; the results are those of `pull`, to the bit.
+  // contact_radius: JKR's slice of the history [m] (> 0 while its contact holds, in tension
+  // too), read and written by the jkr kernel only.
   template <CohesionKernel Cohesion = CohesionKernel::pull>
   [[gnu::always_inline]] PairForces evaluate(const PairKinematics& k, ContactHistory& history,
-                                             double dt, ContactTally& tally) const {
+                                             double& contact_radius, double dt,
+                                             ContactTally& tally) const {
     constexpr bool jkr = Cohesion == CohesionKernel::jkr;
     const ContactParameters& p = *parameters;
     const Vec3& n = k.normal;
@@ -96,22 +99,22 @@ struct ContactLaw {
               n);
     const Vec3 slip = drift_rel - dot(drift_rel, n) * n;
 
-    // The normal force: its repulsive elastic part f_hertz, the pull f_c, and what each stores.
-    double f_hertz, f_c, gamma, hertz_stored, cohesion_stored;
+    // The normal force: its repulsive elastic part f_hertz and the pull f_c.
+    double f_hertz, f_c, gamma;
     // JKR only: whether the pair is in contact now (it may be in tension), its contact radius
     // then, and the loss of the contact's forming or breaking at this step.
     bool engaged = true;
-    double contact_radius = 0.0, hysteresis = 0.0;
+    double radius_now = 0.0, hysteresis = 0.0, hertz_stored = 0.0, cohesion_stored = 0.0;
     if constexpr (jkr) {
       const double e_star = 0.75 * k.normal_stiffness / std::sqrt(r_eff);  // k_n = (4/3) E* R*^0.5
       const double c = jkr_length(p.surface_energy, e_star);
-      const double a_before = history.contact_radius;
+      const double a_before = contact_radius;
       const double rupture = p.jkr_rupture == JkrRupture::pull_off
                                  ? jkr_pull_off_separation(r_eff, c)
                                  : jkr_separation(r_eff, c);
       engaged = xi >= 0.0 || (a_before > 0.0 && xi > -rupture);
-      contact_radius = engaged ? jkr_contact_radius(xi, r_eff, c) : 0.0;
-      const double a = engaged ? contact_radius : a_before;  // (finite either way)
+      radius_now = engaged ? jkr_contact_radius(xi, r_eff, c) : 0.0;
+      const double a = engaged ? radius_now : a_before;  // (finite either way)
       f_hertz = jkr_hertz_force(a, r_eff, e_star);
       f_c = jkr_pull(a, e_star, c);
       // The dashpot sees the Hertz overlap of the contact radius, a^2 / R* (> 0 in tension).
@@ -128,8 +131,6 @@ struct ContactLaw {
       f_c = Cohesion == CohesionKernel::pull
                 ? cohesive_pull(k.radius_i, k.radius_j, r_eff, p.tensile_strength, p.surface_energy)
                 : 0.0;
-      hertz_stored = 0.4 * f_hertz * xi;  // (2/5) k_n xi^(5/2), its square root reused
-      cohesion_stored = -f_c * xi;
     }
     double f_elastic_damped = f_hertz + gamma * overlap_rate;
     if constexpr (NoAttraction) f_elastic_damped = std::max(0.0, f_elastic_damped);
@@ -158,12 +159,6 @@ struct ContactLaw {
       return -dot(force, rate) * dt - (after - before);
     };
 
-    const double normal_power = (f_elastic_damped - f_hertz) * overlap_rate;
-    const double tangential_power = sliding ? 0.0 : p.tangential_damping * norm2(v_t);
-    const double sliding_loss =
-        sliding ? slip_loss(f_t, slip, tangential_before, tangential_after) : 0.0;
-    const double rolling_loss =
-        rolling_slips ? slip_loss(m_r, w_roll, rolling_before, rolling_after) : 0.0;
     if constexpr (jkr) {
       if (!engaged) {
         // Apart (or just broken): no force, and the springs' energy is lost, as when any
@@ -172,22 +167,29 @@ struct ContactLaw {
         tally.sliding += tangential_before;
         tally.rolling_slip += rolling_before;
         h = {};
+        contact_radius = 0.0;
         return {};
       }
-      h.contact_radius = contact_radius;
+      contact_radius = radius_now;
       tally.adhesion_hysteresis += hysteresis;
+      tally.hertz_energy += hertz_stored;
+      tally.cohesion_energy += cohesion_stored;
+    } else {
+      tally.hertz_energy += 0.4 * f_hertz * xi;  // (2/5) k_n xi^(5/2), its square root reused
+      tally.cohesion_energy -= f_c * xi;
     }
-    tally.hertz_energy += hertz_stored;
-    tally.cohesion_energy += cohesion_stored;
     tally.tangential_energy += tangential_after;
     tally.rolling_energy += rolling_after;
+    const double normal_power = (f_elastic_damped - f_hertz) * overlap_rate;
     tally.normal_damping += 0.5 * (h.normal_damping_power + normal_power) * dt;
     h.normal_damping_power = normal_power;
-    tally.sliding += sliding_loss;
+    const double tangential_power = sliding ? 0.0 : p.tangential_damping * norm2(v_t);
+    tally.sliding += sliding ? slip_loss(f_t, slip, tangential_before, tangential_after) : 0.0;
     tally.tangential_damping +=
         sliding ? 0.0 : 0.5 * (h.tangential_damping_power + tangential_power) * dt;
     h.tangential_damping_power = tangential_power;
-    tally.rolling_slip += rolling_loss;
+    tally.rolling_slip +=
+        rolling_slips ? slip_loss(m_r, w_roll, rolling_before, rolling_after) : 0.0;
     tally.max_overlap_ratio =
         std::max(tally.max_overlap_ratio, xi / std::min(k.radius_i, k.radius_j));
     ++tally.contacts;

@@ -98,7 +98,7 @@ class Reader {
 // misread.
 std::uint64_t layout() {
   return (sizeof(sim::EnergyLedger) << 32) ^ (sizeof(contact::ContactTally) << 16) ^
-         sizeof(contact::ContactHistory);
+         (sizeof(neighbor::NeighborList::StoredHistory) << 8) ^ sizeof(contact::ContactHistory);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include "lune/failure_watch.hpp"
 #include "lune/lune_folder.hpp"
 #include "lune/lune_packing.hpp"
+#include "lune/run_report.hpp"
 #include "lune/run_state.hpp"
 #include "lune/settled_bed.hpp"
 #include "lune/spin_protocol.hpp"
@@ -715,56 +716,17 @@ class Driver {
 
   // ---- start-up -----------------------------------------------------------------------------
   void announce() {
-    const double g = c_.body.surface_gravity();
-    if (c_.run.enabled && c_.run.spin_up && c_.run.euler) {
-      // The paper's protocol raises the spin far faster than YORP ever would; the Euler force of
-      // its ramps can exceed gravity by orders of magnitude.
-      const double rate =
-          c_.run.spin_up_step * c_.run.critical_spin * c_.body.spin_unit() / c_.run.spin_up_ramp;
-      const double euler = c_.body.surface_radius() * rate;
-      if (euler > 0.1 * g) {
-        const std::string text = fmt::format(
-            "the Euler force of this spin-up (R2 domega/dt = {:.3g} m/s^2 during each {} s ramp) "
-            "is "
-            "{:.3g} times the surface gravity: it shakes the bed at every raise (the paper has no "
-            "Euler force; run.euler = false reproduces its physics)",
-            euler, c_.run.spin_up_ramp, euler / g);
-        progress_.message("warning: " + text);
-        warnings_at_start_.push_back(text);
-      }
+    if (auto text = euler_force_warning(c_)) {
+      progress_.message("warning: " + *text);
+      warnings_at_start_.push_back(*text);
     }
-    progress_.message(fmt::format(
-        "lune: {} grains, d = {}..{} m, core R1 = {:.4g} m (floor {:.4g} m pole to pole), "
-        "regolith {:.4g} m, d_lambda = {:.4f} deg{}",
-        c_.grains.count, c_.grains.diameter_min, c_.grains.diameter_max, c_.body.core_radius,
-        c_.lune().pole_to_pole_length(), c_.body.regolith_thickness,
-        radians_to_degrees(c_.width_angle),
-        std::abs(c_.width_angle / auto_width_angle(c_.body, c_.grains) - 1.0) < 1e-9
-            ? " (chosen to fill the layer)"
-            : ""));
-    progress_.message(fmt::format(
-        "surface gravity {:.4g} m/s^2, spin unit sqrt(g/R2) = {:.4g} rad/s; Bond number "
-        "B = 3 sigma_yy / (4 r rho g) = {:.4g} (sigma_yy = {:.4g} Pa); critical spin Omega_c = "
-        "{:.4f} (theory: first failure at B = {:.4g}, theta = {:.2f} deg, {}); run: {}",
-        g, c_.body.spin_unit(), c_.run.bond, c_.run.contact.tensile_strength, c_.run.critical_spin,
-        c_.run.bond, radians_to_degrees(c_.run.friction_angle), c_.run.friction_angle_source,
-        c_.run.spin_up
-            ? fmt::format("spin-up from {} to {} Omega_c by {} every {} s{}{}", c_.run.spin_up_start,
-                          c_.run.spin_up_end, c_.run.spin_up_step, c_.run.spin_up_interval,
-                          c_.run.spin_up_beyond_step > 0.0
-                              ? fmt::format(", then to {} Omega_c by {} every {} s",
-                                            c_.run.spin_up_beyond_end, c_.run.spin_up_beyond_step,
-                                            c_.run.spin_up_beyond_interval)
-                              : "",
-                          c_.run.stop_on_onset ? ", stopping at the failure onset" : "")
-            : fmt::format("held at Omega = {:.4g} ({:.3f} Omega_c, omega = {:.4g} rad/s)",
-                          c_.run.spin, c_.run.spin / c_.run.critical_spin,
-                          c_.run.spin * c_.body.spin_unit())));
+    progress_.message(describe_lune(c_));
+    progress_.message(describe_body_and_run(c_));
     for (const auto& text : warnings_at_start_) event(0, 0.0, "warning", {{"message", text}});
     event(0, 0.0, "start",
           {{"grains", c_.grains.count},
            {"width_angle_deg", radians_to_degrees(c_.width_angle)},
-           {"surface_gravity_m_s2", g},
+           {"surface_gravity_m_s2", c_.body.surface_gravity()},
            {"bond_number", c_.run.bond},
            {"critical_spin", c_.run.critical_spin},
            {"tensile_strength_pa", c_.run.contact.tensile_strength},
@@ -793,18 +755,8 @@ class Driver {
   }
 
   void report(const StageSpec& st, double stage_time, std::uint64_t stage_steps, double now) {
-    const double rate = static_cast<double>(stage_steps) / std::max(now - stage_wall_start_, 1e-9);
-    const double left_s = std::max(0.0, st.max_time - stage_time);
-    const double eta = io::eta_seconds(left_s / d_.time_step, rate);
-    progress_.line(
-        now,
-        fmt::format(
-            "[{}/{} {}] t = {:.6g} s (stage {:.4g} / {}{:.4g} s), spin {:.3f} Omega_c, lost {}, "
-            "{:.0f} steps/s, ETA {}{:.0f} s",
-            d_.stage + 1, plan_.size(), st.name, sim_->time(), stage_time,
-            st.kind == StageSpec::Kind::run ? "" : "at most ", st.max_time,
-            current_spin() / c_.run.critical_spin, d_.lost, rate,
-            st.kind == StageSpec::Kind::run ? "" : "at most ", eta));
+    progress_.line(now, progress_text(progress_of(st, stage_time, stage_steps, now),
+                                      st.kind != StageSpec::Kind::run));
   }
 
   using clock = std::chrono::steady_clock;

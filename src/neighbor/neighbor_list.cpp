@@ -52,16 +52,15 @@ constexpr std::uint32_t no_row = std::numeric_limits<std::uint32_t>::max();
 
 bool is_zero(const contact::ContactHistory& h) {
   return h.tangential == Vec3{} && h.rolling == Vec3{} && h.normal_damping_power == 0.0 &&
-         h.tangential_damping_power == 0.0 && h.contact_radius == 0.0;
+         h.tangential_damping_power == 0.0;
 }
 
 // Histories are stored as seen from the grain listed first (i). Keyed by ordered ids they must
 // be flipped when the order of the pair changes: both springs are odd under exchange, the
-// powers and the contact radius even.
+// powers (and JKR's contact radius, kept beside them) even.
 contact::ContactHistory oriented(const contact::ContactHistory& h, bool flip) {
   if (!flip) return h;
-  return {-h.tangential, -h.rolling, h.normal_damping_power, h.tangential_damping_power,
-          h.contact_radius};
+  return {-h.tangential, -h.rolling, h.normal_damping_power, h.tangential_damping_power};
 }
 
 }  // namespace
@@ -83,8 +82,9 @@ std::size_t NeighborList::heap_bytes() const {
   for (const auto& rows : found_) found += regolith::heap_bytes(rows);
   return found + regolith::heap_bytes(offsets_, neighbors_, rows_, histories_, history_flags_,
                                       last_.offsets, last_.neighbors, last_.histories,
-                                      positions_at_build_, ids_at_build_, last_row_, cell_of_,
-                                      cell_start_, sorted_, candidates_);
+                                      contact_radii_, last_.contact_radii, positions_at_build_,
+                                      ids_at_build_, last_row_, cell_of_, cell_start_, sorted_,
+                                      candidates_);
 }
 
 bool NeighborList::update(const state::ParticleState& state, bool force_rebuild) {
@@ -99,11 +99,13 @@ std::vector<NeighborList::StoredHistory> NeighborList::stored_histories(
   std::vector<StoredHistory> out;
   for (std::size_t i = 0; i < grains(); ++i) {
     for (std::size_t e = begin(i); e < end(i); ++e) {
-      if (is_zero(histories_[e])) continue;
+      const double radius = keeps_contact_radii_ ? contact_radii_[e] : 0.0;
+      if (is_zero(histories_[e]) && radius == 0.0) continue;
       const auto id_i = ids[i];
       const auto id_j = ids[neighbors_[e]];
       const bool flip = id_i > id_j;
-      out.push_back({std::min(id_i, id_j), std::max(id_i, id_j), oriented(histories_[e], flip)});
+      out.push_back(
+          {std::min(id_i, id_j), std::max(id_i, id_j), oriented(histories_[e], flip), radius});
     }
   }
   return out;
@@ -116,13 +118,16 @@ void NeighborList::restore_histories(const state::ParticleState& state,
   std::unordered_set<std::uint64_t> fixed;
   for (std::size_t i = 0; i < state.owned; ++i)
     if (immovable(state, i)) fixed.insert(state.id[i]);
-  std::unordered_map<PairKey, contact::ContactHistory, PairKeyHash> wanted;
+  std::unordered_map<PairKey, const StoredHistory*, PairKeyHash> wanted;
   for (const auto& s : stored) {
     if (fixed.count(s.id_a) && fixed.count(s.id_b)) continue;
-    wanted[{s.id_a, s.id_b}] = s.history;
+    if (s.contact_radius != 0.0 && !keeps_contact_radii_)
+      throw std::invalid_argument("contact histories hold JKR contact radii; the law has none");
+    wanted[{s.id_a, s.id_b}] = &s;
   }
   histories_.assign(histories_.size(), contact::ContactHistory{});  // only the stored ones count
   history_flags_.assign(histories_.size(), 1);
+  if (keeps_contact_radii_) contact_radii_.assign(histories_.size(), 0.0);
   std::size_t placed = 0;
   for (std::size_t i = 0; i < grains(); ++i) {
     for (std::size_t e = begin(i); e < end(i); ++e) {
@@ -130,7 +135,8 @@ void NeighborList::restore_histories(const state::ParticleState& state,
       const auto id_j = state.id[neighbors_[e]];
       const auto it = wanted.find({std::min(id_i, id_j), std::max(id_i, id_j)});
       if (it == wanted.end()) continue;
-      histories_[e] = oriented(it->second, id_i > id_j);
+      histories_[e] = oriented(it->second->history, id_i > id_j);
+      if (keeps_contact_radii_) contact_radii_[e] = it->second->contact_radius;
       ++placed;
     }
   }
@@ -193,11 +199,15 @@ void NeighborList::carry_histories(const state::ParticleState& state, std::size_
     for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
       const std::uint32_t j = neighbors_[e];
       const std::size_t owner_j = j < owned ? j : state.ghost_owner[j - owned];
-      if (const auto* h = held(last_row_[i], state.id[j])) {
-        histories_[e] = *h;
-      } else if (const auto* h2 = held(last_row_[owner_j], state.id[i])) {
-        histories_[e] = oriented(*h2, true);
+      const contact::ContactHistory* from = held(last_row_[i], state.id[j]);
+      if (from != nullptr) {
+        histories_[e] = *from;
+      } else if ((from = held(last_row_[owner_j], state.id[i])) != nullptr) {
+        histories_[e] = oriented(*from, true);
       }
+      if (from != nullptr && keeps_contact_radii_)
+        contact_radii_[e] =
+            last_.contact_radii[static_cast<std::size_t>(from - last_.histories.data())];
     }
   }
 }
@@ -325,6 +335,7 @@ void NeighborList::rebuild(const state::ParticleState& state) {
     std::swap(last_.offsets, offsets_);
     std::swap(last_.neighbors, neighbors_);
     std::swap(last_.histories, histories_);
+    std::swap(last_.contact_radii, contact_radii_);
     offsets_.assign(owned + 1, 0);
     if (n > 0) bin_grains(state);  // (no grains: no cells, and no rows to search)
     find_last_rows(state);
@@ -343,6 +354,7 @@ void NeighborList::rebuild(const state::ParticleState& state) {
     refill(neighbors_, offsets_[owned]);
     refill(histories_, offsets_[owned]);  // (cleared by rows below: each thread its own)
     refill(history_flags_, offsets_[owned]);
+    if (keeps_contact_radii_) refill(contact_radii_, offsets_[owned]);
     refill(rows_, offsets_[owned]);
   }
   std::copy(found_[thread].begin(), found_[thread].end(),
@@ -352,6 +364,9 @@ void NeighborList::rebuild(const state::ParticleState& state) {
             contact::ContactHistory{});
   std::fill(history_flags_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]),
             history_flags_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]), 1);
+  if (keeps_contact_radii_)
+    std::fill(contact_radii_.begin() + static_cast<std::ptrdiff_t>(offsets_[begin]),
+              contact_radii_.begin() + static_cast<std::ptrdiff_t>(offsets_[end]), 0.0);
   for (std::size_t i = begin; i < end; ++i)
     std::fill(rows_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
               rows_.begin() + static_cast<std::ptrdiff_t>(offsets_[i + 1]),

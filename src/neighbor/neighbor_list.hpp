@@ -51,6 +51,15 @@ class NeighborList {
   /// cleared an ended contact's history), so for a pair apart it reads a byte, not the history's
   /// 64. Whoever else writes a non-zero history must set its flag.
   std::uint8_t* history_flags() { return history_flags_.data(); }
+  /// JKR adhesion's slice of the history, by entry: the contact radius [m], > 0 while the contact
+  /// holds. Kept (carried across rebuilds, stored and restored with the histories) only once
+  /// keep_contact_radii is called; null before.
+  void keep_contact_radii() { keeps_contact_radii_ = true; }
+  bool keeps_contact_radii() const { return keeps_contact_radii_; }
+  double* contact_radii() { return keeps_contact_radii_ ? contact_radii_.data() : nullptr; }
+  const double* contact_radii() const {
+    return keeps_contact_radii_ ? contact_radii_.data() : nullptr;
+  }
   std::size_t entries() const { return neighbors_.size(); }
   std::size_t builds() const { return builds_; }
   double skin() const { return skin_; }
@@ -80,6 +89,7 @@ class NeighborList {
     std::uint64_t id_a;
     std::uint64_t id_b;
     contact::ContactHistory history;  ///< as seen from the grain with id_a
+    double contact_radius = 0.0;      ///< JKR's (keeps_contact_radii)
   };
   std::vector<StoredHistory> stored_histories(const state::ParticleState& state) const;
   /// Puts stored histories back on the current list entries (after a rebuild). A pair of two
@@ -94,6 +104,7 @@ class NeighborList {
     std::vector<std::size_t> offsets;
     std::vector<std::uint32_t> neighbors;
     std::vector<contact::ContactHistory> histories;
+    std::vector<double> contact_radii;
   };
   // A grain as the cell search reads it, the grains in cell order: one stream instead of
   // three columns reached through an index.
@@ -113,6 +124,8 @@ class NeighborList {
   std::vector<std::uint32_t> rows_;
   std::vector<contact::ContactHistory> histories_;
   std::vector<std::uint8_t> history_flags_;
+  bool keeps_contact_radii_ = false;
+  std::vector<double> contact_radii_;
   std::vector<Vec3> positions_at_build_;
   std::vector<std::uint64_t> ids_at_build_;
   std::size_t owned_at_build_ = 0;

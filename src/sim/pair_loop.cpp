@@ -146,13 +146,14 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
                                      drift_angular_velocity_.data(),
                                      s.radius.data(),
                                      Law::uses_mass ? s.inverse_mass.data() : nullptr,
-                                     neighbors_.histories()};
+                                     neighbors_.histories(),
+                                     neighbors_.contact_radii()};
   auto evaluate_and_scatter = [&](contact::ContactTally& block_tally) {
     if (batch.size == 0) return;
     contact::gather_kinematics(batch, grains);  // the geometry came with the search
     contact::evaluate_batch(law, batch, dt);
     contact::add_tallies(batch, block_tally);
-    contact::scatter_histories(batch, neighbors_.histories());
+    contact::scatter_histories(batch, neighbors_.histories(), neighbors_.contact_radii());
     contact::scatter_forces(batch, s.force.data(), s.torque.data(), cross_slot_.data(),
                             cross_force_.data(), cross_torque_.data());
     batch.size = 0;
@@ -204,8 +205,11 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
   // flag says so, and their history's cache line is not read at all.)
   auto end_contact = [&](std::uint32_t entry, contact::ContactTally& tally) {
     contact::ContactHistory& history = neighbors_.history(entry);
+    if (double* radii = neighbors_.contact_radii(); radii != nullptr && radii[entry] > 0.0) {
+      tally.adhesion_hysteresis += jkr_stored_energy(entry);
+      radii[entry] = 0.0;
+    }
     if (history == contact::ContactHistory{}) return;
-    if (history.contact_radius > 0.0) tally.adhesion_hysteresis += jkr_stored_energy(entry);
     tally.sliding += 0.5 * contact_.tangential_stiffness * norm2(history.tangential);
     tally.rolling_slip += 0.5 * contact_.rolling_stiffness * norm2(history.rolling);
     history = {};

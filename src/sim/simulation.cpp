@@ -141,6 +141,7 @@ double Simulation::interaction_range() const {
 
 void Simulation::set_jkr_reach() {
   if (!contact_.jkr()) return;
+  neighbors_.keep_contact_radii();
   // The rupture distance grows with R* and falls with E*: the largest R* and the softest pair
   // bound every pair's (E* from a given k_n falls with R*, so the bound holds for it too).
   double r_max = 0.0;
@@ -176,7 +177,7 @@ double Simulation::jkr_stored_energy(std::size_t entry) const {
                 e_star_[state_.material[i] * material_count_ + state_.material[j]], r_eff);
   const double e_star = 0.75 * kn / std::sqrt(r_eff);
   const double c = contact::jkr_length(contact_.surface_energy, e_star);
-  const double a = neighbors_.history(entry).contact_radius;
+  const double a = neighbors_.contact_radii()[entry];
   return contact::jkr_hertz_energy(a, r_eff, e_star) +
          contact::jkr_adhesion_energy(a, r_eff, e_star, c);
 }

@@ -47,12 +47,12 @@ contact::ContactBatch random_batch(std::uint64_t seed, double given_stiffness, d
     h.rolling = random_vector(random, 100.0 * stretch);
     h.normal_damping_power = random.uniform(-1e-3, 1e-3);
     h.tangential_damping_power = random.uniform(0.0, 1e-3);
-    if (apart > 0.0 && c % 3 != 0) h.contact_radius = random.uniform(1e-4, 1e-3);
     const double inv_m_j = c % 7 == 0 ? 0.0 : 1.0 / random.uniform(0.01, 0.05);  // some fixed
     b.add(static_cast<std::size_t>(c), 0, 1, offset, norm2(offset), r_i, r_j,
           1.0 / random.uniform(0.01, 0.05), inv_m_j, e_star, random_vector(random, 0.05),
           random_vector(random, 5.0), random_vector(random, 5.0), random_vector(random, 0.05),
           random_vector(random, 5.0), random_vector(random, 5.0), h);
+    b.contact_radius[c] = apart > 0.0 && c % 3 != 0 ? random.uniform(1e-4, 1e-3) : 0.0;
   }
   return b;
 }
@@ -70,7 +70,9 @@ void expect_batch_matches_scalar_law(const contact::ContactParameters& p, double
   for (int c = 0; c < batch.size; ++c) {
     contact::ContactHistory h = before.history(c);
     contact::ContactTally t;
-    const contact::PairForces f = law.template evaluate<Cohesion>(before.kinematics(c), h, dt, t);
+    double contact_radius = before.contact_radius[c];
+    const contact::PairForces f =
+        law.template evaluate<Cohesion>(before.kinematics(c), h, contact_radius, dt, t);
     const contact::ContactHistory after = batch.history(c);
     EXPECT_TRUE(same_bits(batch.force(c), f.force_on_i)) << c;
     EXPECT_TRUE(same_bits(batch.torque_i(c), f.torque_on_i)) << c;
@@ -88,7 +90,9 @@ void expect_batch_matches_scalar_law(const contact::ContactParameters& p, double
     EXPECT_TRUE(same_bits(batch.sliding[c], t.sliding)) << c;
     EXPECT_TRUE(same_bits(batch.rolling_slip[c], t.rolling_slip)) << c;
     EXPECT_TRUE(same_bits(batch.overlap_ratio[c], t.max_overlap_ratio)) << c;
-    EXPECT_TRUE(same_bits(after.contact_radius, h.contact_radius)) << c;
+    if (Cohesion == contact::CohesionKernel::jkr) {
+      EXPECT_TRUE(same_bits(batch.contact_radius[c], contact_radius)) << c;
+    }
     hysteresis += t.adhesion_hysteresis;
     sliding += t.sliding != 0.0;
     rolling_slip += t.rolling_slip != 0.0;

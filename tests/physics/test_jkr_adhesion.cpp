@@ -160,6 +160,27 @@ TEST(JkrAdhesion, RestsAtTheZeroLoadOverlapHoldsBelowThePullOffForceAndBreaksAbo
   EXPECT_EQ(breaking->last_tally().contacts, 0u);
 }
 
+// A contact held in tension lives on through the neighbour list's rebuilds (every re-ordering,
+// each 1000 steps, forces one) and through a snapshot: the restored run goes on as the
+// uninterrupted one, to the bit, still in contact.
+TEST(JkrAdhesion, AContactInTensionSurvivesRebuildsAndASnapshot) {
+  const double f_po = contact::jkr_pull_off_force(r_eff, surface_energy);
+  const double rest =
+      contact::jkr_overlap(contact::jkr_rest_contact_radius(r_eff, jkr_c()), r_eff, jkr_c());
+  auto held = pulled_pair(0.95 * f_po, rest);
+  held->run(150000);
+  ASSERT_LT(2.0 * radius - held->state().position[0].z, 0.0);  // in tension
+  const sim::Snapshot snapshot = held->snapshot();
+  auto restored = pulled_pair(0.95 * f_po, rest);
+  restored->restore(snapshot);
+  held->run(5000);
+  restored->run(5000);
+  EXPECT_EQ(restored->state().position[0], held->state().position[0]);
+  EXPECT_EQ(restored->state().velocity[0], held->state().velocity[0]);
+  EXPECT_EQ(restored->last_tally().contacts, 1u);
+  EXPECT_EQ(restored->energy().total(), held->energy().total());
+}
+
 // Without damping the force is conservative while the contact holds, and only its forming (the
 // stored energy falls from 0 to U(xi = 0) = -(6/5) E* c^2 a_s^2, a_s^(3/2) = 2 c R*) and its
 // breaking (from U(-delta_c) = (4/5) E* c^2 a_c^2 to 0) lose energy: a grain that comes in with
