@@ -1,7 +1,7 @@
-"""The regression tier: stored outputs of four small runs that a refactor must reproduce. A
-binary collision, an oblique impact with friction and rolling resistance, 2000 steps of the
-250-grain pile and a settled-then-held tiny lune, each compared with its reference in
-reference/. The collisions and the pile must agree to 1e-12 relative (a few ulps of rounding
+"""The regression tier: stored outputs of five small runs that a refactor must reproduce. A
+binary collision, an oblique impact with friction and rolling resistance, a collision under JKR
+adhesion (the contact formed, held in tension and broken), 2000 steps of the 250-grain pile and
+a settled-then-held tiny lune, each compared with its reference in reference/. The collisions and the pile must agree to 1e-12 relative (a few ulps of rounding
 order may change under a refactor that reorders sums; the physics may not); the lune, a long
 chaotic run, must give the same bits (the engine's promise on any thread count and instruction
 set), so any change there is a change of the physics or of the platform's libm.
@@ -71,6 +71,25 @@ def test_collisions_reproduce_their_references(cli, tmp_path, scene):
     out = tmp_path / scene
     run(cli, "run", ROOT / "examples" / f"{scene}.toml", "--out", out, "--quiet", "--threads", 1)
     compare(last_grains(out), f"{scene}_final.csv", 1e-12)
+
+
+def test_a_jkr_collision_reproduces_its_reference(cli, tmp_path):
+    # The JKR example's grains at 3 mm/s each, above the 1.8 mm/s that would catch them, with no
+    # dashpot: they part after holding on in tension.
+    text = (ROOT / "examples" / "jkr_capture.toml").read_text()
+    text = text.replace("normal_damping = 0.3", "normal_damping = 0.0")
+    text = text.replace("velocity = [0.001,", "velocity = [0.003,")
+    text = text.replace("velocity = [-0.001,", "velocity = [-0.003,")
+    text = text.replace("duration = 0.5 ", "duration = 0.05 ")
+    scene = tmp_path / "jkr.toml"
+    scene.write_text(text)
+    out = tmp_path / "jkr"
+    run(cli, "run", scene, "--out", out, "--quiet", "--threads", 1)
+    final = last_grains(out)
+    grains = rows(final)
+    assert float(grains[1]["x_m"]) - float(grains[0]["x_m"]) > 0.02  # parted
+    assert float(grains[1]["vx_m_s"]) > 0.0
+    compare(final, "jkr_collision_final.csv", 1e-12)
 
 
 def test_2000_steps_of_the_pile_reproduce_their_reference(cli, tmp_path):
