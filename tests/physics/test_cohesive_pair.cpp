@@ -32,12 +32,7 @@ double pair_stiffness() {
 // (eleven periods of the contact): the dashpot cannot pull (no attraction), so only a slow load
 // is held without overshoot.
 std::unique_ptr<sim::Simulation> pulled_pair(double pull, double start_overlap) {
-  const double m = 3200.0 * 4.0 / 3.0 * pi * std::pow(radius, 3);
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<RampedGravity>(Vec3{0.0, 0.0, pull / m}, 0.1));
-  std::vector<Grain> grains{{{0, 0, 2.0 * radius - start_overlap}, {}, {}, radius},
-                            {{0, 0, 0}, {}, {}, radius, 3200.0, true}};
-  return make_simulation(grains, cohesive(), 1e-6, std::move(fields));
+  return pulled_apart(cohesive(), pull, start_overlap);
 }
 
 TEST(CohesivePair, SettlesAtTheRestOverlap) {
@@ -79,12 +74,7 @@ contact::ContactParameters adhesive() {
 }
 
 std::unique_ptr<sim::Simulation> pulled_dmt_pair(double pull, double start_overlap) {
-  const double m = 3200.0 * 4.0 / 3.0 * pi * std::pow(radius, 3);
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<RampedGravity>(Vec3{0.0, 0.0, pull / m}, 0.1));
-  std::vector<Grain> grains{{{0, 0, radius + small_radius - start_overlap}, {}, {}, radius},
-                            {{0, 0, 0}, {}, {}, small_radius, 3200.0, true}};
-  return make_simulation(grains, adhesive(), 1e-6, std::move(fields));
+  return pulled_apart(adhesive(), pull, start_overlap, radius, small_radius);
 }
 
 TEST(CohesivePair, DmtHoldsJustBelowItsPullOffForceAndSeparatesJustAbove) {

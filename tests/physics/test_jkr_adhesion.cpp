@@ -44,7 +44,9 @@ TEST(JkrAdhesion, TheContactRadiusGivesBackItsOverlap) {
     // A root of the quartic to rounding: its terms are a^2 / R* and 2 c sqrt(a), of size delta_c.
     EXPECT_NEAR(contact::jkr_overlap(a, r_eff, jkr_c()), xi, 1e-12 * std::max(delta_c, xi))
         << "xi = " << xi;
-    // The stable branch: past the radius of the turning point.
+    // The stable branch: past the radius of the turning point, a_c. At -delta_c itself the
+    // discriminant vanishes and a moves with the square root of its rounding (seen: 7e-8 of a_c
+    // below), hence 1e-6.
     EXPECT_GE(a, 0.999999 * std::cbrt(std::pow(0.5 * jkr_c() * r_eff, 2.0)));
   }
   // As the surface energy vanishes JKR becomes Hertz, a^2 = R* xi: the relative correction to
@@ -65,6 +67,7 @@ TEST(JkrAdhesion, PullsOffAtThreePiGammaRAndBreaksAtItsTurningPoint) {
     const double xi = -delta_c + 2.0 * delta_c * k / 40000.0;
     strongest = std::min(strongest, force_at(contact_radius(xi)));
   }
+  // The force is flat at its minimum: a grid of 5e-5 delta_c finds it to about 1e-9.
   EXPECT_NEAR(strongest / -f_po, 1.0, 1e-6);
   // At touching (xi = 0) the contact already pulls with 8/9 of it.
   EXPECT_NEAR(force_at(contact_radius(0.0)) / -f_po, 8.0 / 9.0, 1e-12);
@@ -118,12 +121,7 @@ contact::ContactParameters jkr(double damping) {
 // A free grain touching a fixed one, pulled away by a force raised to `pull` [N] over 0.1 s;
 // about critically damped, as the paper's cohesive pair (test_cohesive_pair.cpp).
 std::unique_ptr<sim::Simulation> pulled_pair(double pull, double start_overlap) {
-  const double m = 3200.0 * 4.0 / 3.0 * pi * std::pow(radius, 3);
-  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
-  fields.push_back(std::make_unique<RampedGravity>(Vec3{0.0, 0.0, pull / m}, 0.1));
-  std::vector<Grain> grains{{{0, 0, 2.0 * radius - start_overlap}, {}, {}, radius},
-                            {{0, 0, 0}, {}, {}, radius, 3200.0, true}};
-  return make_simulation(grains, jkr(10.0), 1e-6, std::move(fields));
+  return pulled_apart(jkr(10.0), pull, start_overlap);
 }
 
 // The overlap where the contact holds `load` [N] of tension on its stable branch (a beyond the
@@ -143,6 +141,8 @@ TEST(JkrAdhesion, RestsAtTheZeroLoadOverlapHoldsBelowThePullOffForceAndBreaksAbo
   const double delta_c = contact::jkr_separation(r_eff, jkr_c());
   const double rest =
       contact::jkr_overlap(contact::jkr_rest_contact_radius(r_eff, jkr_c()), r_eff, jkr_c());
+  // 0.3 s is some 110 decay times of the dashpot (2 m / eta = 2.7 ms) at rest: what is left of
+  // the start's offset is far below these bounds.
   auto resting = pulled_pair(0.0, 1e-9);
   resting->run(300000);
   EXPECT_NEAR(2.0 * radius - resting->state().position[0].z, rest, 1e-4 * delta_c);
@@ -152,6 +152,9 @@ TEST(JkrAdhesion, RestsAtTheZeroLoadOverlapHoldsBelowThePullOffForceAndBreaksAbo
   holding->run(300000);
   const double xi = 2.0 * radius - holding->state().position[0].z;
   EXPECT_LT(xi, 0.0);
+  // Near the pull-off force the contact is soft (of order 700 N/m, from the force's curvature
+  // there) and overdamped: 0.2 s after the ramp is some 13 of its time constants eta / k, which
+  // leave a few 1e-6 of a lag of at most delta_c.
   EXPECT_NEAR(xi, overlap_holding(0.98 * f_po), 1e-3 * delta_c);
   EXPECT_EQ(holding->last_tally().contacts, 1u);
   auto breaking = pulled_pair(1.02 * f_po, rest);

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include "contact/contact_parameters.hpp"
+#include "core/constants.hpp"
 #include "core/vec3.hpp"
 #include "dynamics/external_field.hpp"
 #include "sim/simulation.hpp"
@@ -73,6 +75,21 @@ class RampedGravity final : public dynamics::ExternalField {
   Vec3 g_;
   double ramp_;
 };
+
+/// A free grain of radius `r_free` on a fixed one of radius `r_fixed` below it, overlapping by
+/// `start_overlap` [m], pulled up by a force raised linearly to `pull` [N] over 0.1 s (a load
+/// slow against the contact's period, so it is held without overshoot); 3200 kg/m^3, dt 1e-6 s.
+inline std::unique_ptr<sim::Simulation> pulled_apart(const contact::ContactParameters& contact,
+                                                     double pull, double start_overlap,
+                                                     double r_free = 0.01,
+                                                     double r_fixed = 0.01) {
+  const double m = 3200.0 * 4.0 / 3.0 * pi * std::pow(r_free, 3);
+  std::vector<std::unique_ptr<dynamics::ExternalField>> fields;
+  fields.push_back(std::make_unique<RampedGravity>(Vec3{0.0, 0.0, pull / m}, 0.1));
+  std::vector<Grain> grains{{{0, 0, r_free + r_fixed - start_overlap}, {}, {}, r_free},
+                            {{0, 0, 0}, {}, {}, r_fixed, 3200.0, true}};
+  return make_simulation(grains, contact, 1e-6, std::move(fields));
+}
 
 /// Hertz parameters of the tests: E = 1e7 Pa, nu = 0.25 (the bench's soft grains).
 inline contact::ContactParameters elastic_hertz() {
