@@ -55,7 +55,6 @@ class NeighborList {
   /// holds. Kept (carried across rebuilds, stored and restored with the histories) only once
   /// keep_contact_radii is called; null before.
   void keep_contact_radii() { keeps_contact_radii_ = true; }
-  bool keeps_contact_radii() const { return keeps_contact_radii_; }
   double* contact_radii() { return keeps_contact_radii_ ? contact_radii_.data() : nullptr; }
   const double* contact_radii() const {
     return keeps_contact_radii_ ? contact_radii_.data() : nullptr;

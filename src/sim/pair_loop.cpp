@@ -161,9 +161,9 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
   };
   // A bed larger than the caches has its rows' columns and histories come from memory, in a
   // dozen streams the hardware's prefetcher does not keep ahead of: they are asked for
-  // ask_ahead rows on, ask_rows rows (three lines of each vector column) at a time. On the
-  // 5e4- and 5e5-grain benchmark beds that made a step 13-21 % and 24 % faster (one thread);
-  // on a bed that fits (the 5000-grain one, 3.3 MB) the asks only cost (3 % of the loop).
+  // ask_ahead rows on, ask_rows rows (three lines of each vector column) at a time. A bed that
+  // the caches hold gains nothing from the asks and pays for them, hence rows_in_cache (the
+  // figures on the benchmark's beds: bench/history.md).
   const bool read_ahead = s.owned > rows_in_cache;
   auto ask_ahead_of = [&](std::size_t i) {
     if (i + ask_ahead + ask_rows > s.owned) return;
@@ -177,10 +177,11 @@ void Simulation::pair_forces(const Law& law, bool closing_kick) {
     const std::size_t e_end = neighbors_.begin(k + ask_rows);
     prefetch_range_for_read(neighbors_.histories() + e,
                             (e_end - e) * sizeof(contact::ContactHistory));
-    // A neighbour more than far_neighbor rows on (a sixth of the entries of the scaled
-    // benchmark beds in Morton order, a few percent thousands of rows on) is not among the
-    // rows asked for by the time its row comes: its columns are asked for now, a line each
-    // (the pair phase 3-6 % faster at 5e4 grains), and the row table's next line with them.
+    if (const double* radii = neighbors_.contact_radii())  // JKR's slice of the history
+      prefetch_range_for_read(radii + e, (e_end - e) * sizeof(double));
+    // A neighbour more than far_neighbor rows on (in Morton order a sixth of the entries, some
+    // thousands of rows on) is not among the rows asked for by the time its row comes: its
+    // columns are asked for now, a line each, and the row table's next line with them.
     for (std::size_t f = e; f < e_end; ++f) {
       const std::size_t j = neighbors_.neighbor(f);
       if (j < k + far_neighbor) continue;
