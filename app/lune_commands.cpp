@@ -69,8 +69,8 @@ void run_lune(const LuneOptions& o, bool with_run) {
     if (o.accept_config_change) {
       throw InputError("--accept-config-change goes with --resume DIR only");
     }
-    lune::check_new_output(o.out, o.overwrite);  // before any work
     lune::LuneConfig config = lune::load_lune_config(o.config);  // before DIR is touched
+    lune::check_new_output(o.out, o.overwrite, config.scenario);  // before any work
     result = lune::start_lune_run(config, o.out, options);
   }
   if (record) {

@@ -347,9 +347,10 @@ and load_checkpoint() refuse while any of them is alive: del them or copy first.
             py::gil_scoped_release unlocked;
             result = lune::resume_lune_run(target, options);
           } else {
-            if (out.empty()) throw InputError("run_lune(config, out=FOLDER): give the output folder");
-            lune::check_new_output(out, false);
+            if (out.empty())
+              throw InputError("run_lune(config, out=FOLDER): give the output folder");
             const lune::LuneConfig config = lune::load_lune_config(target);
+            lune::check_new_output(out, false, config.scenario);
             py::gil_scoped_release unlocked;
             result = lune::start_lune_run(config, out, options);
           }

@@ -123,12 +123,16 @@ target_link_libraries(regolith_scenario PUBLIC regolith_dynamics PRIVATE regolit
 # its centre, and a spherical core wall (no mapped box).
 add_library(regolith_sphere
   sphere/body_spin.cpp
+  sphere/central_gravity.cpp
   sphere/radial_shell_gravity.cpp
+  sphere/shell_packing.cpp
   sphere/sphere_wall.cpp
 )
 target_link_libraries(regolith_sphere PUBLIC regolith_scenario PRIVATE regolith_warnings)
 
-# The lune run: its config, the bed's construction and measures, the staged protocol and driver.
+# The runs of the settling, spin-up and hold protocol: their config, the scenarios (the paper's
+# lune, the full sphere: lune/scenario.hpp), the staged protocol and the one driver, the bed's
+# measures and the calibration beds.
 add_library(regolith_lune
   lune/failure_watch.cpp
   lune/onset_criterion.cpp
@@ -136,7 +140,10 @@ add_library(regolith_lune
   lune/lune_packing.cpp
   lune/lune_folder.cpp
   lune/lune_run.cpp
+  lune/lune_scenario.cpp
   lune/run_report.cpp
+  lune/scenario.cpp
+  lune/sphere_scenario.cpp
   lune/run_state.cpp
   lune/settled_bed.cpp
   lune/stage_plan.cpp
@@ -146,4 +153,4 @@ add_library(regolith_lune
   lune/tensile_strength.cpp
   lune/spin_protocol.cpp
 )
-target_link_libraries(regolith_lune PUBLIC regolith_scenario regolith_dem_io regolith_theory PRIVATE regolith_warnings)
+target_link_libraries(regolith_lune PUBLIC regolith_scenario regolith_sphere regolith_dem_io regolith_theory PRIVATE regolith_warnings)

@@ -44,6 +44,7 @@ add_executable(regolith_physics_tests
   physics/test_normal_collision.cpp
   physics/test_oblique_impact.cpp
   physics/test_rolling_resistance.cpp
+  physics/test_sphere_run.cpp
   physics/test_sphere_scenario.cpp
   physics/test_reorder.cpp
   physics/test_run_loop.cpp

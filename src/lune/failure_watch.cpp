@@ -21,8 +21,9 @@ void FailureWatch::start(const state::ParticleState& g) {
   for (std::size_t i = 0; i < g.owned; ++i) start_[g.id[i]] = g.position[i];
 }
 
-FailureWatch::FailureWatch(const LuneConfig& config)
+FailureWatch::FailureWatch(const LuneConfig& config, const Scenario& scenario)
     : c_(&config),
+      scene_(&scenario),
       criterion_(config.grains.mean_diameter(),
                  OnsetSettings{config.run.onset_displacement, config.run.onset_rising_intervals,
                                config.run.onset_rise}) {}
@@ -30,12 +31,11 @@ FailureWatch::FailureWatch(const LuneConfig& config)
 std::vector<double> FailureWatch::bin_mean_displacements(const state::ParticleState& g) const {
   std::vector<double> sum(latitude_bins, 0.0);
   std::vector<std::size_t> count(latitude_bins, 0);
-  const scenario::LuneGeometry lune = c_->lune();
   for (std::size_t i = 0; i < g.owned; ++i) {
     if (g.fixed[i]) continue;
     const auto it = start_.find(g.id[i]);
     if (it == start_.end()) continue;
-    const std::size_t b = latitude_bin(radians_to_degrees(lune.latitude(it->second.x)));
+    const std::size_t b = latitude_bin(radians_to_degrees(scene_->latitude(it->second)));
     sum[b] += norm(g.position[i] - it->second);
     ++count[b];
   }
@@ -48,12 +48,11 @@ std::vector<double> FailureWatch::bin_mean_displacements(const state::ParticleSt
 
 std::vector<double> FailureWatch::bin_displacements(const state::ParticleState& g) const {
   std::vector<double> largest(latitude_bins, -1.0);
-  const scenario::LuneGeometry lune = c_->lune();
   for (std::size_t i = 0; i < g.owned; ++i) {
     if (g.fixed[i]) continue;
     const auto it = start_.find(g.id[i]);
     if (it == start_.end()) continue;
-    const double lat = radians_to_degrees(lune.latitude(it->second.x));
+    const double lat = radians_to_degrees(scene_->latitude(it->second));
     const std::size_t b = latitude_bin(lat);
     largest[b] = std::max(largest[b], norm(g.position[i] - it->second));
   }
@@ -108,14 +107,13 @@ std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_t
       }
     }
   }
-  const scenario::LuneGeometry lune = c_->lune();
   const double r2 = c_->body.surface_radius();
   const double mu = c_->body.surface_gravity() * r2 * r2;
   // Lofted grains that touch something again have come down (re-impacted).
   for (std::size_t i = 0; i < g.owned && !in_flight_.empty(); ++i) {
-    if (contacts[i] == 0 && g.position[i].z >= g.radius[i]) continue;
+    if (contacts[i] == 0 && scene_->height(g.position[i]) >= g.radius[i]) continue;
     if (in_flight_.erase(g.id[i]) == 0) continue;
-    const double lat = radians_to_degrees(lune.latitude(g.position[i].x));
+    const double lat = radians_to_degrees(scene_->latitude(g.position[i]));
     ++(lat >= 0.0 ? landed_north_ : landed_south_);
     landed_rows_ += fmt::format("{},{:.9g},{:.9g},{},{:.6g}\n", sim.steps_taken(), sim.time(),
                                 run_time, g.id[i], lat);
@@ -125,20 +123,23 @@ std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_t
     if (g.fixed[i] || contacts[i] > 0) continue;
     const Vec3& x = g.position[i];
     const Vec3& v = g.velocity[i];
-    if (x.z < g.radius[i] || 0.5 * lune.width(x.x, x.z) - std::abs(x.y) < g.radius[i]) continue;
+    const double height = scene_->height(x);
+    if (height < g.radius[i] || scene_->side_clearance(x) < g.radius[i]) continue;
     const auto it = start_.find(g.id[i]);
-    if (it == start_.end() || x.z - it->second.z < 0.5 * g.radius[i] || v.z <= 0.0) continue;
+    if (it == start_.end() || height - scene_->height(it->second) < 0.5 * g.radius[i] ||
+        scene_->upward_speed(x, v) <= 0.0)
+      continue;
     if (!lofted_.insert(g.id[i]).second) continue;  // recorded once
     in_flight_.insert(g.id[i]);
-    ++(x.x >= 0.0 ? lofted_north_ : lofted_south_);
+    // Two-body elements from the state (the position from the centre, the inertial velocity).
+    const OrbitState orbit_now = scene_->orbit_state(x, v, omega);
+    const double lat = orbit_now.latitude;
+    ++(lat >= 0.0 ? lofted_north_ : lofted_south_);
     ++found;
-    // Two-body elements from the state: position r z^ in the local frame, inertial velocity
-    // v + omega x r with the spin axis (cos d, 0, sin d).
-    const double lat = lune.latitude(x.x);
-    const double r = lune.radius + x.z;
-    const Vec3 inertial = v + Vec3{0.0, -omega * std::cos(lat) * r, 0.0};
+    const double r = orbit_now.radius;
+    const Vec3& inertial = orbit_now.velocity;
     const double energy = 0.5 * norm2(inertial) - mu / r;
-    const double h = norm(cross(Vec3{0.0, 0.0, r}, inertial));
+    const double h = norm(cross(orbit_now.position, inertial));
     const double e = std::sqrt(std::max(0.0, 1.0 + 2.0 * energy * h * h / (mu * mu)));
     const double a_over_r = -mu / (2.0 * energy) / r2;
     const bool bound = energy < 0.0;
@@ -155,7 +156,7 @@ std::size_t FailureWatch::check_lofting(const sim::Simulation& sim, double run_t
         "{},{:.9g},{:.9g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{"
         "}"
         "\n",
-        sim.steps_taken(), sim.time(), run_time, g.id[i], g.tag[i], radians_to_degrees(lat), x.z,
+        sim.steps_taken(), sim.time(), run_time, g.id[i], g.tag[i], radians_to_degrees(lat), height,
         spin, spin / c_->run.critical_spin, v.x, v.y, v.z, e, a_over_r, bound ? 1 : 0, theory);
     if (first_lofted_.is_null()) {
       first_lofted_ = {
@@ -202,13 +203,12 @@ json FailureWatch::summary(const state::ParticleState& g, double interval) const
     present[b] = largest[b] >= 0.0;
     moved[b] = largest[b] > limit;
   }
-  const scenario::LuneGeometry lune = c_->lune();
   // Grains that left the run moved too.
   const std::unordered_set<std::uint64_t> here(g.id.begin(),
                                                g.id.begin() + static_cast<std::ptrdiff_t>(g.owned));
   for (const auto& [id, x] : start_) {
     if (!here.count(id)) {
-      const double lat = radians_to_degrees(lune.latitude(x.x));
+      const double lat = radians_to_degrees(scene_->latitude(x));
       moved[latitude_bin(lat)] = 1;
     }
   }

@@ -11,6 +11,7 @@
 
 #include "lune/lune_config.hpp"
 #include "lune/onset_criterion.hpp"
+#include "lune/scenario.hpp"
 #include "sim/simulation.hpp"
 
 // What the run watches for as the spin rises (the paper's diagnostics):
@@ -21,9 +22,10 @@
 //     run.onset_rising_intervals profiles); the onset's bin is the one that has moved farthest;
 //   - lofted grains and where they come down (their first contact again), per hemisphere;
 //   - lofted grains: a free grain with no contact (grain or wall) that has risen half its radius
-//     above its height at the run's start while moving up; each is recorded once, with its orbit
-//     from its state (two-body elements about the body's centre, mu = g(R2) R2^2, the inertial
-//     velocity v + omega x r) beside the theory's fission orbit for its latitude and spin;
+//     above its height at the run's start while moving up, clear of the side walls; each is
+//     recorded once, with its orbit from its state (two-body elements about the body's centre, mu =
+//     g(R2) R2^2, the inertial velocity v + omega x r) beside the theory's fission orbit for its
+//     latitude and spin;
 //   - the mode at onset: fission if a grain was lofted before the onset or within one profile
 //     interval after it, landslide otherwise;
 //   - what stayed: the 3-deg latitude bins in which no free grain has moved a tenth of a mean
@@ -39,7 +41,8 @@ inline std::size_t latitude_bin(double latitude_deg) {
 
 class FailureWatch {
  public:
-  explicit FailureWatch(const LuneConfig& config);
+  /// Both are kept by reference: they must outlive the watch.
+  FailureWatch(const LuneConfig& config, const Scenario& scenario);
 
   /// Records the grains' start positions (the run's settled state).
   void start(const state::ParticleState& grains);
@@ -77,6 +80,7 @@ class FailureWatch {
   std::vector<double> bin_mean_displacements(const state::ParticleState& grains) const;
 
   const LuneConfig* c_;
+  const Scenario* scene_;  // the surface coordinates
   std::unordered_map<std::uint64_t, Vec3> start_;
   OnsetCriterion criterion_;
   double noise_ = -1.0;

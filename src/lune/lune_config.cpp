@@ -1,5 +1,6 @@
 #include "lune/lune_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -15,6 +16,8 @@
 #include "io/contact_table.hpp"
 #include "io/input_file.hpp"
 #include "io/toml_reader.hpp"
+#include "lune/scenario.hpp"
+#include "lune/sphere_scenario.hpp"
 #include "scenario/dem_bond_number.hpp"
 #include "theory/first_failure.hpp"
 
@@ -111,6 +114,13 @@ LuneConfig read(const toml::table& root, const std::string& source,
   c.source = source;
   c.base_directory = base;
   TomlReader top(root, "", source);
+  c.scenario = top.string("scenario", c.scenario);
+  const auto& names = scenario_names();
+  if (std::find(names.begin(), names.end(), c.scenario) == names.end()) {
+    throw InputError(fmt::format("{} = \"{}\": not a scenario (one of {})", at(top, "scenario"),
+                                 c.scenario, fmt::join(names, ", ")));
+  }
+  const bool sphere = c.scenario == "sphere";
 
   TomlReader body = top.table("body");
   c.body.core_radius = positive(body, "core_radius", c.body.core_radius, "m");
@@ -126,7 +136,9 @@ LuneConfig read(const toml::table& root, const std::string& source,
   body.finish();
 
   TomlReader grains = top.table("grains");
-  c.grains.count = count(grains, "count", c.grains.count, 1);
+  // On a sphere nothing else adapts to the layer (the lune's width angle does): 0, the default
+  // there, fills it.
+  c.grains.count = count(grains, "count", sphere ? 0 : c.grains.count, sphere ? 0 : 1);
   c.grains.diameter_min = positive(grains, "diameter_min", c.grains.diameter_min, "m");
   c.grains.diameter_max = positive(grains, "diameter_max", c.grains.diameter_max, "m");
   if (c.grains.diameter_max < c.grains.diameter_min) {
@@ -135,6 +147,7 @@ LuneConfig read(const toml::table& root, const std::string& source,
   }
   c.grains.seed = count(grains, "seed", c.grains.seed, 0);
   grains.finish();
+  if (c.grains.count == 0) c.grains.count = sphere_fill_count(c.body, c.grains);
   if (c.grains.diameter_max > 0.5 * c.body.regolith_thickness) {
     throw InputError(fmt::format(
         "{}: grains.diameter_max = {} m is more than half the regolith layer "
@@ -143,13 +156,18 @@ LuneConfig read(const toml::table& root, const std::string& source,
   }
 
   TomlReader lune = top.table("lune");
+  if (sphere && lune.has("width_angle_deg")) {
+    throw InputError(fmt::format("{}: the lune's width; scenario = \"sphere\" has none",
+                                 at(lune, "width_angle_deg")));
+  }
   const double width_deg = lune.number("width_angle_deg", 0.0);
   if (width_deg != 0.0)
     require_open_interval(at(lune, "width_angle_deg"), width_deg, 0.0, 180.0, "deg");
   lune.finish();
-  c.width_angle =
-      width_deg != 0.0 ? degrees_to_radians(width_deg) : auto_width_angle(c.body, c.grains);
-  if (!(c.width_angle < pi)) {
+  c.width_angle = sphere             ? 0.0
+                  : width_deg != 0.0 ? degrees_to_radians(width_deg)
+                                     : auto_width_angle(c.body, c.grains);
+  if (!sphere && !(c.width_angle < pi)) {
     throw InputError(fmt::format(
         "{}: {} grains cannot make a {} m layer on a core of radius {} m even with a lune of "
         "180 deg (they need d_lambda = {} deg): use fewer grains or a thicker layer",
@@ -157,7 +175,7 @@ LuneConfig read(const toml::table& root, const std::string& source,
         format_number(c.body.core_radius), format_number(radians_to_degrees(c.width_angle))));
   }
   const double equator_width = c.body.core_radius * c.width_angle;
-  if (equator_width < c.grains.diameter_max) {
+  if (!sphere && equator_width < c.grains.diameter_max) {
     throw InputError(fmt::format(
         "{}: the lune is {} m wide at the equator (d_lambda = {} deg), less than one grain "
         "(grains.diameter_max = {} m): use more grains, a thinner layer or a smaller body",
@@ -431,7 +449,6 @@ std::string resolved_toml(const LuneConfig& c) {
                              {"diameter_min", c.grains.diameter_min},
                              {"diameter_max", c.grains.diameter_max},
                              {"seed", static_cast<std::int64_t>(c.grains.seed)}}},
-      {"lune", toml::table{{"width_angle_deg", radians_to_degrees(c.width_angle)}}},
       {"settle", toml::table{{"gravity_stages", stages},
                              {"flatten_stages", static_cast<std::int64_t>(c.settle.flatten_stages)},
                              {"lattice_spacing", c.settle.lattice_spacing},
@@ -484,6 +501,13 @@ std::string resolved_toml(const LuneConfig& c) {
                    {"checkpoint_wall_interval", c.output.checkpoint_wall_interval},
                    {"keep_checkpoints", static_cast<std::int64_t>(c.output.keep_checkpoints)}}},
   };
+  // A lune's resolved config reads as it did before scenarios had names (its hash, which a
+  // resume compares, stays the same).
+  if (c.scenario == "lune") {
+    root.insert("lune", toml::table{{"width_angle_deg", radians_to_degrees(c.width_angle)}});
+  } else {
+    root.insert("scenario", c.scenario);
+  }
   std::ostringstream out;
   out << "# Every setting of this run, defaults included (regolith writes this file).\n"
       << "# Lengths [m], times [s], gravities [m/s^2], densities [kg/m^3], angles [deg];\n"

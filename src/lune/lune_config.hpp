@@ -117,9 +117,13 @@ struct OutputConfig {
 };
 
 struct LuneConfig {
+  /// The body and its regolith (lune/scenario.hpp): "lune", the paper's lune mapped to a box, or
+  /// "sphere", the whole body.
+  std::string scenario = "lune";
   BodyConfig body;
   GrainsConfig grains;
-  double width_angle = 0.0;  ///< d_lambda [rad]; 0 in a file: chosen to fill regolith_thickness
+  double width_angle = 0.0;  ///< d_lambda [rad] (the lune's); 0 in a file: chosen to fill
+                             ///< regolith_thickness; 0 on a sphere
   SettleConfig settle;
   RunConfig run;
   OutputConfig output;

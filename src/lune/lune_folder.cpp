@@ -1,10 +1,12 @@
 #include "lune/lune_folder.hpp"
 
+#include <algorithm>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
 #include "io/output_folder.hpp"
+#include "lune/scenario.hpp"
 
 namespace regolith::lune {
 
@@ -39,16 +41,28 @@ const std::vector<std::string>& lune_output_names() {
   return names;
 }
 
-bool restartable_output(const fs::path& out) {
+bool restartable_output(const fs::path& out, std::string_view kind) {
   std::error_code error;
   if (!fs::is_directory(out, error)) return false;
   const nlohmann::json manifest = io::read_manifest(out);
-  return manifest.is_object() && manifest.value("kind", "") == "lune" &&
+  return manifest.is_object() && manifest.value("kind", "") == kind &&
          !manifest.value("complete", false) && !has_checkpoint(out);
 }
 
-void check_new_output(const fs::path& out, bool overwrite) {
-  io::OutputFolder::check_new(out, "lune", overwrite || restartable_output(out));
+void check_new_output(const fs::path& out, bool overwrite, std::string_view kind) {
+  io::OutputFolder::check_new(out, kind, overwrite || restartable_output(out, kind));
+}
+
+std::string run_kind(const fs::path& out) {
+  try {
+    const nlohmann::json manifest = io::read_manifest(out);
+    const std::string kind = manifest.is_object() ? manifest.value("kind", "") : "";
+    const auto& names = scenario_names();
+    if (std::find(names.begin(), names.end(), kind) != names.end()) return kind;
+  } catch (const std::exception&) {
+    // Unreadable: the reopening names the fault.
+  }
+  return "lune";
 }
 
 }  // namespace regolith::lune

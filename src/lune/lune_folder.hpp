@@ -2,10 +2,12 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
-// A lune run's output folder: the names it writes (an --overwrite removes those and nothing
-// else), whether it holds a checkpoint, and the checks before a new run claims it.
+// The output folder of a run of the driver (lune_run.hpp), whatever its scenario: the names it
+// writes (an --overwrite removes those and nothing else), whether it holds a checkpoint, and the
+// checks before a new run claims it. The folder's kind (its manifest's) is the scenario's name.
 
 namespace regolith::lune {
 
@@ -15,11 +17,16 @@ const std::vector<std::string>& lune_output_names();
 /// Whether `out/checkpoints` holds a checkpoint.
 bool has_checkpoint(const std::filesystem::path& out);
 
-/// Whether `out` holds a lune output that stopped before its first checkpoint (nothing to keep:
-/// a new run may start there without overwrite).
-bool restartable_output(const std::filesystem::path& out);
+/// Whether `out` holds an output of `kind` that stopped before its first checkpoint (nothing to
+/// keep: a new run may start there without overwrite).
+bool restartable_output(const std::filesystem::path& out, std::string_view kind);
 
-/// Checks `out` for a new lune run before any work (io::OutputFolder::check_new's rules).
-void check_new_output(const std::filesystem::path& out, bool overwrite);
+/// Checks `out` for a new run of scenario `kind` before any work (io::OutputFolder::check_new's
+/// rules).
+void check_new_output(const std::filesystem::path& out, bool overwrite, std::string_view kind);
+
+/// The kind of run `out` holds: its manifest's when that names a scenario, "lune" otherwise
+/// (whose reopening then says what is wrong).
+std::string run_kind(const std::filesystem::path& out);
 
 }  // namespace regolith::lune

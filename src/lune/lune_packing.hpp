@@ -1,15 +1,13 @@
 #pragma once
 
 #include "lune/lune_config.hpp"
+#include "lune/scenario.hpp"
 #include "state/particle_state.hpp"
 
 // Building the regolith bed of a lune and measuring it: the paper's initial lattice, the fixed
 // floor layer, the uppermost layer, and the settled layer's thickness, packing and flatness.
 
 namespace regolith::lune {
-
-/// Grain tags (ParticleState::tag) of the lune scenario.
-enum GrainTag : std::uint8_t { bulk = 0, floor_layer = 1, uppermost_layer = 2 };
 
 struct Lattice {
   state::ParticleState grains;
@@ -32,15 +30,6 @@ std::size_t fix_floor_grains(state::ParticleState& grains, double tolerance);
 /// Tags uppermost_layer the free grains that no other free grain covers: none with a higher
 /// centre whose horizontal distance is below the sum of the radii. Returns how many.
 std::size_t tag_uppermost_layer(state::ParticleState& grains);
-
-struct BedMeasures {
-  double thickness = 0.0;      ///< [m] median of the bed's top over 6 deg bins, |lat| < 60 deg
-                               ///< (a bin's top: its highest grain top)
-  double surface_range = 0.0;  ///< [m] max - min of the bed's top over 6 deg bins, |lat| < 60 deg
-  double packing = 0.0;        ///< solid fraction, d_max < z < thickness - d_max, |lat| < 60 deg
-  double max_wall_overlap = 0.0;  ///< [m] deepest reach of a free grain past a side wall or floor
-  std::size_t outside = 0;        ///< grains whose centre is outside the lune or below the floor
-};
 
 BedMeasures measure_bed(const state::ParticleState& grains, const LuneConfig& config);
 

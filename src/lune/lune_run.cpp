@@ -57,15 +57,16 @@ class Driver {
         out_(std::move(out)),
         o_(options),
         progress_(o_.quiet, o_.progress_interval),
-        folder_(folder) {}
+        folder_(folder),
+        scene_(make_scenario(c_)) {}
 
-  void set_lattice(const Lattice& lattice) {
-    d_.lid = lattice.top + c_.grains.diameter_max;
-    d_.start_half_width = lattice.start_half_width;
+  void set_start(const StartBed& bed) {
+    d_.lid = bed.lid;
+    d_.start_half_width = bed.start_half_width;
   }
 
-  // A new run from its first state (the lattice, or the settled bed of run.settled). The first
-  // checkpoint is written before the first step, so a run killed at any moment can resume.
+  // A new run from its first state (the scenario's packing, or the settled bed of run.settled). The
+  // first checkpoint is written before the first step, so a run killed at any moment can resume.
   DriverResult start(sim::Snapshot first, bool from_settled, const std::string& resolved) {
     logs_.create(out_);
     d_.with_run = o_.with_run;
@@ -126,7 +127,7 @@ class Driver {
       d_.config_hash = hash_now;
     }
     if (!d_.watch.empty()) {
-      watch_.emplace(c_);
+      watch_.emplace(c_, *scene_);
       watch_->load(d_.watch);
     }
     plan_ = plan_stages(c_, d_.with_run);
@@ -173,7 +174,9 @@ class Driver {
     state::ParticleState& g = state.grains;
     if (st.flatten) {
       double top = 0.0;
-      for (std::size_t i = 0; i < g.owned; ++i) top = std::max(top, g.position[i].z + g.radius[i]);
+      for (std::size_t i = 0; i < g.owned; ++i) {
+        top = std::max(top, scene_->height(g.position[i]) + g.radius[i]);
+      }
       d_.lid = top;
     }
     if (st.randomize || st.flatten) {
@@ -187,7 +190,7 @@ class Driver {
       d_.frozen_at = -1.0;
       d_.next_profile_time = state.time;
 
-      watch_.emplace(c_);
+      watch_.emplace(c_, *scene_);
       watch_->start(g);
     }
     d_.time_step = choose_step(st, g);
@@ -324,9 +327,9 @@ class Driver {
                     {"wall_s", wall() - stage_wall_start_}};
     if (st.fix_floor_after) {
       details["fixed_floor_grains"] =
-          fix_floor_grains(s.grains, c_.settle.floor_layer * c_.grains.diameter_min);
+          scene_->fix_floor(s.grains, c_.settle.floor_layer * c_.grains.diameter_min);
     }
-    if (st.tag_top_after) details["uppermost_layer_grains"] = tag_uppermost_layer(s.grains);
+    if (st.tag_top_after) details["uppermost_layer_grains"] = scene_->tag_uppermost(s.grains);
     event(s.steps, s.time, "stage_end", details);
     d_.stages_done.push_back(
         {{"stage", st.name},
@@ -400,33 +403,17 @@ class Driver {
     // not from the grains left: a run resumed after grains were lost must keep the run's own
     // skin (it sets the cells of the Morton order, and so the grains' order).
     if (is_run) setup.options.skin = 0.04 * c_.grains.mean_diameter();
-    setup.walls.push_back(std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, 0}, Vec3{0, 0, 1}));
-    scenario::WallClosing closing;
-    if (st.close_walls) {
-      closing = {d_.start_half_width, d_.stage_start_time, c_.settle.closing_time};
-    }
-    // Both side walls as one wall of two faces (+ then -): the same forces, in the same order,
-    // as two walls, from half the trigonometry.
-    setup.walls.push_back(std::make_unique<scenario::LuneSideWall>(
-        c_.lune(), scenario::LuneSideWall::BothSides{}, closing));
-    if (d_.lid > 0.0) {
-      setup.walls.push_back(
-          std::make_unique<dynamics::PlaneWall>(Vec3{0, 0, d_.lid}, Vec3{0, 0, -1}));
-    }
-    if (st.gravity > 0.0) {
-      setup.fields.push_back(std::make_unique<dynamics::UniformGravity>(Vec3{0, 0, -st.gravity}));
-    } else {
-      setup.fields.push_back(std::make_unique<scenario::ShellGravityField>(c_.body.shell()));
-    }
-    if (st.drag_time > 0.0)
-      setup.fields.push_back(std::make_unique<dynamics::StokesDrag>(st.drag_time));
+    StageSetting setting;
+    setting.lid = d_.lid;
+    setting.start_half_width = d_.start_half_width;
+    setting.stage_start_time = d_.stage_start_time;
+    scenario::SpinSchedule spin;
     if (is_run) {
-      scenario::RotatingFrameOptions frame{c_.body.core_radius, c_.run.centrifugal, c_.run.coriolis,
-                                           c_.run.euler};
       spin_.emplace(protocol(), c_.body.spin_unit(), d_.stage_start_time, d_.frozen_at);
-      setup.fields.push_back(
-          std::make_unique<scenario::RotatingFrameField>(frame, spin_->schedule()));
+      spin = spin_->schedule();
+      setting.spin = &spin;
     }
+    scene_->add_walls_and_fields(st, setting, setup);
     return std::make_unique<sim::Simulation>(std::move(setup));
   }
 
@@ -456,21 +443,22 @@ class Driver {
     for (std::size_t i = 0; i < g.owned; ++i) {
       if (g.tag[i] != uppermost_layer) continue;
       const Vec3* start = watch_->start_position(g.id[i]);
-      if (!start || g.position[i].z - start->z < 2.0 * g.radius[i]) continue;
+      if (!start || scene_->height(g.position[i]) - scene_->height(*start) < 2.0 * g.radius[i])
+        continue;
       spin_->freeze(sim_->time());
       d_.frozen_at = spin_->frozen_at();
       const double spin = current_spin();
       event(sim_->steps_taken(), sim_->time(), "spin_up_stopped",
             {{"grain", g.id[i]},
-             {"latitude_deg", radians_to_degrees(c_.lune().latitude(g.position[i].x))},
-             {"rise_m", g.position[i].z - start->z},
+             {"latitude_deg", radians_to_degrees(scene_->latitude(g.position[i]))},
+             {"rise_m", scene_->height(g.position[i]) - scene_->height(*start)},
              {"spin", spin},
              {"spin_over_critical", spin / c_.run.critical_spin}});
       progress_.message(fmt::format(
           "spin-up stopped at Omega = {:.4g} ({:.3f} Omega_c): grain {} at latitude {:.1f} deg "
           "rose one diameter",
           spin, spin / c_.run.critical_spin, g.id[i],
-          radians_to_degrees(c_.lune().latitude(g.position[i].x))));
+          radians_to_degrees(scene_->latitude(g.position[i]))));
       return;
     }
   }
@@ -484,9 +472,9 @@ class Driver {
     std::vector<std::size_t> count(bins, 0);
     for (std::size_t i = 0; i < g.owned; ++i) {
       if (g.fixed[i]) continue;
-      const double lat = radians_to_degrees(c_.lune().latitude(g.position[i].x));
+      const double lat = radians_to_degrees(scene_->latitude(g.position[i]));
       const std::size_t b = latitude_bin(lat);
-      sum[b] += std::hypot(g.velocity[i].x, g.velocity[i].y);
+      sum[b] += scene_->horizontal_speed(g.position[i], g.velocity[i]);
       ++count[b];
     }
     const double spin = current_spin();
@@ -529,7 +517,7 @@ class Driver {
     std::vector<std::uint8_t> leaving(g.owned, 0);
     bool any = false;
     for (std::size_t i = 0; i < g.owned; ++i) {
-      if (g.position[i].z > c_.run.escape_height) leaving[i] = 1, any = true;
+      if (scene_->height(g.position[i]) > c_.run.escape_height) leaving[i] = 1, any = true;
     }
     if (!any) return;
     // A grain thrown out by a blow-up (an infinite height) is not a lost grain: stop instead.
@@ -537,7 +525,7 @@ class Driver {
     const state::ParticleState gone = sim_->remove_grains(leaving);
     for (std::size_t i = 0; i < gone.owned; ++i) {
       const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
-      const double lat = radians_to_degrees(c_.lune().latitude(x.x));
+      const double lat = radians_to_degrees(scene_->latitude(x));
       logs_.lost->append(fmt::format(
           "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
           "{:.17g},{:.17g},{:.9g},{}\n",
@@ -611,7 +599,7 @@ class Driver {
     if (time < 0.0) time = sim_->time();
     io::GrainScalar latitude{"latitude_deg", {}};
     for (std::size_t i = 0; i < g.owned; ++i) {
-      latitude.values.push_back(radians_to_degrees(c_.lune().latitude(g.position[i].x)));
+      latitude.values.push_back(radians_to_degrees(scene_->latitude(g.position[i])));
     }
     const std::string name = fmt::format("snapshots/grains_{:06d}.vtp", d_.snapshot_index++);
     fs::create_directories(out_ / "snapshots");
@@ -648,7 +636,7 @@ class Driver {
   void write_settled(const sim::Snapshot& s) {
     io::write_checkpoint(out_ / "settled.ckpt", s, {{"config", resolved_toml(c_)}});
     io::write_grain_csv(out_ / "settled_grains.csv", s.grains, s.time);
-    const BedMeasures bed = measure_bed(s.grains, c_);
+    const BedMeasures bed = scene_->measure_bed(s.grains);
     d_.settled = bed_json(bed);
     progress_.message(fmt::format(
         "settled: layer {:.4g} m thick, packing {:.3f}, top flat within {:.3g} m, deepest wall "
@@ -659,9 +647,9 @@ class Driver {
   void finish(const sim::Snapshot& s) {
     io::write_grain_csv(out_ / "final_grains.csv", s.grains, s.time);
     const double total_wall = d_.wall_seconds + wall();
-    json summary = {{"grains", c_.grains.count},
+    json summary = {{"scenario", scene_->kind()},
+                    {"grains", c_.grains.count},
                     {"grains_now", s.grains.owned},
-                    {"width_angle_deg", radians_to_degrees(c_.width_angle)},
                     {"surface_gravity_m_s2", c_.body.surface_gravity()},
                     {"spin_unit_rad_s", c_.body.spin_unit()},
                     {"bond_number", c_.run.bond},
@@ -673,8 +661,9 @@ class Driver {
                     {"mass_lost_north_kg", d_.lost_mass_north},
                     {"mass_lost_south_kg", d_.lost_mass_south},
                     {"stages", d_.stages_done}};
+    scene_->describe(summary);
     if (!d_.settled.is_null()) summary["settled"] = d_.settled;
-    summary["final"] = bed_json(measure_bed(s.grains, c_));
+    summary["final"] = bed_json(scene_->measure_bed(s.grains));
     if (watch_) summary["failure"] = watch_->summary(s.grains, c_.output.profile_interval);
 
     summary["critical_spin"] = c_.run.critical_spin;
@@ -720,17 +709,18 @@ class Driver {
       progress_.message("warning: " + *text);
       warnings_at_start_.push_back(*text);
     }
-    progress_.message(describe_lune(c_));
+    progress_.message(scene_->describe());
     progress_.message(describe_body_and_run(c_));
     for (const auto& text : warnings_at_start_) event(0, 0.0, "warning", {{"message", text}});
-    event(0, 0.0, "start",
-          {{"grains", c_.grains.count},
-           {"width_angle_deg", radians_to_degrees(c_.width_angle)},
-           {"surface_gravity_m_s2", c_.body.surface_gravity()},
-           {"bond_number", c_.run.bond},
-           {"critical_spin", c_.run.critical_spin},
-           {"tensile_strength_pa", c_.run.contact.tensile_strength},
-           {"stages", plan_.size()}});
+    json start = {{"scenario", scene_->kind()},
+                  {"grains", c_.grains.count},
+                  {"surface_gravity_m_s2", c_.body.surface_gravity()},
+                  {"bond_number", c_.run.bond},
+                  {"critical_spin", c_.run.critical_spin},
+                  {"tensile_strength_pa", c_.run.contact.tensile_strength},
+                  {"stages", plan_.size()}};
+    scene_->describe(start);
+    event(0, 0.0, "start", start);
   }
 
   double callback_interval() const {
@@ -783,6 +773,7 @@ class Driver {
   std::optional<sim::HealthCheck> health_;
   std::vector<std::string> config_changes_;
   std::vector<std::string> warnings_at_start_;
+  std::unique_ptr<Scenario> scene_;  // reads c_: declared after it
   std::optional<LiveSpin> spin_;
   std::optional<FailureWatch> watch_;
 };
@@ -812,30 +803,31 @@ DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
   }
   // Every input is read and checked before the folder is touched.
   sim::Snapshot first;
-  Lattice lattice;
+  StartBed start;
   const bool from_settled = !exact.run.settled.empty();
   if (from_settled) {
     first = load_settled_bed(exact);
   } else {
-    lattice = initial_lattice(exact);
-    first.grains = std::move(lattice.grains);
+    start = make_scenario(exact)->initial_bed();
+    first.grains = std::move(start.grains);
   }
   // A run killed before its first checkpoint computed nothing worth keeping: a fresh start into
   // its folder is allowed without --overwrite.
-  const bool restartable = restartable_output(out);
-  io::OutputFolder folder = io::OutputFolder::claim(out, "lune", options.overwrite || restartable);
+  const bool restartable = restartable_output(out, exact.scenario);
+  io::OutputFolder folder =
+      io::OutputFolder::claim(out, exact.scenario, options.overwrite || restartable);
   if (options.overwrite || restartable) folder.remove_recorded_files();
   for (const auto& name : lune_output_names()) folder.manifest()["files"].push_back(name);
   folder.save();
   io::write_file_atomically(folder.path() / "config.resolved.toml", resolved);
   if (options.on_folder_ready) options.on_folder_ready(folder.path());
   Driver driver(std::move(exact), folder.path(), options, &folder);
-  if (!from_settled) driver.set_lattice(lattice);
+  if (!from_settled) driver.set_start(start);
   return driver.start(std::move(first), from_settled, resolved);
 }
 
 DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) {
-  io::OutputFolder folder = io::OutputFolder::reopen(out, "lune");
+  io::OutputFolder folder = io::OutputFolder::reopen(out, run_kind(out));
   const fs::path config_file = folder.path() / "config.resolved.toml";
   if (folder.manifest().value("complete", false) || fs::exists(folder.path() / "summary.json")) {
     throw InputError(
@@ -843,6 +835,11 @@ DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) 
   }
   const std::string resolved_now = io::read_input_file(config_file, "--resume: the run's config");
   LuneConfig config = load_lune_config(config_file);
+  if (config.scenario != folder.manifest().value("kind", "")) {
+    throw InputError(fmt::format("{}: scenario = \"{}\", but the folder holds a {} run",
+                                 config_file.string(), config.scenario,
+                                 folder.manifest().value("kind", "")));
+  }
   for (const fs::path& dir :
        {folder.path(), folder.path() / "checkpoints", folder.path() / "snapshots"}) {
     io::remove_stale_temporaries(dir);

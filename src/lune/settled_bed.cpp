@@ -27,10 +27,12 @@ sim::Snapshot load_settled_bed(const LuneConfig& c) {
       differs(bed.body.regolith_thickness, c.body.regolith_thickness) ||
       differs(bed.body.grain_density, c.body.grain_density) ||
       differs(bed.body.filling_fraction, c.body.filling_fraction) ||
-      differs(bed.width_angle, c.width_angle) || bed.grains.count != c.grains.count) {
+      differs(bed.width_angle, c.width_angle) || bed.grains.count != c.grains.count ||
+      bed.scenario != c.scenario) {
     throw InputError(
-        fmt::format("run.settled = {}: that bed was settled for another body, lune or grain count "
-                    "([body], [grains].count, [lune] must match the settle config)",
+        fmt::format("run.settled = {}: that bed was settled for another body, lune, grain count or "
+                    "scenario ([body], [grains].count, [lune], scenario must match the settle "
+                    "config)",
                     c.run.settled));
   }
   return settled.snapshot;

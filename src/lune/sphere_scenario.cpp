@@ -1,0 +1,230 @@
+#include "lune/sphere_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "core/angles.hpp"
+#include "core/constants.hpp"
+#include "dynamics/stokes_drag.hpp"
+#include "sphere/body_spin.hpp"
+#include "sphere/central_gravity.hpp"
+#include "sphere/radial_shell_gravity.hpp"
+#include "sphere/shell_packing.hpp"
+#include "sphere/sphere_wall.hpp"
+
+namespace regolith::lune {
+
+namespace {
+
+constexpr Vec3 centre{0.0, 0.0, 0.0};
+
+Vec3 unit(const Vec3& x) {
+  const double r = norm(x);
+  return r > 0.0 ? (1.0 / r) * x : Vec3{0.0, 0.0, 1.0};
+}
+
+}  // namespace
+
+std::size_t sphere_fill_count(const BodyConfig& body, const GrainsConfig& grains) {
+  const double r1 = body.core_radius, r2 = body.surface_radius();
+  const double shell = 4.0 / 3.0 * pi * (r2 * r2 * r2 - r1 * r1 * r1);
+  return static_cast<std::size_t>(
+      std::max(1.0, std::round(body.filling_fraction * shell / grains.mean_volume())));
+}
+
+std::string SphereScenario::describe() const {
+  return fmt::format(
+      "sphere: {} grains, d = {}..{} m, core R1 = {:.4g} m, regolith {:.4g} m as a shell about "
+      "the centre, spin axis z{}",
+      c_.grains.count, c_.grains.diameter_min, c_.grains.diameter_max, c_.body.core_radius,
+      c_.body.regolith_thickness,
+      c_.grains.count == sphere_fill_count(c_.body, c_.grains) ? " (the count fills the layer)"
+                                                               : "");
+}
+
+void SphereScenario::describe(nlohmann::json&) const {}
+
+StartBed SphereScenario::initial_bed() const {
+  sphere::ShellPackingSpec spec;
+  spec.core_radius = c_.body.core_radius;
+  spec.count = c_.grains.count;
+  spec.diameter_min = c_.grains.diameter_min;
+  spec.diameter_max = c_.grains.diameter_max;
+  spec.spacing = c_.settle.lattice_spacing * c_.grains.diameter_max;
+  spec.density = c_.body.grain_density;
+  spec.seed = c_.grains.seed;
+  sphere::ShellPacking packing = sphere::shell_packing(spec);
+  StartBed bed;
+  bed.grains = std::move(packing.grains);
+  bed.lid = packing.top + c_.grains.diameter_max;
+  return bed;
+}
+
+void SphereScenario::add_walls_and_fields(const StageSpec& st, const StageSetting& at,
+                                          sim::SimulationSetup& setup) const {
+  const double r1 = c_.body.core_radius;
+  setup.walls.push_back(
+      std::make_unique<sphere::SphereWall>(centre, r1, sphere::SphereSide::outside));
+  if (at.lid > 0.0) {
+    setup.walls.push_back(
+        std::make_unique<sphere::SphereWall>(centre, r1 + at.lid, sphere::SphereSide::inside));
+  }
+  if (st.gravity > 0.0) {
+    setup.fields.push_back(std::make_unique<sphere::CentralGravity>(st.gravity, centre, r1));
+  } else {
+    setup.fields.push_back(std::make_unique<sphere::RadialShellGravity>(c_.body.shell(), centre));
+  }
+  if (st.drag_time > 0.0)
+    setup.fields.push_back(std::make_unique<dynamics::StokesDrag>(st.drag_time));
+  if (at.spin) {
+    sphere::BodySpinOptions frame;
+    frame.centre = centre;
+    frame.centrifugal = c_.run.centrifugal;
+    frame.coriolis = c_.run.coriolis;
+    frame.euler = c_.run.euler;
+    setup.fields.push_back(
+        std::make_unique<sphere::BodySpinField>(frame, *at.spin, c_.run.spin_up));
+  }
+}
+
+double SphereScenario::latitude(const Vec3& x) const {
+  return std::atan2(x.z, std::hypot(x.x, x.y));
+}
+
+double SphereScenario::upward_speed(const Vec3& x, const Vec3& v) const { return dot(v, unit(x)); }
+
+double SphereScenario::horizontal_speed(const Vec3& x, const Vec3& v) const {
+  const Vec3 up = unit(x);
+  return norm(v - dot(v, up) * up);
+}
+
+double SphereScenario::side_clearance(const Vec3&) const {
+  return std::numeric_limits<double>::infinity();
+}
+
+OrbitState SphereScenario::orbit_state(const Vec3& x, const Vec3& v, double omega) const {
+  OrbitState s;
+  s.position = x;
+  s.radius = norm(x);
+  s.latitude = latitude(x);
+  s.velocity = v + cross(Vec3{0.0, 0.0, omega}, x);
+  return s;
+}
+
+std::size_t SphereScenario::fix_floor(state::ParticleState& g, double tolerance) const {
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (height(g.position[i]) - g.radius[i] < tolerance) {
+      g.set_fixed(i, true);
+      g.tag[i] = floor_layer;
+      ++fixed;
+    }
+  }
+  return fixed;
+}
+
+// A free grain is covered when another free grain lies farther out whose offset across the
+// first one's radial line is below the sum of their radii. The candidates are found on the
+// grains' projections onto the core's sphere, hashed in cells wider than any covering chord.
+std::size_t SphereScenario::tag_uppermost(state::ParticleState& g) const {
+  const double r1 = c_.body.core_radius;
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < g.owned; ++i) r_max = std::max(r_max, g.radius[i]);
+  // Offset s < 2 r_max at a distance >= r1 from the centre: an angle below asin(2 r_max / r1),
+  // a chord on the core's sphere below r1 times that.
+  const double cell = 1.0001 * r1 * std::asin(std::min(1.0, 2.0 * r_max / r1));
+  auto key_of = [cell](const Vec3& p, int dx, int dy, int dz) {
+    const auto k = [cell](double v, int d) {
+      return static_cast<std::int64_t>(std::floor(v / cell)) + d;
+    };
+    return (k(p.x, dx) * 73856093) ^ (k(p.y, dy) * 19349663) ^ (k(p.z, dz) * 83492791);
+  };
+  std::vector<Vec3> projected(g.owned);
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    projected[i] = r1 * unit(g.position[i]);
+    if (!g.fixed[i]) cells[key_of(projected[i], 0, 0, 0)].push_back(i);
+  }
+  std::size_t tagged = 0;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.fixed[i]) continue;
+    const Vec3 up = unit(g.position[i]);
+    const double out = norm(g.position[i]);
+    bool covered = false;
+    for (int dx = -1; dx <= 1 && !covered; ++dx) {
+      for (int dy = -1; dy <= 1 && !covered; ++dy) {
+        for (int dz = -1; dz <= 1 && !covered; ++dz) {
+          const auto it = cells.find(key_of(projected[i], dx, dy, dz));
+          if (it == cells.end()) continue;
+          for (const std::size_t j : it->second) {
+            if (j == i || !(norm(g.position[j]) > out)) continue;
+            const Vec3 across = g.position[j] - dot(g.position[j], up) * up;
+            const double r = g.radius[i] + g.radius[j];
+            if (dot(g.position[j], up) > 0.0 && norm2(across) < r * r) {
+              covered = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (!covered) {
+      g.tag[i] = uppermost_layer;
+      ++tagged;
+    }
+  }
+  return tagged;
+}
+
+BedMeasures SphereScenario::measure_bed(const state::ParticleState& g) const {
+  BedMeasures m;
+  const double r1 = c_.body.core_radius;
+  const double bin = 6.0 * pi / 180.0;
+  const std::size_t bins = 30;  // 6 deg each, pole to pole
+  std::vector<double> top(bins, 0.0);
+  std::vector<std::size_t> in_bin(bins, 0);
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    const Vec3& x = g.position[i];
+    const double h = height(x);
+    const auto b = static_cast<std::size_t>(
+        std::clamp((latitude(x) + 0.5 * pi) / bin, 0.0, static_cast<double>(bins) - 1.0));
+    top[b] = std::max(top[b], h + g.radius[i]);
+    ++in_bin[b];
+    if (!g.fixed[i]) m.max_wall_overlap = std::max(m.max_wall_overlap, g.radius[i] - h);
+    if (h < 0.0) ++m.outside;
+  }
+  std::vector<double> central;
+  for (std::size_t b = 0; b < bins; ++b) {
+    const double centre_lat = -0.5 * pi + (static_cast<double>(b) + 0.5) * bin;
+    if (in_bin[b] > 0 && std::abs(centre_lat) < 60.0 * pi / 180.0) central.push_back(top[b]);
+  }
+  if (central.empty()) return m;
+  std::sort(central.begin(), central.end());
+  m.thickness = central[central.size() / 2];
+  m.surface_range = central.back() - central.front();
+  // Solid fraction between the heights d_max and thickness - d_max, |lat| < 60 deg: each
+  // grain's part between the two spheres taken as between two planes (the grains are small
+  // beside the core), over the shell's volume there.
+  const double z_lo = c_.grains.diameter_max, z_hi = m.thickness - c_.grains.diameter_max;
+  const double lat_max = 60.0 * pi / 180.0;
+  if (z_hi > z_lo) {
+    double solid = 0.0;
+    for (std::size_t i = 0; i < g.owned; ++i) {
+      const Vec3& x = g.position[i];
+      if (std::abs(latitude(x)) >= lat_max) continue;
+      const double r = g.radius[i], h = height(x);
+      const double a = std::max(z_lo, h - r) - h, b = std::min(z_hi, h + r) - h;
+      if (b > a) solid += pi * (r * r * (b - a) - (b * b * b - a * a * a) / 3.0);
+    }
+    const double lo = r1 + z_lo, hi = r1 + z_hi;
+    const double volume = 2.0 * pi * 2.0 * std::sin(lat_max) * (hi * hi * hi - lo * lo * lo) / 3.0;
+    m.packing = solid / volume;
+  }
+  return m;
+}
+
+}  // namespace regolith::lune
