@@ -91,6 +91,7 @@ if(Python_EXECUTABLE)
 endif()
 
 # A folder of pytest tests against the built program, as one CTest entry with a label.
+# `folder`: a folder of tests/ or one test file in it.
 function(regolith_pytest name folder label timeout environment)
   add_test(NAME ${name}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
@@ -105,9 +106,13 @@ if(Python_EXECUTABLE)
   # Stored outputs of four small runs a refactor must reproduce.
   regolith_pytest(regression_references regression regression 1500
                   "REGOLITH_CLI=$<TARGET_FILE:regolith>")
+  # The full sphere through the driver (examples/sphere/shell_spin_up.toml), reduced: a cohesive
+  # shell spun up sheds at the equator.
+  regolith_pytest(sphere_driver_example sphere/test_shell_spin_up.py sphere 1500
+                  "REGOLITH_CLI=$<TARGET_FILE:regolith>")
   if(REGOLITH_PYTHON)
     # The full sphere's example, reduced: a cohesive shell spun up sheds at the equator.
-    regolith_pytest(sphere_example sphere sphere 1200
+    regolith_pytest(sphere_example sphere/test_spin_up_shell.py sphere 1200
                     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;REGOLITH_CLI=$<TARGET_FILE:regolith>")
   endif()
   if(REGOLITH_MPI)
