@@ -141,8 +141,11 @@ add_library(regolith_lune
   lune/lune_folder.cpp
   lune/lune_run.cpp
   lune/lune_scenario.cpp
+  lune/resume_rules.cpp
   lune/run_report.cpp
+  lune/run_summary.cpp
   lune/scenario.cpp
+  lune/speed_profile.cpp
   lune/sphere_scenario.cpp
   lune/run_state.cpp
   lune/settled_bed.cpp

@@ -12,6 +12,7 @@
 #include "lune/lune_config.hpp"
 #include "lune/onset_criterion.hpp"
 #include "lune/scenario.hpp"
+#include "lune/speed_profile.hpp"
 #include "sim/simulation.hpp"
 
 // What the run watches for as the spin rises (the paper's diagnostics):
@@ -32,12 +33,6 @@
 //     diameter from its start (the intact caps).
 
 namespace regolith::lune {
-
-/// The paper's 60 latitude bins of 3 deg: bin b covers -90 + 3b .. -87 + 3b deg.
-inline constexpr std::size_t latitude_bins = 60;
-inline std::size_t latitude_bin(double latitude_deg) {
-  return static_cast<std::size_t>(std::clamp((latitude_deg + 90.0) / 3.0, 0.0, 59.0));
-}
 
 class FailureWatch {
  public:

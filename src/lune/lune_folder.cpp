@@ -20,6 +20,21 @@ bool has_checkpoint(const fs::path& out) {
   return false;
 }
 
+std::vector<fs::path> checkpoints_newest_first(const fs::path& dir) {
+  std::vector<fs::path> found;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.path().extension() == ".ckpt") found.push_back(entry.path());
+  }
+  std::sort(found.rbegin(), found.rend());
+  return found;
+}
+
+void keep_newest_checkpoints(const fs::path& dir, std::size_t keep) {
+  const std::vector<fs::path> all = checkpoints_newest_first(dir);
+  for (std::size_t k = keep; k < all.size(); ++k) fs::remove(all[k]);
+}
+
 // The names a lune run writes (the manifest's list): an --overwrite removes these and nothing else.
 const std::vector<std::string>& lune_output_names() {
   static const std::vector<std::string> names{"config.resolved.toml",

@@ -17,6 +17,13 @@ const std::vector<std::string>& lune_output_names();
 /// Whether `out/checkpoints` holds a checkpoint.
 bool has_checkpoint(const std::filesystem::path& out);
 
+/// The checkpoints (*.ckpt) in the folder `dir`, newest first (their names count the steps);
+/// none when it does not exist.
+std::vector<std::filesystem::path> checkpoints_newest_first(const std::filesystem::path& dir);
+
+/// Removes all but the newest `keep` checkpoints in `dir` (called once a new one is written).
+void keep_newest_checkpoints(const std::filesystem::path& dir, std::size_t keep);
+
 /// Whether `out` holds an output of `kind` that stopped before its first checkpoint (nothing to
 /// keep: a new run may start there without overwrite).
 bool restartable_output(const std::filesystem::path& out, std::string_view kind);

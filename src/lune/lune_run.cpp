@@ -3,22 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <unordered_map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "contact/hertz.hpp"
 #include "core/angles.hpp"
-#include "core/constants.hpp"
 #include "core/input_error.hpp"
 #include "core/random.hpp"
-#include "dynamics/stokes_drag.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_file.hpp"
@@ -29,12 +23,13 @@
 #include "io/scene.hpp"
 #include "lune/failure_watch.hpp"
 #include "lune/lune_folder.hpp"
-#include "lune/lune_packing.hpp"
 #include "lune/run_report.hpp"
 #include "lune/run_state.hpp"
+#include "lune/run_summary.hpp"
+#include "lune/scenario.hpp"
 #include "lune/settled_bed.hpp"
+#include "lune/speed_profile.hpp"
 #include "lune/spin_protocol.hpp"
-#include "scenario/dem_bond_number.hpp"
 #include "scenario/rotating_frame.hpp"
 #include "sim/health_check.hpp"
 #include "sim/run_loop.hpp"
@@ -103,27 +98,8 @@ class Driver {
     }
     const std::string hash_now = io::content_hash(resolved_now);
     if (hash_now != d_.config_hash) {
-      const auto at_checkpoint = checkpoint.attachments.find("config");
-      if (at_checkpoint == checkpoint.attachments.end()) {
-        throw InputError(fmt::format("checkpoint {}: carries no config to compare with", where));
-      }
-      const auto changes = changed_keys(at_checkpoint->second, resolved_now);
-      std::vector<std::string> refused, accepted;
-      for (const auto& change : changes) {
-        const auto& allowed = resumable_config_changes();
-        const bool ok = std::find(allowed.begin(), allowed.end(), change.key) != allowed.end();
-        (ok ? accepted : refused)
-            .push_back(fmt::format("{} {} -> {}", change.key, change.before, change.after));
-      }
-      if (!refused.empty() || !o_.accept_config_change) {
-        throw InputError(fmt::format(
-            "{}: edited since checkpoint {} ({}); {}", (out_ / "config.resolved.toml").string(),
-            fs::path(where).filename().string(), fmt::join(refused.empty() ? accepted : refused, "; "),
-            refused.empty() ? "resume with --accept-config-change to continue with the edit"
-                            : fmt::format("only {} may change in a resume; start a new run",
-                                          fmt::join(resumable_config_changes(), ", "))));
-      }
-      config_changes_ = accepted;
+      config_changes_ = accepted_config_changes(
+          checkpoint, where, resolved_now, out_ / "config.resolved.toml", o_.accept_config_change);
       d_.config_hash = hash_now;
     }
     if (!d_.watch.empty()) {
@@ -259,7 +235,8 @@ class Driver {
         if (lofted > 0)
           event(sim_->steps_taken(), sim_->time(), "grains_lofted", {{"count", lofted}});
       });
-      loop.at_times(d_.next_profile_time, c_.output.profile_interval, [this] { speed_profile(); });
+      loop.at_times(d_.next_profile_time, c_.output.profile_interval,
+                    [this] { write_speed_profile(); });
       loop.at_times(d_.next_snapshot_time, c_.output.snapshot_interval,
                     [this] { snapshot_output(); });
       loop.check([&] {
@@ -464,30 +441,17 @@ class Driver {
   }
 
   // Mean horizontal speed in 60 bins of 3 deg of latitude (the paper's speed profile).
-  void speed_profile() {
+  void write_speed_profile() {
     require_healthy();
     const state::ParticleState& g = sim_->state();
-    constexpr std::size_t bins = latitude_bins;
-    std::vector<double> sum(bins, 0.0);
-    std::vector<std::size_t> count(bins, 0);
-    for (std::size_t i = 0; i < g.owned; ++i) {
-      if (g.fixed[i]) continue;
-      const double lat = radians_to_degrees(scene_->latitude(g.position[i]));
-      const std::size_t b = latitude_bin(lat);
-      sum[b] += scene_->horizontal_speed(g.position[i], g.velocity[i]);
-      ++count[b];
-    }
+    const SpeedProfile profile = lune::speed_profile(*scene_, g);
     const double spin = current_spin();
-    std::vector<double> means(bins, 0.0);
-    for (std::size_t b = 0; b < bins; ++b) {
-      means[b] = count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0;
-    }
-    if (watch_ &&
-        watch_->observe_profile(sim_->time(), sim_->time() - d_.stage_start_time, spin, means, g)) {
+    const double run_time = sim_->time() - d_.stage_start_time;
+    if (watch_ && watch_->observe_profile(sim_->time(), run_time, spin, profile.mean, g)) {
       const auto& onset = watch_->onset();
       event(sim_->steps_taken(), sim_->time(), "failure_onset", onset);
       if (c_.run.spin_up && c_.run.stop_on_onset && d_.frozen_at < 0.0 &&
-          protocol().raising(sim_->time() - d_.stage_start_time)) {
+          protocol().raising(run_time)) {
         spin_->freeze(sim_->time());
         d_.frozen_at = spin_->frozen_at();
         event(sim_->steps_taken(), sim_->time(), "spin_up_stopped",
@@ -502,13 +466,8 @@ class Driver {
           onset["speed_m_s"].get<double>(), onset["noise_m_s"].get<double>(),
           1e3 * onset["largest_displacement_m"].get<double>()));
     }
-    for (std::size_t b = 0; b < bins; ++b) {
-      logs_.profile->append(fmt::format(
-          "{},{:.9g},{:.9g},{:.9g},{:.6g},{:.0f},{:.0f},{},{:.9g}\n", sim_->steps_taken(),
-          sim_->time(), sim_->time() - d_.stage_start_time, spin, spin / c_.run.critical_spin,
-          -90.0 + 3.0 * static_cast<double>(b), -87.0 + 3.0 * static_cast<double>(b), count[b],
-          count[b] ? sum[b] / static_cast<double>(count[b]) : 0.0));
-    }
+    logs_.profile->append(speed_profile_rows(profile, sim_->steps_taken(), sim_->time(), run_time,
+                                             spin, c_.run.critical_spin));
   }
 
   // ---- grains leaving ---------------------------------------------------------------------------
@@ -524,17 +483,12 @@ class Driver {
     require_healthy();
     const state::ParticleState gone = sim_->remove_grains(leaving);
     for (std::size_t i = 0; i < gone.owned; ++i) {
-      const Vec3 &x = gone.position[i], &v = gone.velocity[i], &w = gone.angular_velocity[i];
-      const double lat = radians_to_degrees(scene_->latitude(x));
-      logs_.lost->append(fmt::format(
-          "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-          "{:.17g},{:.17g},{:.9g},{}\n",
-          sim_->steps_taken(), sim_->time(), gone.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y,
-          w.z, gone.radius[i], gone.mass[i], lat, gone.tag[i]));
+      const double lat = radians_to_degrees(scene_->latitude(gone.position[i]));
+      logs_.lost->append(lost_grain_row(sim_->steps_taken(), sim_->time(), gone, i, lat));
       ++d_.lost;
       (lat >= 0.0 ? d_.lost_mass_north : d_.lost_mass_south) += gone.mass[i];
       event(sim_->steps_taken(), sim_->time(), "grain_lost",
-            {{"id", gone.id[i]}, {"latitude_deg", lat}, {"speed_m_s", norm(v)}});
+            {{"id", gone.id[i]}, {"latitude_deg", lat}, {"speed_m_s", norm(gone.velocity[i])}});
     }
   }
 
@@ -624,13 +578,8 @@ class Driver {
     fs::create_directories(dir);
     io::write_checkpoint(dir / fmt::format("checkpoint_{:012d}.ckpt", s.steps), s, attachments);
     last_checkpoint_wall_ = now;
-    // Keep the newest few; the older ones go only once the new one is safely written.
-    std::vector<fs::path> all;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.path().extension() == ".ckpt") all.push_back(entry.path());
-    }
-    std::sort(all.begin(), all.end());
-    for (std::size_t k = 0; k + c_.output.keep_checkpoints < all.size(); ++k) fs::remove(all[k]);
+    // The older ones go only once the new one is safely written.
+    keep_newest_checkpoints(dir, c_.output.keep_checkpoints);
   }
 
   void write_settled(const sim::Snapshot& s) {
@@ -677,30 +626,11 @@ class Driver {
     // summary.json says the run has finished: it comes after every other output, and the
     // manifest's completion mark after it.
     flush_logs();
-    io::write_file_atomically(out_ / "stages.csv", stages_csv());
+    io::write_file_atomically(out_ / "stages.csv", stages_csv(d_.stages_done));
     io::write_file_atomically(out_ / "summary.json", summary.dump(2) + "\n");
     folder_->complete();
     progress_.message(fmt::format("done: {:.6g} s simulated in {:.1f} s wall; outputs in {}",
                                   s.time, total_wall, out_.string()));
-  }
-
-  static json bed_json(const BedMeasures& m) {
-    return {{"thickness_m", m.thickness},
-            {"packing", m.packing},
-            {"surface_range_m", m.surface_range},
-            {"max_wall_overlap_m", m.max_wall_overlap},
-            {"grains_outside", m.outside}};
-  }
-
-  std::string stages_csv() const {
-    std::string out = "stage,gravity_m_s2,time_step_s,steps,simulated_s,wall_s,end\n";
-    for (const auto& s : d_.stages_done) {
-      out += fmt::format("{},{:.6g},{:.6g},{},{:.6g},{:.3f},{}\n", s["stage"].get<std::string>(),
-                         s["gravity_m_s2"].get<double>(), s["time_step_s"].get<double>(),
-                         s["steps"].get<std::uint64_t>(), s["simulated_s"].get<double>(),
-                         s["wall_s"].get<double>(), s["end"].get<std::string>());
-    }
-    return out;
   }
 
   // ---- start-up -----------------------------------------------------------------------------
@@ -780,13 +710,6 @@ class Driver {
 
 }  // namespace
 
-const std::vector<std::string>& resumable_config_changes() {
-  static const std::vector<std::string> keys{
-      "run.duration", "output.snapshot_interval", "output.checkpoint_interval",
-      "output.checkpoint_wall_interval", "output.keep_checkpoints"};
-  return keys;
-}
-
 DriverResult start_lune_run(const LuneConfig& config, const fs::path& out,
                             const DriverOptions& options) {
   // The run uses the config as read back from its resolved file, so a resume (which reads that
@@ -844,14 +767,8 @@ DriverResult resume_lune_run(const fs::path& out, const DriverOptions& options) 
        {folder.path(), folder.path() / "checkpoints", folder.path() / "snapshots"}) {
     io::remove_stale_temporaries(dir);
   }
-  std::vector<fs::path> checkpoints;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(folder.path() / "checkpoints", error)) {
-    if (entry.path().extension() == ".ckpt") checkpoints.push_back(entry.path());
-  }
-  std::sort(checkpoints.rbegin(), checkpoints.rend());
   std::vector<std::string> refusals;
-  for (const auto& file : checkpoints) {
+  for (const auto& file : checkpoints_newest_first(folder.path() / "checkpoints")) {
     // Any fault of a checkpoint (not a regular file, truncated, corrupted, another run's, a
     // config edited since) refuses that one by name; an older one may do.
     io::Checkpoint checkpoint;

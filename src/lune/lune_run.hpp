@@ -9,6 +9,7 @@
 
 #include "lune/lune_config.hpp"
 #include "lune/lune_folder.hpp"
+#include "lune/resume_rules.hpp"
 #include "lune/stage_plan.hpp"
 
 // The protocol of a lune run as a list of stages (the paper's settling, then the run at spin),
@@ -65,10 +66,6 @@ struct DriverOptions {
   /// checkpoints and stops the run (DriverResult::stopped), as a signal does.
   std::function<bool(const LuneProgress&)> on_progress;
 };
-
-/// The keys a resume with accept_config_change may find edited: how long the run goes and how
-/// often it writes, never its physics.
-const std::vector<std::string>& resumable_config_changes();
 
 enum class DriverResult { finished, stopped };
 
