@@ -1,6 +1,7 @@
 add_executable(regolith
   main.cpp
   command_output.cpp
+  contact_models_command.cpp
   figures_command.cpp
   install_paths.cpp
   lune_cases.cpp

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "contact_models_command.hpp"
 #include "core/build_info.hpp"
 #include "core/input_error.hpp"
 #include "figures_command.hpp"
@@ -18,8 +19,8 @@
 #include "reproduce_command.hpp"
 #include "run_command.hpp"
 #include "run_record.hpp"
-#include "sim/health_check.hpp"
 #include "shape_commands.hpp"
+#include "sim/health_check.hpp"
 #include "theory_commands.hpp"
 
 namespace {
@@ -82,6 +83,7 @@ int main(int argc, char** argv) {
   const auto data = regolith::app::find_data_dir();
   regolith::app::add_theory_commands(
       app, data.empty() ? std::string() : (data / "lcdb" / "lcdb_spin_diameter.csv").string());
+  regolith::app::add_contact_models_command(app);
   regolith::app::add_figures_command(app);
   regolith::app::add_run_command(app);
   regolith::app::add_lune_commands(app);

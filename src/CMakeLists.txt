@@ -68,6 +68,7 @@ add_library(regolith_contact
   contact/batch_gather.cpp
   contact/contact_parameters.cpp
   contact/normal_damping.cpp
+  contact/sub_models.cpp
 )
 target_link_libraries(regolith_contact PUBLIC regolith_core PRIVATE regolith_warnings)
 

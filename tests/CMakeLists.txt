@@ -46,6 +46,7 @@ add_executable(regolith_physics_tests
   physics/test_rolling_resistance.cpp
   physics/test_sphere_run.cpp
   physics/test_sphere_scenario.cpp
+  physics/test_sub_models.cpp
   physics/test_reorder.cpp
   physics/test_run_loop.cpp
   physics/test_threads.cpp
@@ -56,6 +57,7 @@ add_executable(regolith_physics_tests
   physics/test_walls.cpp
 )
 target_include_directories(regolith_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
+target_compile_definitions(regolith_physics_tests PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(regolith_physics_tests PRIVATE regolith_dem_io regolith_scenario regolith_lune GTest::gtest_main OpenMP::OpenMP_CXX regolith_warnings)
 gtest_discover_tests(regolith_physics_tests PROPERTIES LABELS "physics" DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,7 @@
 and leave nothing behind."""
 
 import csv
+import json
 import math
 import os
 import pathlib
@@ -247,3 +248,20 @@ def test_the_jkr_example_catches_its_grains_at_the_zero_load_overlap(cli, tmp_pa
     assert float(rows[-1]["dissipated_adhesion_j"]) == pytest.approx(forming, rel=5e-2)
     total = [float(r["total_j"]) for r in rows]
     assert max(total) - min(total) < 5e-2 * forming
+
+
+def test_contact_models_lists_every_sub_model_with_its_keys_and_citation(cli):
+    proc = subprocess.run([str(cli), "contact-models", "--json"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    models = json.loads(proc.stdout)
+    names = {(m["family"], m["name"]) for m in models}
+    assert {("normal", "hertz"), ("cohesion", "tensile_pull"), ("cohesion", "dmt"),
+            ("cohesion", "jkr"), ("damping", "linear_dashpot"),
+            ("tangential", "spring_coulomb"), ("rolling", "rolling_spring")} <= names
+    families = [m["family"] for m in models]
+    assert families == sorted(families, key=["normal", "damping", "cohesion", "tangential",
+                                             "rolling"].index)
+    for m in models:
+        assert m["parameters"] and m["ledger"] and len(m["citation"]) > 10, m
+    text = subprocess.run([str(cli), "contact-models"], capture_output=True, text=True).stdout
+    assert "Johnson, Kendall & Roberts (1971)" in text and "limit_force" in text

@@ -6,10 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "contact/cohesion.hpp"
 #include "contact/hertz.hpp"
-#include "contact/jkr_adhesion.hpp"
-#include "core/constants.hpp"
+#include "contact/sub_models.hpp"
 #include "core/input_error.hpp"
 
 namespace regolith::sim {
@@ -43,46 +41,21 @@ TimeStepChoice choose_time_step(const state::ParticleState& state,
     e_wall = std::max(e_wall, contact::effective_modulus(a.youngs_modulus, a.poisson_ratio,
                                                          wall.youngs_modulus, wall.poisson_ratio));
   }
-  const double kn =
+  contact::StepScales scales;
+  scales.radius = r;
+  scales.mass = m;
+  scales.effective_radius = r_eff;
+  scales.effective_mass = m_eff;
+  scales.normal_stiffness =
       p.normal_stiffness > 0.0 ? p.normal_stiffness : contact::hertz_stiffness(e_star, r_eff);
   // Express the Hertz time through k_n so it also holds when k_n is given directly:
   // E* = 3 k_n / (4 sqrt(R*)).
-  const double e_from_kn = 3.0 * kn / (4.0 * std::sqrt(r_eff));
-  struct Limit {
-    double period;
-    std::string what;
-  };
-  std::vector<Limit> limits;
-  limits.push_back(
-      {2.87 * std::pow(m_eff * m_eff / (r_eff * e_from_kn * e_from_kn * max_impact_speed), 0.2),
-       fmt::format("Hertz contact time at {} m/s", max_impact_speed)});
-  if (p.jkr()) {
-    // At rest a JKR contact has the contact radius a0 of zero load, where its tangent stiffness
-    // is (6/5) E* a0, below Hertz's 2 E* a0 at the same radius: the Hertz period at the overlap
-    // a0^2 / R* is the shorter one. (Near rupture the stiffness grows without bound, as the
-    // contact snaps apart.)
-    const double a0 =
-        contact::jkr_rest_contact_radius(r_eff, contact::jkr_length(p.surface_energy, e_from_kn));
-    const double xi0 = a0 * a0 / r_eff;
-    limits.push_back({contact::loaded_contact_period(kn, contact::hertz_force(xi0, kn), m_eff),
-                      fmt::format("JKR contact at rest (contact radius {:.3g} m)", a0)});
-  }
-  const double f_c =
-      p.jkr() ? 0.0 : contact::cohesive_pull(r, r, 0.5 * r, p.tensile_strength, p.surface_energy);
-  if (f_c > 0.0) {
-    limits.push_back({contact::loaded_contact_period(kn, f_c, m_eff),
-                      fmt::format("cohesive contact at rest (overlap {:.3g} m)",
-                                  std::pow(f_c / kn, 2.0 / 3.0))});
-  }
-  if (p.tangential_stiffness > 0.0) {
-    // The contact point moves with translation and spin: for solid spheres its effective mass
-    // is 2/7 of m* (1/m + r^2/I = 7/(2m) per grain).
-    limits.push_back(
-        {2.0 * pi * std::sqrt(2.0 / 7.0 * m_eff / p.tangential_stiffness), "tangential spring"});
-  }
-  if (p.rolling_stiffness > 0.0) {
-    const double inertia_eff = 0.5 * 0.4 * m * r * r;
-    limits.push_back({2.0 * pi * std::sqrt(inertia_eff / p.rolling_stiffness), "rolling spring"});
+  scales.effective_modulus = 3.0 * scales.normal_stiffness / (4.0 * std::sqrt(r_eff));
+  scales.max_impact_speed = max_impact_speed;
+  std::vector<contact::StepLimit> limits;
+  for (const contact::SubModel* model : contact::active_sub_models(p)) {
+    if (!model->step_limit) continue;
+    if (auto limit = model->step_limit(p, scales)) limits.push_back(std::move(*limit));
   }
   {
     const double kw =
@@ -91,9 +64,9 @@ TimeStepChoice choose_time_step(const state::ParticleState& state,
     limits.push_back({2.87 * std::pow(m * m / (r * e_w * e_w * max_impact_speed), 0.2),
                       fmt::format("grain-wall Hertz contact time at {} m/s", max_impact_speed)});
   }
-  const auto shortest =
-      std::min_element(limits.begin(), limits.end(),
-                       [](const Limit& a, const Limit& b) { return a.period < b.period; });
+  const auto shortest = std::min_element(
+      limits.begin(), limits.end(),
+      [](const contact::StepLimit& a, const contact::StepLimit& b) { return a.period < b.period; });
   const double dt = shortest->period / steps_per_period;
   return {dt, fmt::format("{:.4g} s = 1/{:g} of the {} ({:.4g} s)", dt, steps_per_period,
                           shortest->what, shortest->period)};
