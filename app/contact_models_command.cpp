@@ -1,6 +1,7 @@
 #include "contact_models_command.hpp"
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -11,6 +12,17 @@
 namespace regolith::app {
 
 namespace {
+
+nlohmann::json history_json(const contact::SubModel& m) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (const auto& h : m.history) {
+    parts.push_back({{"what", h.what},
+                     {"unit", h.unit},
+                     {"doubles", h.doubles},
+                     {"odd_under_exchange", h.odd_under_exchange}});
+  }
+  return parts;
+}
 
 // By family, in the order a contact's force is built (normal, damping, cohesion, tangential,
 // rolling).
@@ -32,6 +44,7 @@ void print_models(bool as_json) {
                      {"force", m.summary},
                      {"parameters", m.parameters},
                      {"ledger", m.ledger},
+                     {"history", history_json(m)},
                      {"time_step_limit", m.step_limit != nullptr},
                      {"citation", m.citation}});
     }
@@ -40,9 +53,12 @@ void print_models(bool as_json) {
   }
   for (const auto* model : by_family()) {
     const auto& m = *model;
-    fmt::print("{} / {}: {}\n  keys: {}\n  ledger: {}\n  {}\n", contact::family_name(m.family),
-               m.name, m.summary, fmt::join(m.parameters, ", "), fmt::join(m.ledger, ", "),
-               m.citation);
+    std::vector<std::string> history;
+    for (const auto& h : m.history) history.push_back(fmt::format("{} [{}]", h.what, h.unit));
+    fmt::print("{} / {}: {}\n  keys: {}\n  ledger: {}\n  history: {}\n  {}\n",
+               contact::family_name(m.family), m.name, m.summary, fmt::join(m.parameters, ", "),
+               fmt::join(m.ledger, ", "),
+               history.empty() ? "none" : fmt::format("{}", fmt::join(history, ", ")), m.citation);
   }
   fmt::print("the law: {} (how the sub-models are put together; docs/dem.md)\n",
              fmt::join(contact::law_parameters(), ", "));

@@ -9,7 +9,8 @@
 // The contact law's sub-models as one catalogue: for each, its family (normal, damping,
 // cohesion, tangential, rolling), its name, the ContactParameters keys it owns (as a scene or a
 // config names them), the energy ledger's entries it books (energy.csv's columns, less "_j"),
-// when a ContactParameters turns it on, its time-step limit and its citation. The time step
+// its part of the contact history (and how that flips with the pair's order), when a
+// ContactParameters turns it on, its time-step limit and its citation. The time step
 // (sim/time_step.cpp) is the shortest limit of the sub-models a law has on; the contact table's
 // reader and writer (io/contact_table.cpp) and docs/dem.md are held to the keys by tests.
 //
@@ -39,6 +40,17 @@ struct StepLimit {
   std::string what;
 };
 
+/// A part of what a contact keeps between steps (contact_history.hpp, and JKR's slice of its own
+/// beside it, NeighborList::contact_radii).
+struct HistoryPart {
+  const char* what;
+  const char* unit;
+  int doubles;
+  /// Negated when the neighbour list stores the pair the other way round (a vector from one
+  /// grain's side); an even part (a power, a radius) is kept as it is.
+  bool odd_under_exchange;
+};
+
 struct SubModel {
   Family family;
   const char* name;
@@ -46,6 +58,7 @@ struct SubModel {
   const char* citation;                 ///< where the model comes from
   std::vector<const char*> parameters;  ///< the ContactParameters keys it owns
   std::vector<const char*> ledger;      ///< the ledger entries it books
+  std::vector<HistoryPart> history;     ///< what it keeps between steps
   bool (*active)(const ContactParameters&);
   /// Its time-step limit, or none (nullptr: it never has one).
   std::optional<StepLimit> (*step_limit)(const ContactParameters&, const StepScales&);

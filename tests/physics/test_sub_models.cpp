@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "contact/contact_history.hpp"
 #include "contact/sub_models.hpp"
 #include "io/contact_table.hpp"
 #include "sim/time_step.hpp"
@@ -74,6 +75,30 @@ TEST(SubModels, ALawTurnsOnOneOfEachFamilyAndItsCohesions) {
     EXPECT_GT(std::string(m.citation).size(), 10u) << m.name;
     EXPECT_FALSE(m.ledger.empty()) << m.name;
   }
+}
+
+// The history parts of a law's sub-models are its contact's history: the eight doubles of
+// ContactHistory for every law (the springs odd under exchange, the powers even, as the
+// neighbour list flips them), and JKR's contact radius beside them.
+TEST(SubModels, TheirHistoryPartsAreTheContactsHistory) {
+  auto doubles = [](const contact::ContactParameters& p, bool odd) {
+    int n = 0;
+    for (const auto* m : contact::active_sub_models(p)) {
+      if (m->name == std::string("jkr")) continue;  // its own slice
+      for (const auto& part : m->history) n += part.odd_under_exchange == odd ? part.doubles : 0;
+    }
+    return n;
+  };
+  for (const auto& p : {contact::ContactParameters{}, everything_on()}) {
+    EXPECT_EQ(doubles(p, true) + doubles(p, false),
+              static_cast<int>(sizeof(contact::ContactHistory) / sizeof(double)));
+    EXPECT_EQ(doubles(p, true), 6);  // tangential and rolling: the two Vec3 of ContactHistory
+  }
+  const auto* jkr = contact::active_sub_models(everything_on())[1];
+  ASSERT_EQ(jkr->name, std::string("jkr"));
+  ASSERT_EQ(jkr->history.size(), 1u);
+  EXPECT_EQ(jkr->history[0].doubles, 1);
+  EXPECT_FALSE(jkr->history[0].odd_under_exchange);
 }
 
 // The step is the shortest of the active sub-models' limits and the wall's: a stiff
