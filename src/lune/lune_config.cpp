@@ -147,7 +147,19 @@ LuneConfig read(const toml::table& root, const std::string& source,
   }
   c.grains.seed = count(grains, "seed", c.grains.seed, 0);
   grains.finish();
-  if (c.grains.count == 0) c.grains.count = sphere_fill_count(c.body, c.grains);
+  if (c.grains.count == 0) {
+    // Far past what memory holds (some 300 bytes a grain with its contacts): refused by name
+    // before the count is converted.
+    const double fill = sphere_fill_volume(c.body) / c.grains.mean_volume();
+    if (!(fill <= 1e8)) {
+      throw InputError(fmt::format(
+          "{}: filling body.regolith_thickness = {} m on a core of {} m takes {:.3g} grains of "
+          "these sizes (more than 1e8): give grains.count, larger grains or a thinner shell",
+          at(grains, "count"), format_number(c.body.regolith_thickness),
+          format_number(c.body.core_radius), fill));
+    }
+    c.grains.count = sphere_fill_count(c.body, c.grains);
+  }
   if (c.grains.diameter_max > 0.5 * c.body.regolith_thickness) {
     throw InputError(fmt::format(
         "{}: grains.diameter_max = {} m is more than half the regolith layer "

@@ -35,7 +35,8 @@ void keep_newest_checkpoints(const fs::path& dir, std::size_t keep) {
   for (std::size_t k = keep; k < all.size(); ++k) fs::remove(all[k]);
 }
 
-// The names a lune run writes (the manifest's list): an --overwrite removes these and nothing else.
+// The names a run of the driver writes (the manifest's list): an --overwrite removes these and
+// nothing else.
 const std::vector<std::string>& lune_output_names() {
   static const std::vector<std::string> names{"config.resolved.toml",
                                               "energy.csv",

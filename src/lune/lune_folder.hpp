@@ -11,7 +11,7 @@
 
 namespace regolith::lune {
 
-/// The names (and patterns) a lune run writes, as its manifest lists them.
+/// The names (and patterns) a run of the driver writes (any scenario), as its manifest lists them.
 const std::vector<std::string>& lune_output_names();
 
 /// Whether `out/checkpoints` holds a checkpoint.

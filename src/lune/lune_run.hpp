@@ -12,12 +12,13 @@
 #include "lune/resume_rules.hpp"
 #include "lune/stage_plan.hpp"
 
-// The protocol of a lune run as a list of stages (the paper's settling, then the run at spin),
-// and the driver that carries the grains through them: it writes the outputs, checkpoints,
-// reports progress and resumes an interrupted run bit for bit.
+// The protocol of a run as a list of stages (the paper's settling, then the run at spin), and
+// the one driver that carries the grains of any scenario (config.scenario: the lune, the full
+// sphere; scenario.hpp) through them: it writes the outputs, checkpoints, reports progress and
+// resumes an interrupted run bit for bit.
 //
 // Output folder:
-//   regolith-output.json  the manifest: a lune output, its run id, the files it writes
+//   regolith-output.json  the manifest: its kind (the scenario's name), run id, the files it writes
 //   config.resolved.toml  every setting, defaults included (a resume reads this one)
 //   energy.csv            the ledger every output.energy_every steps, with step and stage
 //   events.jsonl          stage starts and ends, warnings, grains lost, checkpoints, resumes
@@ -70,7 +71,7 @@ struct DriverOptions {
 enum class DriverResult { finished, stopped };
 
 /// Starts a new run of `config` in `out`: a new or empty folder, or (with options.overwrite) one
-/// holding an earlier lune output, whose files are removed first.
+/// holding an earlier output of the same scenario, whose files are removed first.
 DriverResult start_lune_run(const LuneConfig& config, const std::filesystem::path& out,
                             const DriverOptions& options);
 

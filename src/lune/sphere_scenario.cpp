@@ -29,11 +29,14 @@ Vec3 unit(const Vec3& x) {
 
 }  // namespace
 
-std::size_t sphere_fill_count(const BodyConfig& body, const GrainsConfig& grains) {
+double sphere_fill_volume(const BodyConfig& body) {
   const double r1 = body.core_radius, r2 = body.surface_radius();
-  const double shell = 4.0 / 3.0 * pi * (r2 * r2 * r2 - r1 * r1 * r1);
+  return body.filling_fraction * 4.0 / 3.0 * pi * (r2 * r2 * r2 - r1 * r1 * r1);
+}
+
+std::size_t sphere_fill_count(const BodyConfig& body, const GrainsConfig& grains) {
   return static_cast<std::size_t>(
-      std::max(1.0, std::round(body.filling_fraction * shell / grains.mean_volume())));
+      std::max(1.0, std::round(sphere_fill_volume(body) / grains.mean_volume())));
 }
 
 std::string SphereScenario::describe() const {

@@ -40,8 +40,12 @@ class SphereScenario final : public Scenario {
   const LuneConfig& c_;
 };
 
-/// The number of grains of the config's sizes that fill a shell of body.regolith_thickness on
-/// the core at body.filling_fraction (grains.count's default on a sphere).
+/// [m^3] the solid volume of a shell of body.regolith_thickness on the core at
+/// body.filling_fraction.
+double sphere_fill_volume(const BodyConfig& body);
+
+/// The number of grains of the config's sizes that fill it (grains.count's default on a
+/// sphere); the caller keeps it within what a size_t holds.
 std::size_t sphere_fill_count(const BodyConfig& body, const GrainsConfig& grains);
 
 }  // namespace regolith::lune

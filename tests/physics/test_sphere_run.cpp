@@ -137,6 +137,12 @@ TEST(SphereConfig, TheCountFillsTheShellAndWrongKeysAreRefused) {
     EXPECT_NE(std::string(e.what()).find("lune, sphere"), std::string::npos) << e.what();
   }
   try {
+    config_of("scenario = \"sphere\"\n[body]\ncore_radius = 1e5\nregolith_thickness = 100.0\n");
+    ADD_FAILURE() << "a shell of 1e17 grains was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grains.count"), std::string::npos) << e.what();
+  }
+  try {
     config_of(std::string(small_sphere) + "[lune]\nwidth_angle_deg = 10.0\n");
     ADD_FAILURE() << "a lune width on a sphere was accepted";
   } catch (const InputError& e) {
