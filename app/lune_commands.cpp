@@ -257,14 +257,16 @@ void add_lune_command(CLI::App& app, const char* name, const char* description, 
   auto o = std::make_shared<LuneOptions>();
   CLI::App* cmd = app.add_subcommand(name, description);
   add_threads_option(*cmd);
-  cmd->add_option("config", o->config, "Lune config (TOML); see examples/lune/ and docs/lune.md")
+  cmd->add_option("config", o->config,
+                  "Run config (TOML); see examples/lune/, examples/sphere/ and docs/lune.md")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out,
-                  "Output folder: new, empty, or an earlier lune output (with --overwrite)");
+                  "Output folder: new, empty, or an earlier output of this scenario (with "
+                  "--overwrite)");
   cmd->add_option("--resume", o->resume, "Continue the interrupted run in this folder")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--overwrite", o->overwrite,
-                "Replace the earlier lune output in --out (only the files it wrote)");
+                "Replace the earlier output in --out (only the files it wrote)");
   cmd->add_flag("--accept-config-change", o->accept_config_change,
                 fmt::format("With --resume: continue although config.resolved.toml was edited "
                             "since the checkpoint, if only {} changed (recorded in events.jsonl)",
@@ -284,13 +286,16 @@ void add_lune_command(CLI::App& app, const char* name, const char* description, 
 }  // namespace
 
 void add_lune_commands(CLI::App& app) {
-  add_lune_command(app, "settle",
-                   "Settle a regolith bed on a lune of the body as the paper does (HCP lattice, "
-                   "closing walls, staged gravity cuts with drag and lid) and save it for reuse",
-                   false);
+  add_lune_command(
+      app, "settle",
+      "Settle a regolith bed as the paper does (a lattice, staged gravity cuts with "
+      "drag and lid; on a lune of the body, closing side walls; scenario = \"sphere\": "
+      "a shell on the whole body) and save it for reuse",
+      false);
   add_lune_command(app, "simulate",
-                   "Run a lune: settle (or start from run.settled) and hold at the configured spin "
-                   "with shell gravity and rotating-frame forces; checkpoints, --resume",
+                   "Run a lune (or, with scenario = \"sphere\", the whole body): settle (or start "
+                   "from run.settled), then hold or spin up with shell gravity and rotating-frame "
+                   "forces; checkpoints, --resume",
                    true);
   add_calibrate_command(app);
 }
