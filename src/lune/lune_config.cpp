@@ -108,20 +108,9 @@ std::vector<double> default_gravity_stages(const BodyConfig& body) {
   return stages;
 }
 
-LuneConfig read(const toml::table& root, const std::string& source,
-                const std::filesystem::path& base) {
-  LuneConfig c;
-  c.source = source;
-  c.base_directory = base;
-  TomlReader top(root, "", source);
-  c.scenario = top.string("scenario", c.scenario);
-  const auto& names = scenario_names();
-  if (std::find(names.begin(), names.end(), c.scenario) == names.end()) {
-    throw InputError(fmt::format("{} = \"{}\": not a scenario (one of {})", at(top, "scenario"),
-                                 c.scenario, fmt::join(names, ", ")));
-  }
-  const bool sphere = c.scenario == "sphere";
-
+// Each reads its table of `top` into `c` and checks it; the order is the file's, so that an
+// error names the first bad key a reader meets.
+void read_body(TomlReader& top, LuneConfig& c) {
   TomlReader body = top.table("body");
   c.body.core_radius = positive(body, "core_radius", c.body.core_radius, "m");
   c.body.regolith_thickness = positive(body, "regolith_thickness", c.body.regolith_thickness, "m");
@@ -134,7 +123,10 @@ LuneConfig read(const toml::table& root, const std::string& source,
   c.body.filling_fraction = body.number("filling_fraction", c.body.filling_fraction);
   require_open_interval(at(body, "filling_fraction"), c.body.filling_fraction, 0.0, 1.0);
   body.finish();
+}
 
+void read_grains(TomlReader& top, LuneConfig& c) {
+  const bool sphere = c.scenario == "sphere";
   TomlReader grains = top.table("grains");
   // On a sphere nothing else adapts to the layer (the lune's width angle does): 0, the default
   // there, fills it.
@@ -164,9 +156,12 @@ LuneConfig read(const toml::table& root, const std::string& source,
     throw InputError(fmt::format(
         "{}: grains.diameter_max = {} m is more than half the regolith layer "
         "(body.regolith_thickness = {} m): the layer would be one grain thick",
-        source, format_number(c.grains.diameter_max), format_number(c.body.regolith_thickness)));
+        c.source, format_number(c.grains.diameter_max), format_number(c.body.regolith_thickness)));
   }
+}
 
+void read_lune(TomlReader& top, LuneConfig& c) {
+  const bool sphere = c.scenario == "sphere";
   TomlReader lune = top.table("lune");
   if (sphere && lune.has("width_angle_deg")) {
     throw InputError(fmt::format("{}: the lune's width; scenario = \"sphere\" has none",
@@ -183,7 +178,7 @@ LuneConfig read(const toml::table& root, const std::string& source,
     throw InputError(fmt::format(
         "{}: {} grains cannot make a {} m layer on a core of radius {} m even with a lune of "
         "180 deg (they need d_lambda = {} deg): use fewer grains or a thicker layer",
-        source, c.grains.count, format_number(c.body.regolith_thickness),
+        c.source, c.grains.count, format_number(c.body.regolith_thickness),
         format_number(c.body.core_radius), format_number(radians_to_degrees(c.width_angle))));
   }
   const double equator_width = c.body.core_radius * c.width_angle;
@@ -191,10 +186,12 @@ LuneConfig read(const toml::table& root, const std::string& source,
     throw InputError(fmt::format(
         "{}: the lune is {} m wide at the equator (d_lambda = {} deg), less than one grain "
         "(grains.diameter_max = {} m): use more grains, a thinner layer or a smaller body",
-        source, format_number(equator_width), format_number(radians_to_degrees(c.width_angle)),
+        c.source, format_number(equator_width), format_number(radians_to_degrees(c.width_angle)),
         format_number(c.grains.diameter_max)));
   }
+}
 
+void read_settle(TomlReader& top, LuneConfig& c) {
   TomlReader settle = top.table("settle");
   auto& s = c.settle;
   TomlReader settle_contact = settle.table("contact");
@@ -240,35 +237,12 @@ LuneConfig read(const toml::table& root, const std::string& source,
   s.max_impact_speed_first = settle.number("max_impact_speed_first", 0.0);
   require_non_negative(at(settle, "max_impact_speed_first"), s.max_impact_speed_first, "m/s");
   settle.finish();
+}
 
-  TomlReader run = top.table("run");
+// theta for the critical spin: given, measured by regolith calibrate (run.calibration), or the
+// paper's 35 deg.
+void read_friction_angle(TomlReader& run, LuneConfig& c, const std::filesystem::path& base) {
   auto& r = c.run;
-  r.enabled = run.boolean("enabled", r.enabled);
-  r.settled = run.string("settled", "");
-  TomlReader run_contact = run.table("contact");
-  r.contact = io::read_contact_table(run_contact, run_contact_defaults());
-  run_contact.finish();
-  const bool bond_given = run.has("bond");
-  r.bond = run.number("bond", r.bond);
-  require_non_negative(at(run, "bond"), r.bond);
-  const double mean_radius = 0.5 * c.grains.mean_diameter();
-  if (bond_given) {
-    const double strength = scenario::tensile_strength_for_bond(
-        r.bond, mean_radius, c.body.grain_density, c.body.surface_gravity());
-    // A resolved config carries both; they must agree.
-    if (run_contact.has("tensile_strength") &&
-        std::abs(r.contact.tensile_strength - strength) > 1e-9 * strength) {
-      throw InputError(fmt::format(
-          "{}: run.bond = {} means tensile_strength = {} Pa, but run.contact.tensile_strength = "
-          "{} Pa: give one of them",
-          at(run, "bond"), format_number(r.bond), format_number(strength),
-          format_number(r.contact.tensile_strength)));
-    }
-    r.contact.tensile_strength = strength;
-  }
-  r.contact.validate(run_contact.where() + "run.contact.");
-  r.bond = scenario::dem_bond_number(r.contact.tensile_strength, mean_radius, c.body.grain_density,
-                                     c.body.surface_gravity());
   double theta_deg = run.number("friction_angle_deg", radians_to_degrees(r.friction_angle));
   r.friction_angle_source = run.string("friction_angle_source", "the paper's 35 deg");
   if (const std::string dir = run.string("calibration", ""); !dir.empty()) {
@@ -298,6 +272,38 @@ LuneConfig read(const toml::table& root, const std::string& source,
   require_open_interval(at(run, "friction_angle_deg"), theta_deg, 0.0, 90.0, "deg");
   r.friction_angle = degrees_to_radians(theta_deg);
   r.critical_spin = theory::first_failure(r.bond, r.friction_angle).spin;
+}
+
+void read_run(TomlReader& top, LuneConfig& c, const std::filesystem::path& base) {
+  TomlReader run = top.table("run");
+  auto& r = c.run;
+  r.enabled = run.boolean("enabled", r.enabled);
+  r.settled = run.string("settled", "");
+  TomlReader run_contact = run.table("contact");
+  r.contact = io::read_contact_table(run_contact, run_contact_defaults());
+  run_contact.finish();
+  const bool bond_given = run.has("bond");
+  r.bond = run.number("bond", r.bond);
+  require_non_negative(at(run, "bond"), r.bond);
+  const double mean_radius = 0.5 * c.grains.mean_diameter();
+  if (bond_given) {
+    const double strength = scenario::tensile_strength_for_bond(
+        r.bond, mean_radius, c.body.grain_density, c.body.surface_gravity());
+    // A resolved config carries both; they must agree.
+    if (run_contact.has("tensile_strength") &&
+        std::abs(r.contact.tensile_strength - strength) > 1e-9 * strength) {
+      throw InputError(fmt::format(
+          "{}: run.bond = {} means tensile_strength = {} Pa, but run.contact.tensile_strength = "
+          "{} Pa: give one of them",
+          at(run, "bond"), format_number(r.bond), format_number(strength),
+          format_number(r.contact.tensile_strength)));
+    }
+    r.contact.tensile_strength = strength;
+  }
+  r.contact.validate(run_contact.where() + "run.contact.");
+  r.bond = scenario::dem_bond_number(r.contact.tensile_strength, mean_radius, c.body.grain_density,
+                                     c.body.surface_gravity());
+  read_friction_angle(run, c, base);
   if (run.has("spin") && run.has("spin_over_critical")) {
     throw InputError(fmt::format("{}: give run.spin or run.spin_over_critical, not both",
                                  at(run, "spin_over_critical")));
@@ -357,7 +363,9 @@ LuneConfig read(const toml::table& root, const std::string& source,
                                  at(run, "steps_per_contact"), format_number(r.steps_per_contact)));
   }
   run.finish();
+}
 
+void read_output(TomlReader& top, LuneConfig& c) {
   TomlReader output = top.table("output");
   auto& o = c.output;
   o.snapshot_interval = positive(output, "snapshot_interval", o.snapshot_interval, "s");
@@ -368,6 +376,26 @@ LuneConfig read(const toml::table& root, const std::string& source,
       positive(output, "checkpoint_wall_interval", o.checkpoint_wall_interval, "s");
   o.keep_checkpoints = count(output, "keep_checkpoints", o.keep_checkpoints, 1);
   output.finish();
+}
+
+LuneConfig read(const toml::table& root, const std::string& source,
+                const std::filesystem::path& base) {
+  LuneConfig c;
+  c.source = source;
+  c.base_directory = base;
+  TomlReader top(root, "", source);
+  c.scenario = top.string("scenario", c.scenario);
+  const auto& names = scenario_names();
+  if (std::find(names.begin(), names.end(), c.scenario) == names.end()) {
+    throw InputError(fmt::format("{} = \"{}\": not a scenario (one of {})", at(top, "scenario"),
+                                 c.scenario, fmt::join(names, ", ")));
+  }
+  read_body(top, c);
+  read_grains(top, c);
+  read_lune(top, c);
+  read_settle(top, c);
+  read_run(top, c, base);
+  read_output(top, c);
   top.finish();
   return c;
 }
