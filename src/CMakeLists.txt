@@ -135,6 +135,7 @@ target_link_libraries(regolith_sphere PUBLIC regolith_scenario PRIVATE regolith_
 # lune, the full sphere: lune/scenario.hpp), the staged protocol and the one driver, the bed's
 # measures and the calibration beds.
 add_library(regolith_lune
+  lune/bed_measures.cpp
   lune/failure_watch.cpp
   lune/onset_criterion.cpp
   lune/lune_config.cpp

@@ -6,6 +6,8 @@
 
 #include "core/constants.hpp"
 #include "core/random.hpp"
+#include "lune/bed_measures.hpp"
+#include "lune/lune_scenario.hpp"
 
 namespace regolith::lune {
 
@@ -109,57 +111,7 @@ std::size_t tag_uppermost_layer(state::ParticleState& g) {
 }
 
 BedMeasures measure_bed(const state::ParticleState& g, const LuneConfig& c) {
-  BedMeasures m;
-  const scenario::LuneGeometry lune = c.lune();
-  const double r1 = lune.radius;
-  const double bin = 6.0 * pi / 180.0;
-  const std::size_t bins = 30;  // 6 deg each, pole to pole
-  std::vector<double> top(bins, 0.0);
-  std::vector<std::size_t> in_bin(bins, 0);
-  for (std::size_t i = 0; i < g.owned; ++i) {
-    const Vec3& x = g.position[i];
-    const double lat = lune.latitude(x.x);
-    const auto b = static_cast<std::size_t>(
-        std::clamp((lat + 0.5 * pi) / bin, 0.0, static_cast<double>(bins) - 1.0));
-    top[b] = std::max(top[b], x.z + g.radius[i]);
-    ++in_bin[b];
-    const double half = 0.5 * lune.width(x.x, x.z);
-    if (!g.fixed[i]) {  // the floor layer keeps the overlap it was fixed with
-      m.max_wall_overlap =
-          std::max({m.max_wall_overlap, std::abs(x.y) + g.radius[i] - half, g.radius[i] - x.z});
-    }
-    if (std::abs(x.y) > half || x.z < 0.0) ++m.outside;
-  }
-  std::vector<double> central;
-  for (std::size_t b = 0; b < bins; ++b) {
-    const double centre = -0.5 * pi + (static_cast<double>(b) + 0.5) * bin;
-    if (in_bin[b] == 0) continue;
-    if (std::abs(centre) < 60.0 * pi / 180.0) central.push_back(top[b]);
-  }
-  if (central.empty()) return m;
-  std::sort(central.begin(), central.end());
-  m.thickness = central[central.size() / 2];
-  m.surface_range = central.back() - central.front();
-  // Solid fraction of the interior, one largest diameter away from the floor and the top (whose
-  // wall layers are looser): the part of each sphere between the two planes (exact; a centre
-  // count would follow the layering of the grains), over the mapped lune's volume there.
-  const double z_lo = c.grains.diameter_max, z_hi = m.thickness - c.grains.diameter_max;
-  const double lat_max = 60.0 * pi / 180.0;
-  if (z_hi > z_lo) {
-    double solid = 0.0;
-    for (std::size_t i = 0; i < g.owned; ++i) {
-      const Vec3& x = g.position[i];
-      if (std::abs(lune.latitude(x.x)) >= lat_max) continue;
-      const double r = g.radius[i];
-      const double a = std::max(z_lo, x.z - r) - x.z, b = std::min(z_hi, x.z + r) - x.z;
-      if (b > a) solid += pi * (r * r * (b - a) - (b * b * b - a * a * a) / 3.0);
-    }
-    const auto column = [r1](double z) { return r1 * z + 0.5 * z * z; };  // integral of r dz
-    const double volume =
-        lune.width_angle * (column(z_hi) - column(z_lo)) * 2.0 * r1 * std::sin(lat_max);
-    m.packing = solid / volume;
-  }
-  return m;
+  return measure_bed(LuneScenario(c), g, c.grains.diameter_max);
 }
 
 }  // namespace regolith::lune

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lune/bed_measures.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/scenario.hpp"
 #include "state/particle_state.hpp"
@@ -31,6 +32,7 @@ std::size_t fix_floor_grains(state::ParticleState& grains, double tolerance);
 /// centre whose horizontal distance is below the sum of the radii. Returns how many.
 std::size_t tag_uppermost_layer(state::ParticleState& grains);
 
+/// The lune's bed measures (bed_measures.hpp, through LuneScenario).
 BedMeasures measure_bed(const state::ParticleState& grains, const LuneConfig& config);
 
 }  // namespace regolith::lune

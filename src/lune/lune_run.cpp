@@ -21,6 +21,7 @@
 #include "io/run_identity.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "lune/bed_measures.hpp"
 #include "lune/failure_watch.hpp"
 #include "lune/lune_folder.hpp"
 #include "lune/run_report.hpp"
@@ -585,7 +586,7 @@ class Driver {
   void write_settled(const sim::Snapshot& s) {
     io::write_checkpoint(out_ / "settled.ckpt", s, {{"config", resolved_toml(c_)}});
     io::write_grain_csv(out_ / "settled_grains.csv", s.grains, s.time);
-    const BedMeasures bed = scene_->measure_bed(s.grains);
+    const BedMeasures bed = measure_bed(*scene_, s.grains, c_.grains.diameter_max);
     d_.settled = bed_json(bed);
     progress_.message(fmt::format(
         "settled: layer {:.4g} m thick, packing {:.3f}, top flat within {:.3g} m, deepest wall "
@@ -612,7 +613,7 @@ class Driver {
                     {"stages", d_.stages_done}};
     scene_->describe(summary);
     if (!d_.settled.is_null()) summary["settled"] = d_.settled;
-    summary["final"] = bed_json(scene_->measure_bed(s.grains));
+    summary["final"] = bed_json(measure_bed(*scene_, s.grains, c_.grains.diameter_max));
     if (watch_) summary["failure"] = watch_->summary(s.grains, c_.output.profile_interval);
 
     summary["critical_spin"] = c_.run.critical_spin;

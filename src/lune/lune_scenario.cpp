@@ -71,8 +71,12 @@ std::size_t LuneScenario::tag_uppermost(state::ParticleState& grains) const {
   return tag_uppermost_layer(grains);
 }
 
-BedMeasures LuneScenario::measure_bed(const state::ParticleState& grains) const {
-  return lune::measure_bed(grains, c_);
+// The mapped lune's volume: d_lambda (R1 z + z^2 / 2) per unit of meridian length (the integral
+// of r dz), over the meridian's 2 R1 sin(max_latitude) between the latitudes.
+double LuneScenario::band_volume(double lo, double hi, double max_latitude) const {
+  const double r1 = lune_.radius;
+  const auto column = [r1](double z) { return r1 * z + 0.5 * z * z; };
+  return lune_.width_angle * (column(hi) - column(lo)) * 2.0 * r1 * std::sin(max_latitude);
 }
 
 }  // namespace regolith::lune

@@ -36,7 +36,7 @@ class LuneScenario final : public Scenario {
 
   std::size_t fix_floor(state::ParticleState& grains, double tolerance) const override;
   std::size_t tag_uppermost(state::ParticleState& grains) const override;
-  BedMeasures measure_bed(const state::ParticleState& grains) const override;
+  double band_volume(double lo, double hi, double max_latitude) const override;
 
  private:
   const LuneConfig& c_;

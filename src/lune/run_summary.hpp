@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lune/scenario.hpp"
+#include "lune/bed_measures.hpp"
 #include "state/particle_state.hpp"
 
 // Pieces of what a run writes once, whole (summary.json, stages.csv), and the row a lost grain

@@ -16,10 +16,10 @@
 
 // What a scenario (a body and its regolith) supplies to the one driver that carries any scenario
 // through the settling, spin-up and hold protocol (lune_run.hpp): its packing, the walls and
-// fields of each stage, the surface coordinates its diagnostics read (latitude, height, the
-// horizontal and upward speeds) and its bed's measures. The driver does everything else: the
-// stages' order and lengths, the time steps, the logs, snapshots, checkpoints and resume, the
-// failure watch, the lost grains, the summary.
+// fields of each stage, the surface coordinates its diagnostics and bed measures read (latitude,
+// height, the horizontal and upward speeds, the side walls' clearance, the bed's volume). The
+// driver does everything else: the stages' order and lengths, the time steps, the logs, snapshots,
+// checkpoints and resume, the failure watch, the lost grains, the summary.
 //
 // Two scenarios exist (`scenario` in the run's config): "lune", the paper's lune mapped to a box
 // (lune_scenario.hpp), and "sphere", the whole body in Cartesian coordinates about its centre
@@ -55,15 +55,6 @@ struct OrbitState {
   double latitude = 0.0;  ///< [rad]
 };
 
-struct BedMeasures {
-  double thickness = 0.0;      ///< [m] median of the bed's top over 6 deg bins, |lat| < 60 deg
-                               ///< (a bin's top: its highest grain top)
-  double surface_range = 0.0;  ///< [m] max - min of the bed's top over 6 deg bins, |lat| < 60 deg
-  double packing = 0.0;        ///< solid fraction, d_max < height < thickness - d_max, |lat| < 60
-  double max_wall_overlap = 0.0;  ///< [m] deepest reach of a free grain past a wall or the core
-  std::size_t outside = 0;        ///< grains whose centre is outside the bed's walls
-};
-
 class Scenario {
  public:
   virtual ~Scenario() = default;
@@ -97,7 +88,9 @@ class Scenario {
   virtual std::size_t fix_floor(state::ParticleState& grains, double tolerance) const = 0;
   /// Tags uppermost_layer the free grains no other free grain covers from above; how many.
   virtual std::size_t tag_uppermost(state::ParticleState& grains) const = 0;
-  virtual BedMeasures measure_bed(const state::ParticleState& grains) const = 0;
+  /// [m^3] the bed's volume between the heights lo and hi above the core, |latitude| below
+  /// max_latitude [rad] (bed_measures.hpp's packing).
+  virtual double band_volume(double lo, double hi, double max_latitude) const = 0;
 };
 
 /// The names `scenario` may take in a config.

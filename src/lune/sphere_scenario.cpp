@@ -183,51 +183,10 @@ std::size_t SphereScenario::tag_uppermost(state::ParticleState& g) const {
   return tagged;
 }
 
-BedMeasures SphereScenario::measure_bed(const state::ParticleState& g) const {
-  BedMeasures m;
-  const double r1 = c_.body.core_radius;
-  const double bin = 6.0 * pi / 180.0;
-  const std::size_t bins = 30;  // 6 deg each, pole to pole
-  std::vector<double> top(bins, 0.0);
-  std::vector<std::size_t> in_bin(bins, 0);
-  for (std::size_t i = 0; i < g.owned; ++i) {
-    const Vec3& x = g.position[i];
-    const double h = height(x);
-    const auto b = static_cast<std::size_t>(
-        std::clamp((latitude(x) + 0.5 * pi) / bin, 0.0, static_cast<double>(bins) - 1.0));
-    top[b] = std::max(top[b], h + g.radius[i]);
-    ++in_bin[b];
-    if (!g.fixed[i]) m.max_wall_overlap = std::max(m.max_wall_overlap, g.radius[i] - h);
-    if (h < 0.0) ++m.outside;
-  }
-  std::vector<double> central;
-  for (std::size_t b = 0; b < bins; ++b) {
-    const double centre_lat = -0.5 * pi + (static_cast<double>(b) + 0.5) * bin;
-    if (in_bin[b] > 0 && std::abs(centre_lat) < 60.0 * pi / 180.0) central.push_back(top[b]);
-  }
-  if (central.empty()) return m;
-  std::sort(central.begin(), central.end());
-  m.thickness = central[central.size() / 2];
-  m.surface_range = central.back() - central.front();
-  // Solid fraction between the heights d_max and thickness - d_max, |lat| < 60 deg: each
-  // grain's part between the two spheres taken as between two planes (the grains are small
-  // beside the core), over the shell's volume there.
-  const double z_lo = c_.grains.diameter_max, z_hi = m.thickness - c_.grains.diameter_max;
-  const double lat_max = 60.0 * pi / 180.0;
-  if (z_hi > z_lo) {
-    double solid = 0.0;
-    for (std::size_t i = 0; i < g.owned; ++i) {
-      const Vec3& x = g.position[i];
-      if (std::abs(latitude(x)) >= lat_max) continue;
-      const double r = g.radius[i], h = height(x);
-      const double a = std::max(z_lo, h - r) - h, b = std::min(z_hi, h + r) - h;
-      if (b > a) solid += pi * (r * r * (b - a) - (b * b * b - a * a * a) / 3.0);
-    }
-    const double lo = r1 + z_lo, hi = r1 + z_hi;
-    const double volume = 2.0 * pi * 2.0 * std::sin(lat_max) * (hi * hi * hi - lo * lo * lo) / 3.0;
-    m.packing = solid / volume;
-  }
-  return m;
+// The spherical shell between r1 + lo and r1 + hi, |latitude| < max_latitude.
+double SphereScenario::band_volume(double lo, double hi, double max_latitude) const {
+  const double a = c_.body.core_radius + lo, b = c_.body.core_radius + hi;
+  return 2.0 * pi * 2.0 * std::sin(max_latitude) * (b * b * b - a * a * a) / 3.0;
 }
 
 }  // namespace regolith::lune

@@ -12,6 +12,7 @@
 #include "core/constants.hpp"
 #include "core/input_error.hpp"
 #include "io/output_folder.hpp"
+#include "lune/bed_measures.hpp"
 #include "lune/lune_config.hpp"
 #include "lune/lune_run.hpp"
 #include "lune/scenario.hpp"
@@ -29,15 +30,12 @@ using lune::SphereScenario;
 // surface coordinates, its stages' fields against the theory, its bed's tags and measures, and
 // a run of it through the driver that stops, resumes and ends where an unbroken run ends.
 
-const char* const small_sphere = R"(
-scenario = "sphere"
-[body]
-core_radius = 0.1
-regolith_thickness = 0.045
-[grains]
-diameter_min = 0.018
-diameter_max = 0.022
-)";
+// A shell of 1.8-2.2 cm grains, 4.5 cm thick, on a core of `core_radius` [m].
+std::string sphere_config(double core_radius) {
+  return "scenario = \"sphere\"\n[body]\ncore_radius = " + std::to_string(core_radius) +
+         "\nregolith_thickness = 0.045\n[grains]\ndiameter_min = 0.018\ndiameter_max = 0.022\n";
+}
+const std::string small_sphere = sphere_config(0.1);
 
 lune::LuneConfig config_of(const std::string& text) {
   return lune::parse_lune_config(text, "test.toml", ".");
@@ -143,7 +141,7 @@ TEST(SphereConfig, TheCountFillsTheShellAndWrongKeysAreRefused) {
     EXPECT_NE(std::string(e.what()).find("grains.count"), std::string::npos) << e.what();
   }
   try {
-    config_of(std::string(small_sphere) + "[lune]\nwidth_angle_deg = 10.0\n");
+    config_of(small_sphere + "[lune]\nwidth_angle_deg = 10.0\n");
     ADD_FAILURE() << "a lune width on a sphere was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("lune.width_angle_deg"), std::string::npos) << e.what();
@@ -252,7 +250,7 @@ TEST(SphereScenarioBed, FloorTopAndMeasuresOfAKnownShell) {
   const auto sites = sphere::fibonacci_sphere(300, r1 + h);
   for (std::size_t i = 0; i < sites.size(); ++i)
     shell.add_grain(i, sites[i], {}, {}, r, 3200.0, false);
-  const lune::BedMeasures m = s.measure_bed(shell);
+  const lune::BedMeasures m = lune::measure_bed(s, shell, 2.0 * r);
   EXPECT_NEAR(m.thickness, h + r, 1e-15);
   EXPECT_NEAR(m.surface_range, 0.0, 1e-15);
   EXPECT_EQ(m.outside, 0u);
@@ -266,24 +264,14 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-// A small shell (some 500 grains) for the driver's runs.
-const char* const smaller_sphere = R"(
-scenario = "sphere"
-[body]
-core_radius = 0.06
-regolith_thickness = 0.045
-[grains]
-diameter_min = 0.018
-diameter_max = 0.022
-)";
-
 // Settle once, then run the spin-up twice from the settled bed: once straight through, once
 // stopped half way (a checkpoint) and resumed. The driver's resume is exact for any scenario:
 // the final grains agree to the bit.
 TEST(SphereRun, SettlesSpinsUpAndResumesBitForBit) {
   const fs::path dir = fs::temp_directory_path() / "regolith_sphere_run_test";
   fs::remove_all(dir);
-  const std::string base = std::string(smaller_sphere) + R"(
+  // A small shell (some 500 grains) for the driver's runs.
+  const std::string base = sphere_config(0.06) + R"(
 [settle]
 gravity_stages = [0.0981]
 flatten_stages = 0
