@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "core/constants.hpp"
@@ -268,7 +270,8 @@ std::string read_text(const fs::path& file) {
 // stopped half way (a checkpoint) and resumed. The driver's resume is exact for any scenario:
 // the final grains agree to the bit.
 TEST(SphereRun, SettlesSpinsUpAndResumesBitForBit) {
-  const fs::path dir = fs::temp_directory_path() / "regolith_sphere_run_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("regolith_sphere_run_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   // A small shell (some 500 grains) for the driver's runs.
   const std::string base = sphere_config(0.06) + R"(
