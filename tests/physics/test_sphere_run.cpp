@@ -279,6 +279,10 @@ TEST(SphereRun, SettlesSpinsUpAndResumesBitForBit) {
 gravity_stages = [0.0981]
 flatten_stages = 0
 min_stage_time = 2.0
+# A quicker settling than the default's (frictionless grains on a sphere take long to come to
+# rest): what is tested is the driver, not the bed's quality.
+kinetic_energy_threshold = 1e-4
+drag_time = 0.5
 [output]
 snapshot_interval = 2.0
 checkpoint_interval = 2.0
