@@ -12,10 +12,20 @@ namespace regolith::lune {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The checkpoints the driver writes (the manifest's "checkpoints/checkpoint_*.ckpt"): any other
+// file in the folder is a user's, never read nor removed.
+bool is_checkpoint(const fs::directory_entry& entry) {
+  return io::matches_recorded_name("checkpoint_*.ckpt", entry.path().filename().string());
+}
+
+}  // namespace
+
 bool has_checkpoint(const fs::path& out) {
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(out / "checkpoints", error)) {
-    if (entry.path().extension() == ".ckpt") return true;
+    if (is_checkpoint(entry)) return true;
   }
   return false;
 }
@@ -24,7 +34,7 @@ std::vector<fs::path> checkpoints_newest_first(const fs::path& dir) {
   std::vector<fs::path> found;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(dir, error)) {
-    if (entry.path().extension() == ".ckpt") found.push_back(entry.path());
+    if (is_checkpoint(entry)) found.push_back(entry.path());
   }
   std::sort(found.rbegin(), found.rend());
   return found;

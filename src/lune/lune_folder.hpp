@@ -14,11 +14,11 @@ namespace regolith::lune {
 /// The names (and patterns) a run of the driver writes (any scenario), as its manifest lists them.
 const std::vector<std::string>& lune_output_names();
 
-/// Whether `out/checkpoints` holds a checkpoint.
+/// Whether `out/checkpoints` holds a checkpoint of the driver's.
 bool has_checkpoint(const std::filesystem::path& out);
 
-/// The checkpoints (*.ckpt) in the folder `dir`, newest first (their names count the steps);
-/// none when it does not exist.
+/// The driver's checkpoints (checkpoint_<step>.ckpt) in the folder `dir`, newest first (their
+/// names count the steps); none when it does not exist. Other files there are left alone.
 std::vector<std::filesystem::path> checkpoints_newest_first(const std::filesystem::path& dir);
 
 /// Removes all but the newest `keep` checkpoints in `dir` (called once a new one is written).

@@ -1,5 +1,5 @@
-// The output-folder rules (io/output_folder.hpp): which names an --overwrite may remove, and that
-// it removes those and nothing else.
+// The output-folder rules (io/output_folder.hpp, lune/lune_folder.hpp): which names an
+// --overwrite may remove, and that it removes those and nothing else.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 
 #include "core/input_error.hpp"
 #include "io/output_folder.hpp"
+#include "lune/lune_folder.hpp"
 
 namespace regolith::io {
 namespace {
@@ -47,6 +48,33 @@ TEST(OutputFolder, AnOverwriteRemovesOnlyWhatTheOutputWrote) {
   EXPECT_FALSE(fs::exists(dir / "grains_000001.csv"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   EXPECT_TRUE(fs::exists(dir / "mine" / "grains_000001.csv"));
+  fs::remove_all(dir);
+}
+
+// The driver keeps its newest checkpoints and resumes from them: a file of the user's in the
+// same folder is neither read nor removed.
+TEST(OutputFolder, TheDriverPrunesAndReadsOnlyItsOwnCheckpoints) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("regolith-checkpoints-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "checkpoints");
+  for (const char* name : {"checkpoint_000000000010.ckpt", "checkpoint_000000000020.ckpt",
+                           "checkpoint_000000000030.ckpt", "mine.ckpt", "zz_mine.ckpt"}) {
+    std::ofstream(dir / "checkpoints" / name) << "x";
+  }
+  const auto found = lune::checkpoints_newest_first(dir / "checkpoints");
+  ASSERT_EQ(found.size(), 3u);
+  EXPECT_EQ(found.front().filename(), "checkpoint_000000000030.ckpt");
+  EXPECT_EQ(found.back().filename(), "checkpoint_000000000010.ckpt");
+  lune::keep_newest_checkpoints(dir / "checkpoints", 1);
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "checkpoint_000000000030.ckpt"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoints" / "checkpoint_000000000020.ckpt"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoints" / "checkpoint_000000000010.ckpt"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "mine.ckpt"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "zz_mine.ckpt"));
+  EXPECT_TRUE(lune::has_checkpoint(dir));
+  fs::remove(dir / "checkpoints" / "checkpoint_000000000030.ckpt");
+  EXPECT_FALSE(lune::has_checkpoint(dir));  // the user's files are not the run's checkpoints
   fs::remove_all(dir);
 }
 
