@@ -61,14 +61,20 @@ TEST(ShellPacking, TheLeastSpacingIsTheBruteForceOne) {
   }
 }
 
-TEST(ShellPacking, GrainsStartApartAboveTheCoreAndFillFromTheEquator) {
+sphere::ShellPackingSpec packing_spec(std::size_t count, double diameter_min, double diameter_max,
+                                      double spacing) {
   sphere::ShellPackingSpec spec;
   spec.core_radius = 0.15;
-  spec.count = 1500;
-  spec.diameter_min = 0.018;
-  spec.diameter_max = 0.022;
-  spec.spacing = 2.1 * 0.022;
+  spec.count = count;
+  spec.diameter_min = diameter_min;
+  spec.diameter_max = diameter_max;
+  spec.spacing = spacing;
   spec.density = 3200.0;
+  return spec;
+}
+
+TEST(ShellPacking, GrainsStartApartAboveTheCoreAndFillFromTheEquator) {
+  const sphere::ShellPackingSpec spec = packing_spec(1500, 0.018, 0.022, 2.1 * 0.022);
   const sphere::ShellPacking packing = sphere::shell_packing(spec);
   const state::ParticleState& g = packing.grains;
   ASSERT_EQ(g.owned, spec.count);
@@ -101,13 +107,7 @@ TEST(ShellPacking, GrainsStartApartAboveTheCoreAndFillFromTheEquator) {
 }
 
 TEST(ShellPacking, RefusesGrainsThatCannotBePacked) {
-  sphere::ShellPackingSpec spec;
-  spec.core_radius = 0.15;
-  spec.count = 10;
-  spec.diameter_min = 0.02;
-  spec.diameter_max = 0.03;
-  spec.spacing = 0.025;  // below the largest diameter
-  spec.density = 3200.0;
+  sphere::ShellPackingSpec spec = packing_spec(10, 0.02, 0.03, 0.025);  // spacing below d_max
   EXPECT_THROW(sphere::shell_packing(spec), InputError);
   spec.spacing = 0.2;
   spec.diameter_max = 0.2;
@@ -153,6 +153,8 @@ TEST(SphereConfig, TheCountFillsTheShellAndWrongKeysAreRefused) {
 TEST(SphereScenarioCoordinates, LatitudeHeightAndSpeedsOfAPoint) {
   const lune::LuneConfig c = config_of(small_sphere);
   const SphereScenario s(c);
+  // Tolerances: a few roundings (2.2e-16 relative each) of values of order 1 rad, 0.4 m/s,
+  // 0.1 m (1e-16) and 2.3e-4 m/s (1e-18).
   for (const double lat_deg : {-75.0, -20.0, 0.0, 33.0, 89.0}) {
     for (const double lon : {0.3, 2.5, -1.9}) {
       const double lat = lat_deg * pi / 180.0;
@@ -199,6 +201,7 @@ TEST(SphereScenarioStages, AFreeGrainFeelsTheTheorysAccelerationAndTheLidHoldsTh
     const Vec3 up = at_latitude(1.0, lat, lon);
     const Vec3 north{-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon), std::cos(lat)};
     const double gr = scenario::shell_gravity(c.body.shell(), r);
+    // Rounding of a few operations on numbers of order g: 1e-14 of g.
     EXPECT_NEAR(dot(a, up), -gr + omega * omega * r * std::cos(lat) * std::cos(lat), 1e-14 * gr)
         << lat_deg;
     EXPECT_NEAR(dot(a, north), -omega * omega * r * std::cos(lat) * std::sin(lat), 1e-14 * gr)
@@ -219,6 +222,8 @@ TEST(SphereScenarioStages, AFreeGrainFeelsTheTheorysAccelerationAndTheLidHoldsTh
   std::vector<Vec3> force(1);
   settling.fields[0]->add_forces(g, 0.0, {0, 1}, force);
   const Vec3 expected = (-0.0981 * g.mass[0] / 0.12) * x;
+  // The same products in another order: a few roundings, 1e-15 of the force; the walls'
+  // distances are differences of lengths of order 0.1 m (1e-15 m).
   EXPECT_NEAR(norm(force[0] - expected), 0.0, 1e-15 * norm(expected));
   Vec3 normal;
   // The lid: a sphere 0.05 m above the core, the grains inside it.
@@ -253,6 +258,7 @@ TEST(SphereScenarioBed, FloorTopAndMeasuresOfAKnownShell) {
   for (std::size_t i = 0; i < sites.size(); ++i)
     shell.add_grain(i, sites[i], {}, {}, r, 3200.0, false);
   const lune::BedMeasures m = lune::measure_bed(s, shell, 2.0 * r);
+  // Every top is |x| - R1 + r of points at R1 + h: a few roundings of lengths of 0.1 m.
   EXPECT_NEAR(m.thickness, h + r, 1e-15);
   EXPECT_NEAR(m.surface_range, 0.0, 1e-15);
   EXPECT_EQ(m.outside, 0u);
@@ -297,7 +303,9 @@ profile_interval = 0.5
   const auto settled = nlohmann::json::parse(read_text(dir / "bed" / "summary.json"));
   EXPECT_EQ(settled.at("scenario"), "sphere");
   EXPECT_EQ(settled.at("settled").at("grains_outside"), 0);
-  // The layer comes out near the thickness its grains were counted for.
+  // The layer comes out near the thickness its grains were counted for: counted at a filling of
+  // 0.55, a settled frictionless packing fills 0.58-0.69 with a rough top one grain deep
+  // (2 cm of 4.5): within 30 %.
   const double thickness = settled.at("settled").at("thickness_m").get<double>();
   EXPECT_GT(thickness, 0.7 * 0.045);
   EXPECT_LT(thickness, 1.3 * 0.045);

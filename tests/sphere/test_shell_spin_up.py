@@ -39,13 +39,12 @@ def test_a_cohesive_shell_sheds_first_at_the_equator(tmp_path):
     lofted = [dict(zip(header, r.split(","))) for r in rows[1:]]
     first = lofted[:max(5, len(lofted) // 20)]
     latitudes = sorted(abs(float(r["latitude_deg"])) for r in first)
-    # 10 deg is the bound, some five grain diameters of latitude on this body (seen: the
-    # first at +5.8 deg, at 1.0 Omega_c; in the full example the first at -3.7 deg, at
-    # 0.85 Omega_c, 9 of the first 10 within 7.2 deg).
+    # 10 deg is the bound, some five grain diameters of latitude on this body (what the
+    # runs gave: docs/results/sphere-driver-2026-12-21.md).
     assert abs(float(lofted[0]["latitude_deg"])) <= 10.0
     assert latitudes[len(latitudes) // 2] <= 10.0, latitudes
     # At 0.75 Omega_c = 1.3 sqrt(g/R2), past the 1 sqrt(g/R2) that lifts a cohesionless grain
-    # off the equator, cohesion holds the shell: it sheds only later in the ramp (the full
-    # example: 0.85 Omega_c).
+    # off the equator, cohesion holds the shell: it sheds only once the spin has been raised
+    # (0.77 Omega_c: under half way from the first level to the next, 0.80).
     assert float(lofted[0]["spin_over_critical"]) > 0.77
     assert summary["failure"]["lofted"] == len(lofted)
