@@ -152,33 +152,30 @@ std::size_t SphereScenario::tag_uppermost(state::ParticleState& g) const {
     projected[i] = r1 * unit(g.position[i]);
     if (!g.fixed[i]) cells[key_of(projected[i], 0, 0, 0)].push_back(i);
   }
-  std::size_t tagged = 0;
-  for (std::size_t i = 0; i < g.owned; ++i) {
-    if (g.fixed[i]) continue;
+  // Whether free grain j lies farther out than grain i, within the sum of their radii of i's
+  // radial line.
+  const auto covers = [&g](std::size_t i, std::size_t j) {
+    if (j == i || !(norm(g.position[j]) > norm(g.position[i]))) return false;
     const Vec3 up = unit(g.position[i]);
-    const double out = norm(g.position[i]);
-    bool covered = false;
-    for (int dx = -1; dx <= 1 && !covered; ++dx) {
-      for (int dy = -1; dy <= 1 && !covered; ++dy) {
-        for (int dz = -1; dz <= 1 && !covered; ++dz) {
-          const auto it = cells.find(key_of(projected[i], dx, dy, dz));
-          if (it == cells.end()) continue;
-          for (const std::size_t j : it->second) {
-            if (j == i || !(norm(g.position[j]) > out)) continue;
-            const Vec3 across = g.position[j] - dot(g.position[j], up) * up;
-            const double r = g.radius[i] + g.radius[j];
-            if (dot(g.position[j], up) > 0.0 && norm2(across) < r * r) {
-              covered = true;
-              break;
-            }
-          }
-        }
+    const Vec3 across = g.position[j] - dot(g.position[j], up) * up;
+    const double r = g.radius[i] + g.radius[j];
+    return dot(g.position[j], up) > 0.0 && norm2(across) < r * r;
+  };
+  const auto covered = [&](std::size_t i) {
+    for (int d = 0; d < 27; ++d) {  // the cell and its 26 neighbours
+      const auto it = cells.find(key_of(projected[i], d % 3 - 1, d / 3 % 3 - 1, d / 9 - 1));
+      if (it == cells.end()) continue;
+      for (const std::size_t j : it->second) {
+        if (covers(i, j)) return true;
       }
     }
-    if (!covered) {
-      g.tag[i] = uppermost_layer;
-      ++tagged;
-    }
+    return false;
+  };
+  std::size_t tagged = 0;
+  for (std::size_t i = 0; i < g.owned; ++i) {
+    if (g.fixed[i] || covered(i)) continue;
+    g.tag[i] = uppermost_layer;
+    ++tagged;
   }
   return tagged;
 }
